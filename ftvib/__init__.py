@@ -1,0 +1,29 @@
+"""ftvib: flexural-torsional vibration of thin-walled monosymmetric beams under moving loads.
+
+Reproduces, audits and extends Michaltsos, Sarantithou & Sophianopoulos, *Flexural-torsional
+vibration of simply supported open cross-section steel beams under moving loads*,
+J. Sound Vib. 280 (2005) 479-494 ("the paper").
+
+The package is a four-stage pipeline; data and imports flow one way only::
+
+    ftvib.derivation   SymPy objects only: energy functionals -> equations of motion (5), (16)
+         |             -> elimination (8) -> eighth-order equation (9)-(10) -> characteristic
+         |             polynomial (11) -> boundary conditions (12)-(13) -> modal/Duhamel (17)-(19).
+         v             Nothing numeric; imports no other stage.
+    ftvib.codegen      Numeric kernels generated from those expressions (numpy and mpmath
+         |             backends), written as readable ``.py`` files to an on-disk cache keyed by
+         v             hash.  Imports only ``ftvib.derivation``.
+    ftvib (solvers)    Model input and units, frequencies, determinant roots, moving-load
+         |             response, finite-element check, audit, sweeps, CLI.  Imports the two
+         v             stages above (codegen at run time, derivation only to build kernels).
+    ftvib.reports      Tables, figures and Jinja templates for the HTML and LaTeX/PDF report.
+
+A module never imports from a stage after its own.  Importing :mod:`ftvib` is cheap: SymPy
+is loaded only when a kernel or derived equation is missing from the cache.
+"""
+
+from ftvib.model import Beam, MovingLoad, paper_beam
+
+__version__ = "0.1.0"
+
+__all__ = ["Beam", "MovingLoad", "paper_beam", "__version__"]

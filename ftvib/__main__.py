@@ -1,0 +1,7 @@
+"""``python -m ftvib``: the same as the ``ftvib`` console script."""
+
+import sys
+
+from ftvib.cli import main
+
+sys.exit(main())

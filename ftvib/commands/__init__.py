@@ -1,0 +1,1 @@
+"""Sub-commands of the ``ftvib`` CLI, one module each (see :mod:`ftvib.cli`)."""

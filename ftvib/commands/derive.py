@@ -1,0 +1,18 @@
+"""``ftvib derive``: not implemented yet."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``derive`` parser."""
+    p = sub.add_parser("derive", help="(not implemented yet)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Say that the command does not exist yet."""
+    sys.stderr.write("ftvib: error: derive: not implemented yet\n")
+    return 2
