@@ -1,0 +1,87 @@
+"""Free vibration: separation of time, elimination of v, Eqs. (8), (9), (10), (11).
+
+With ``v = vbar(x) cos(omega t)`` and ``theta = thetabar(x) cos(omega t)`` in Eq. (5b-c),
+``(5c) - z_M (5b)`` removes ``vbar''''`` and gives Eq. (8),
+
+.. math::
+
+    \\bar v = \\frac{1}{m z_M\\omega^2}\\left(-E C_M\\bar\\vartheta'''' + G J_d\\bar\\vartheta''
+              + \\Theta_M\\omega^2\\bar\\vartheta\\right)
+
+(the paper writes ``-E C_S + E J_z z_M^2`` for ``-E C_M``).  Substituting it into (5b) and
+multiplying by ``m z_M omega^2`` gives the eighth-order equation (9),
+``alpha thetabar^(8) + beta thetabar^(6) + gamma thetabar^(4) + delta thetabar'' +
+epsilon thetabar = 0``, with the coefficients (10), and ``thetabar = exp(rho x)`` gives the
+characteristic polynomial (11).  Requires ``z_M != 0``: for ``z_M = 0`` lateral bending and
+torsion decouple and Eq. (8) does not exist.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from ftvib.derivation.motion import equations_of_motion
+from ftvib.derivation.symbols import omega, rho, t, theta, thb, v, vb, x, zM
+
+#: Names of the coefficients of Eq. (10), highest derivative first.
+COEFFICIENT_NAMES = ("alpha", "beta", "gamma", "delta", "epsilon")
+
+
+@lru_cache(maxsize=None)
+def separated_equations() -> list[sp.Expr]:
+    """Eqs. (5b), (5c) for harmonic motion: expressions in ``vbar(x)``, ``thetabar(x)`` (= 0)."""
+    eqs = equations_of_motion(loaded=False)[1:]
+    harmonic = {v: vb * sp.cos(omega * t), theta: thb * sp.cos(omega * t)}
+    out = []
+    for eq in eqs:
+        expr = (eq.lhs - eq.rhs).subs(harmonic).doit()
+        out.append(sp.expand(sp.simplify(expr / sp.cos(omega * t))))
+    return out
+
+
+@lru_cache(maxsize=None)
+def v_from_theta() -> sp.Expr:
+    """Eq. (8): the lateral shape function ``vbar`` in terms of ``thetabar`` and derivatives."""
+    eq_b, eq_c = separated_equations()
+    v4 = sp.Symbol("vbar4")
+    v0 = sp.Symbol("vbar0")
+    d4 = sp.Derivative(vb, (x, 4))
+    lin = [e.subs(d4, v4).subs(vb, v0) for e in (eq_b, eq_c)]
+    sol = sp.solve(lin, [v0, v4], dict=True)[0]
+    return sp.collect(sp.expand(sol[v0]), [sp.Derivative(thb, (x, q)) for q in (4, 2)] + [thb])
+
+
+@lru_cache(maxsize=None)
+def eighth_order_equation() -> sp.Expr:
+    """Eq. (9): the left side of the eighth-order equation in ``thetabar`` (= 0).
+
+    Normalised as in the paper: Eq. (5b) with (8) substituted, times ``m z_M omega^2``.
+    """
+    eq_b, _ = separated_equations()
+    vexpr = v_from_theta()
+    d4v = sp.diff(vexpr, x, 4)
+    expr = eq_b.subs(sp.Derivative(vb, (x, 4)), d4v).subs(vb, vexpr)
+    expr = sp.expand(expr * sp.Symbol("m", positive=True) * zM * omega**2)
+    return sp.collect(expr, [sp.Derivative(thb, (x, q)) for q in (8, 6, 4, 2)] + [thb])
+
+
+@lru_cache(maxsize=None)
+def coefficients() -> dict[str, sp.Expr]:
+    """Eq. (10): ``alpha, beta, gamma, delta, epsilon`` of Eq. (9)."""
+    expr = eighth_order_equation()
+    out = {}
+    for name, order in zip(COEFFICIENT_NAMES, (8, 6, 4, 2, 0), strict=True):
+        target = sp.Derivative(thb, (x, order)) if order else thb
+        out[name] = sp.factor(sp.expand(expr).coeff(target))
+    return out
+
+
+@lru_cache(maxsize=None)
+def characteristic_polynomial() -> sp.Expr:
+    """Eq. (11): ``alpha rho^8 + beta rho^6 + gamma rho^4 + delta rho^2 + epsilon``."""
+    expr = eighth_order_equation()
+    ansatz = sp.exp(rho * x)
+    poly = sp.expand(sp.simplify(expr.subs(thb, ansatz).doit() / ansatz))
+    return sp.collect(poly, rho)

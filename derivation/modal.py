@@ -1,0 +1,124 @@
+"""Modal solution of the simply supported beam: Eqs. (7), (11) with sin modes, (14), (15).
+
+For the simply supported beam every even derivative of ``sin(k x)``, ``k = n pi / l``,
+vanishes at both ends, so ``thetabar = sin(k x)`` satisfies all eight conditions (12), and
+Eq. (9) (equivalently Eq. 11 at ``rho = i k``) becomes, for each ``n``, a quadratic in
+``omega^2`` with two roots: the coupled lateral-torsional frequencies ``omega_sigma``.  The
+lateral mode shape is ``Z_n = r_n Psi_n`` with ``r_n`` from Eq. (5b).  The vertical
+frequencies follow from Eq. (5a) as Eq. (7).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from ftvib.derivation.elimination import characteristic_polynomial
+from ftvib.derivation.motion import equations_of_motion
+from ftvib.derivation.symbols import (
+    E,
+    Jy,
+    Jz,
+    ThetaM,
+    k,
+    l,
+    m,
+    n,
+    omega,
+    rho,
+    t,
+    w,
+    x,
+    zM,
+)
+
+W2 = sp.Symbol("W2", positive=True)  # omega^2, the unknown of the frequency quadratic
+
+
+@lru_cache(maxsize=None)
+def vertical_frequency_squared() -> sp.Expr:
+    """Eq. (7): ``omega_kn^2`` from Eq. (5a) with ``w = sin(n pi x / l) cos(omega t)``."""
+    eq_a = equations_of_motion(loaded=False)[0]
+    expr = (eq_a.lhs - eq_a.rhs).subs(w, sp.sin(n * sp.pi * x / l) * sp.cos(omega * t)).doit()
+    sol = sp.solve(sp.simplify(expr / (sp.sin(n * sp.pi * x / l) * sp.cos(omega * t))), omega)
+    return sp.simplify(sol[0] ** 2)
+
+
+@lru_cache(maxsize=None)
+def frequency_quadratic() -> sp.Poly:
+    """Eq. (11) at ``rho = i k``, as a polynomial in ``W2 = omega^2`` (``k = n pi / l``)."""
+    poly = characteristic_polynomial().subs(rho, sp.I * k)
+    poly = sp.expand(poly.subs(omega, sp.sqrt(W2)))
+    return sp.Poly(-poly, W2)  # leading coefficient ThetaM m k^0 > 0
+
+
+@lru_cache(maxsize=None)
+def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
+    """Stiffness and mass of mode ``n`` in ``(v, theta)``, from the energies of Sec. 2.
+
+    ``v = a sin(kx)``, ``theta = b sin(kx)`` in :func:`~ftvib.derivation.energy.strain_energy_density`
+    and :func:`~ftvib.derivation.energy.kinetic_energy_density`, integrated over the span:
+    ``U = 1/2 q^T K q``, ``T = 1/2 qdot^T M qdot`` with ``q = (a, b)``.  Their
+    determinant ``det(K - omega^2 M)`` is Eq. (11) at ``rho = i k`` up to a constant factor.
+    """
+    from ftvib.derivation.energy import kinetic_energy_density, strain_energy_density
+    from ftvib.derivation.symbols import theta, v
+
+    a, b = sp.symbols("a b", real=True)
+    qa, qb = sp.Function("qa")(t), sp.Function("qb")(t)
+    kk = n * sp.pi / l
+    field = {v: qa * sp.sin(kk * x), theta: qb * sp.sin(kk * x)}
+    U = sp.integrate(sp.expand(strain_energy_density().subs(field).doit()), (x, 0, l))
+    T = sp.integrate(sp.expand(kinetic_energy_density().subs(field).doit()), (x, 0, l))
+    U = sp.expand(sp.simplify(U.subs({qa: a, qb: b})))
+    T = sp.expand(sp.simplify(T.subs({sp.Derivative(qa, t): a, sp.Derivative(qb, t): b})))
+    K = sp.hessian(U, (a, b)).subs(n, k * l / sp.pi)
+    M = sp.hessian(T, (a, b))
+    return sp.simplify(K), sp.simplify(M)
+
+
+@lru_cache(maxsize=None)
+def coupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
+    """The two roots ``omega^2`` of the coupled problem of mode ``n`` (lower first).
+
+    In a numerically stable form built from :func:`modal_matrices` (diagonal mass):
+    ``omega^2 = (p + q)/2 -+ sqrt(((p - q)/2)^2 + s^2)`` with ``p = K11/M11``,
+    ``q = K22/M22``, ``s^2 = K12^2/(M11 M22)``; the square root is of a sum of squares and
+    the lower root is ``(p q - s^2)/upper``, so neither root suffers cancellation.  Their
+    sum and product equal those of :func:`frequency_quadratic` (checked in the tests).
+    """
+    K, M = modal_matrices()
+    p = K[0, 0] / M[0, 0]
+    q = K[1, 1] / M[1, 1]
+    s2 = K[0, 1] ** 2 / (M[0, 0] * M[1, 1])
+    upper = (p + q) / 2 + sp.sqrt(((p - q) / 2) ** 2 + s2)
+    det_over_mass = sp.factor(sp.expand(p * q - s2))
+    return det_over_mass / upper, upper
+
+
+@lru_cache(maxsize=None)
+def lateral_per_rotation() -> sp.Expr:
+    """``r = Z_n / Psi_n`` (m/rad): Eq. (5b) with ``v = r sin(kx)``, ``theta = sin(kx)``."""
+    _, eq_b, _ = equations_of_motion(loaded=False)
+    r = sp.Symbol("r")
+    from ftvib.derivation.symbols import theta, v
+
+    mode = {v: r * sp.sin(k * x) * sp.cos(omega * t), theta: sp.sin(k * x) * sp.cos(omega * t)}
+    expr = (eq_b.lhs - eq_b.rhs).subs(mode).doit()
+    expr = sp.simplify(expr / (sp.sin(k * x) * sp.cos(omega * t)))
+    return sp.simplify(sp.solve(expr, r)[0])
+
+
+def orthogonality_weight() -> tuple[sp.Expr, sp.Expr]:
+    """Eq. (15): the weights ``(m, ThetaM)`` of the lateral and rotational parts."""
+    return m, ThetaM
+
+
+def uncoupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
+    """The limit ``z_M = 0``: lateral ``E Jz k^4 / m`` and torsional frequencies squared."""
+    lower, upper = coupled_frequencies_squared()
+    return (
+        sp.simplify(lower.subs(zM, 0)),
+        sp.simplify(upper.subs(zM, 0)),
+    )
