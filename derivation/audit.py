@@ -18,9 +18,26 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
-
-from ftvib.derivation import boundary, elimination, forced, modal, motion, printed
-from ftvib.derivation.symbols import CM, CS, E, Jy, Jz, Omega, Phi_n, c, k, l, m, omega, t, thb, vb, x, zM
+from ftvib.derivation import boundary, elimination, forced, motion, printed
+from ftvib.derivation.symbols import (
+    CM,
+    CS,
+    E,
+    Jy,
+    Jz,
+    Omega,
+    Phi_n,
+    c,
+    k,
+    l,
+    m,
+    omega,
+    t,
+    thb,
+    vb,
+    x,
+    zM,
+)
 
 CS_DEF = {CS: CM + zM**2 * Jz}
 CS_NOTE = "with C_S = C_M + z_M^2 J_z (the paper's definition after Eq. 8)"
@@ -69,32 +86,65 @@ def audit_equations() -> list[AuditEntry]:
 
     eom5 = motion.equations_of_motion(loaded=False)
     ok = _eqs_equal(eom5, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed.eq5()])
-    out.append(AuditEntry("5", "free-vibration equations of motion", tuple(eom5),
-                          *_status(ok, CS_NOTE, "printed (5a-c) do not follow from the energy")))
+    out.append(
+        AuditEntry(
+            "5",
+            "free-vibration equations of motion",
+            tuple(eom5),
+            *_status(ok, CS_NOTE, "printed (5a-c) do not follow from the energy"),
+        )
+    )
 
     v8 = elimination.v_from_theta()
     ok = _zero(v8 - printed.eq8().subs(CS_DEF))
-    out.append(AuditEntry("8", "lateral shape function from the rotation", sp.Eq(vb, v8),
-                          *_status(ok, CS_NOTE, "printed (8) differs from (5b)-(5c) eliminated")))
+    out.append(
+        AuditEntry(
+            "8",
+            "lateral shape function from the rotation",
+            sp.Eq(vb, v8),
+            *_status(ok, CS_NOTE, "printed (8) differs from (5b)-(5c) eliminated"),
+        )
+    )
 
     e9 = elimination.eighth_order_equation()
     ok = _zero(e9 - printed.eq9())
-    out.append(AuditEntry("9", "eighth-order equation in the rotation", sp.Eq(e9, 0),
-                          *_status(ok, "normalised as (5b) with (8) inserted, times m z_M omega^2",
-                                   "printed (9) is not (5b) with (8) inserted")))
+    out.append(
+        AuditEntry(
+            "9",
+            "eighth-order equation in the rotation",
+            sp.Eq(e9, 0),
+            *_status(
+                ok,
+                "normalised as (5b) with (8) inserted, times m z_M omega^2",
+                "printed (9) is not (5b) with (8) inserted",
+            ),
+        )
+    )
 
     co = elimination.coefficients()
     pco = printed.eq10()
     bad = [name for name in co if not _zero(co[name] - pco[name])]
-    out.append(AuditEntry("10", "coefficients of Eq. (9)",
-                          tuple(sp.Eq(sp.Symbol(f"\\{name}"), co[name]) for name in co),
-                          *_status(not bad, "all five coefficients agree",
-                                   f"coefficient(s) {', '.join(bad)} differ")))
+    out.append(
+        AuditEntry(
+            "10",
+            "coefficients of Eq. (9)",
+            tuple(sp.Eq(sp.Symbol(f"\\{name}"), co[name]) for name in co),
+            *_status(
+                not bad, "all five coefficients agree", f"coefficient(s) {', '.join(bad)} differ"
+            ),
+        )
+    )
 
     p11 = elimination.characteristic_polynomial()
     ok = _zero(p11 - printed.eq11())
-    out.append(AuditEntry("11", "characteristic polynomial", sp.Eq(p11, 0),
-                          *_status(ok, "theta-bar = exp(rho x) in Eq. (9)", "printed (11) differs")))
+    out.append(
+        AuditEntry(
+            "11",
+            "characteristic polynomial",
+            sp.Eq(p11, 0),
+            *_status(ok, "theta-bar = exp(rho x) in Eq. (9)", "printed (11) differs"),
+        )
+    )
 
     bcs = boundary.boundary_conditions()
     derived_set = {sp.simplify(q.lhs - q.rhs) for q in bcs}
@@ -105,15 +155,33 @@ def audit_equations() -> list[AuditEntry]:
         printed_set.add(sp.simplify(sp.diff(thb, x, order).subs(x, f_at)))
         printed_set.add(sp.simplify(sp.diff(v8expr, x, order).subs(x, f_at)))
     ok = derived_set == printed_set
-    out.append(AuditEntry("12", "simply supported (fork) boundary conditions", tuple(bcs),
-                          *_status(ok, "v-bar written through Eq. (8); eight conditions on theta-bar",
-                                   "printed (12) differs")))
+    out.append(
+        AuditEntry(
+            "12",
+            "simply supported (fork) boundary conditions",
+            tuple(bcs),
+            *_status(
+                ok,
+                "v-bar written through Eq. (8); eight conditions on theta-bar",
+                "printed (12) differs",
+            ),
+        )
+    )
 
     eom16 = motion.equations_of_motion(loaded=True)
     ok = _eqs_equal(eom16, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed.eq16()])
-    out.append(AuditEntry("16", "forced equations of motion (eccentric moving load)", tuple(eom16),
-                          *_status(ok, CS_NOTE + "; the paper's load speed v is c here",
-                                   "printed (16) does not follow from the energy")))
+    out.append(
+        AuditEntry(
+            "16",
+            "forced equations of motion (eccentric moving load)",
+            tuple(eom16),
+            *_status(
+                ok,
+                CS_NOTE + "; the paper's load speed v is c here",
+                "printed (16) does not follow from the energy",
+            ),
+        )
+    )
 
     out.append(_audit18())
     out.append(_audit19())
@@ -126,7 +194,9 @@ def _audit18() -> AuditEntry:
     p18a, p18b = printed.eq18(r)
     kl = {k: sp.Symbol("n", positive=True, integer=True) * sp.pi / l}
     # omega_kn^2 = E Jy k^4 / m (Eq. 7); omega_sigma_n^2 = K_n / M_n (Rayleigh quotient).
-    a_ok = _zero(((d18a.lhs - d18a.rhs).subs(E, omega**2 * m / (Jy * k**4)) - (p18a.lhs - p18a.rhs)).subs(kl))
+    a_ok = _zero(
+        ((d18a.lhs - d18a.rhs).subs(E, omega**2 * m / (Jy * k**4)) - (p18a.lhs - p18a.rhs)).subs(kl)
+    )
     lhs_b = d18b.lhs
     stiff = sp.simplify((lhs_b - sp.Derivative(Phi_n, (t, 2))).subs(Phi_n, 1).doit())
     b_expr = (d18b.lhs - d18b.rhs) - stiff * Phi_n + omega**2 * Phi_n
@@ -137,10 +207,15 @@ def _audit18() -> AuditEntry:
         status, note = "identical", "omega_sigma_n^2 = K_n / M_n, the Rayleigh quotient of mode n"
     elif a_ok and b_read:
         status = "differs"
-        note = ("misprint in (18b): the stiffness term is printed omega_sigma_n^2 Phi(t) without the index n; "
-                "read as Phi_n(t) it is identical to the derived equation (omega_sigma_n^2 = K_n / M_n)")
+        note = (
+            "misprint in (18b): the stiffness term is printed omega_sigma_n^2 Phi(t) without the index n; "
+            "read as Phi_n(t) it is identical to the derived equation (omega_sigma_n^2 = K_n / M_n)"
+        )
     else:
-        status, note = "differs", "printed (18) does not follow from the Galerkin projection of (16)"
+        status, note = (
+            "differs",
+            "printed (18) does not follow from the Galerkin projection of (16)",
+        )
     return AuditEntry("18", "modal equations", (d18a, d18b), status, note)
 
 
@@ -160,8 +235,18 @@ def _audit19() -> AuditEntry:
     ok_Phi = _zero((pPhi_fac * pPhi_val - Phi).subs(kl))
     derived = (sp.Eq(sp.Function("T_n")(t), T), sp.Eq(Phi_n, Phi))
     if ok_T and ok_Phi:
-        return AuditEntry("19", "Duhamel solutions (closed form, non-resonant)", derived, "identical",
-                          "closed form of the printed integrals; at resonance Omega_n = omega_n "
-                          "the limit (sin wt - wt cos wt)/(2w) applies")
-    return AuditEntry("19", "Duhamel solutions", derived, "differs",
-                      f"vertical {'agrees' if ok_T else 'differs'}, coupled {'agrees' if ok_Phi else 'differs'}")
+        return AuditEntry(
+            "19",
+            "Duhamel solutions (closed form, non-resonant)",
+            derived,
+            "identical",
+            "closed form of the printed integrals; at resonance Omega_n = omega_n "
+            "the limit (sin wt - wt cos wt)/(2w) applies",
+        )
+    return AuditEntry(
+        "19",
+        "Duhamel solutions",
+        derived,
+        "differs",
+        f"vertical {'agrees' if ok_T else 'differs'}, coupled {'agrees' if ok_Phi else 'differs'}",
+    )

@@ -13,10 +13,9 @@ where ``B_i`` is the boundary operator of row ``i`` applied to ``exp(rho x)`` di
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-
 from ftvib.derivation.elimination import v_from_theta
 from ftvib.derivation.symbols import l, rho, rhos, thb, x
 
@@ -24,7 +23,7 @@ from ftvib.derivation.symbols import l, rho, rhos, thb, x
 OPERATOR_NAMES = ("theta", "theta''", "v", "v''")
 
 
-@lru_cache(maxsize=None)
+@cache
 def boundary_operators() -> list[sp.Expr]:
     """Each operator of Eq. (12) applied to ``thetabar`` (``v`` through Eq. 8)."""
     vexpr = v_from_theta()
@@ -40,14 +39,14 @@ def boundary_conditions() -> list[sp.Eq]:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def operator_symbols() -> list[sp.Expr]:
     """``B_i(rho)``: the operators applied to ``exp(rho x)``, divided by ``exp(rho x)``."""
     ansatz = sp.exp(rho * x)
     return [sp.simplify(op.subs(thb, ansatz).doit() / ansatz) for op in boundary_operators()]
 
 
-@lru_cache(maxsize=None)
+@cache
 def boundary_matrix() -> sp.Matrix:
     """The 8x8 matrix of the homogeneous system for ``k_1..k_8`` (rows as in Eq. 12).
 
@@ -59,9 +58,7 @@ def boundary_matrix() -> sp.Matrix:
     rows = []
     for at_end in (False, True):
         for op in ops:
-            rows.append(
-                [op.subs(rho, r) * (sp.exp(r * l) if at_end else 1) for r in rhos]
-            )
+            rows.append([op.subs(rho, r) * (sp.exp(r * l) if at_end else 1) for r in rhos])
     return sp.Matrix(rows)
 
 

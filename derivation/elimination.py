@@ -18,18 +18,17 @@ torsion decouple and Eq. (8) does not exist.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-
 from ftvib.derivation.motion import equations_of_motion
-from ftvib.derivation.symbols import omega, rho, t, theta, thb, v, vb, x, zM
+from ftvib.derivation.symbols import omega, rho, t, thb, theta, v, vb, x, zM
 
 #: Names of the coefficients of Eq. (10), highest derivative first.
 COEFFICIENT_NAMES = ("alpha", "beta", "gamma", "delta", "epsilon")
 
 
-@lru_cache(maxsize=None)
+@cache
 def separated_equations() -> list[sp.Expr]:
     """Eqs. (5b), (5c) for harmonic motion: expressions in ``vbar(x)``, ``thetabar(x)`` (= 0)."""
     eqs = equations_of_motion(loaded=False)[1:]
@@ -41,7 +40,7 @@ def separated_equations() -> list[sp.Expr]:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def v_from_theta() -> sp.Expr:
     """Eq. (8): the lateral shape function ``vbar`` in terms of ``thetabar`` and derivatives."""
     eq_b, eq_c = separated_equations()
@@ -53,7 +52,7 @@ def v_from_theta() -> sp.Expr:
     return sp.collect(sp.expand(sol[v0]), [sp.Derivative(thb, (x, q)) for q in (4, 2)] + [thb])
 
 
-@lru_cache(maxsize=None)
+@cache
 def eighth_order_equation() -> sp.Expr:
     """Eq. (9): the left side of the eighth-order equation in ``thetabar`` (= 0).
 
@@ -67,7 +66,7 @@ def eighth_order_equation() -> sp.Expr:
     return sp.collect(expr, [sp.Derivative(thb, (x, q)) for q in (8, 6, 4, 2)] + [thb])
 
 
-@lru_cache(maxsize=None)
+@cache
 def coefficients() -> dict[str, sp.Expr]:
     """Eq. (10): ``alpha, beta, gamma, delta, epsilon`` of Eq. (9)."""
     expr = eighth_order_equation()
@@ -78,7 +77,7 @@ def coefficients() -> dict[str, sp.Expr]:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def characteristic_polynomial() -> sp.Expr:
     """Eq. (11): ``alpha rho^8 + beta rho^6 + gamma rho^4 + delta rho^2 + epsilon``."""
     expr = eighth_order_equation()

@@ -35,10 +35,9 @@ has left the span (``t > t_e = l / c``) each mode vibrates freely from its state
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-
 from ftvib.derivation.motion import equations_of_motion
 from ftvib.derivation.symbols import (
     Omega,
@@ -78,7 +77,7 @@ def _sift(expr: sp.Expr) -> sp.Expr:
     return sp.simplify(out)
 
 
-@lru_cache(maxsize=None)
+@cache
 def modal_equations() -> tuple[sp.Eq, sp.Eq]:
     """Eqs. (18a, b): the modal equations of one vertical and one coupled mode.
 
@@ -95,7 +94,8 @@ def modal_equations() -> tuple[sp.Eq, sp.Eq]:
     vert = _sift(((eq_a.lhs - eq_a.rhs).subs(w, X * T_n).doit()) * X)
     mode = {v: r * X * Phi_n, theta: X * Phi_n}
     coupled = _sift(
-        (eq_b.lhs - eq_b.rhs).subs(mode).doit() * r * X + (eq_c.lhs - eq_c.rhs).subs(mode).doit() * X
+        (eq_b.lhs - eq_b.rhs).subs(mode).doit() * r * X
+        + (eq_c.lhs - eq_c.rhs).subs(mode).doit() * X
     )
     Mv = sp.integrate(m * X**2, (x, 0, l))
     Mc = sp.integrate(m * (r * X) ** 2 + ThetaM * X**2, (x, 0, l))
@@ -113,16 +113,18 @@ def modal_equations() -> tuple[sp.Eq, sp.Eq]:
     return split[0], split[1]
 
 
-@lru_cache(maxsize=None)
+@cache
 def duhamel_integral() -> sp.Expr:
     """``I(Omega, omega, t)``: Duhamel's integral of Eq. (19) for ``Omega != omega``."""
     expr = sp.integrate(sp.sin(Omega * tau) * sp.sin(omega * (t - tau)), (tau, 0, t), conds="none")
     if isinstance(expr, sp.Piecewise):
-        expr = next(a.expr for a in expr.args if a.cond is not sp.true and a.cond != sp.Eq(Omega, omega))
+        expr = next(
+            a.expr for a in expr.args if a.cond is not sp.true and a.cond != sp.Eq(Omega, omega)
+        )
     return sp.simplify(expr)
 
 
-@lru_cache(maxsize=None)
+@cache
 def duhamel_resonant() -> sp.Expr:
     """The resonant limit ``Omega -> omega`` of :func:`duhamel_integral`."""
     return sp.simplify(sp.limit(duhamel_integral(), Omega, omega))

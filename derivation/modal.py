@@ -10,16 +10,12 @@ frequencies follow from Eq. (5a) as Eq. (7).
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-
 from ftvib.derivation.elimination import characteristic_polynomial
 from ftvib.derivation.motion import equations_of_motion
 from ftvib.derivation.symbols import (
-    E,
-    Jy,
-    Jz,
     ThetaM,
     k,
     l,
@@ -36,7 +32,7 @@ from ftvib.derivation.symbols import (
 W2 = sp.Symbol("W2", positive=True)  # omega^2, the unknown of the frequency quadratic
 
 
-@lru_cache(maxsize=None)
+@cache
 def vertical_frequency_squared() -> sp.Expr:
     """Eq. (7): ``omega_kn^2`` from Eq. (5a) with ``w = sin(n pi x / l) cos(omega t)``."""
     eq_a = equations_of_motion(loaded=False)[0]
@@ -45,7 +41,7 @@ def vertical_frequency_squared() -> sp.Expr:
     return sp.simplify(sol[0] ** 2)
 
 
-@lru_cache(maxsize=None)
+@cache
 def frequency_quadratic() -> sp.Poly:
     """Eq. (11) at ``rho = i k``, as a polynomial in ``W2 = omega^2`` (``k = n pi / l``)."""
     poly = characteristic_polynomial().subs(rho, sp.I * k)
@@ -53,7 +49,7 @@ def frequency_quadratic() -> sp.Poly:
     return sp.Poly(-poly, W2)  # leading coefficient ThetaM m k^0 > 0
 
 
-@lru_cache(maxsize=None)
+@cache
 def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     """Stiffness and mass of mode ``n`` in ``(v, theta)``, from the energies of Sec. 2.
 
@@ -78,7 +74,7 @@ def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     return sp.simplify(K), sp.simplify(M)
 
 
-@lru_cache(maxsize=None)
+@cache
 def coupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
     """The two roots ``omega^2`` of the coupled problem of mode ``n`` (lower first).
 
@@ -97,7 +93,7 @@ def coupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
     return det_over_mass / upper, upper
 
 
-@lru_cache(maxsize=None)
+@cache
 def lateral_per_rotation() -> sp.Expr:
     """``r = Z_n / Psi_n`` (m/rad): Eq. (5b) with ``v = r sin(kx)``, ``theta = sin(kx)``."""
     _, eq_b, _ = equations_of_motion(loaded=False)

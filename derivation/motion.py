@@ -16,16 +16,15 @@ which are Eq. (16); with ``P = 0`` they are the free-vibration equations (5a-c).
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
-from sympy.calculus.euler import euler_equations
-
 from ftvib.derivation.energy import lagrangian_density
 from ftvib.derivation.symbols import CM, CS, Jz, P, t, theta, v, w, x, zM
+from sympy.calculus.euler import euler_equations
 
 
-@lru_cache(maxsize=None)
+@cache
 def equations_of_motion(loaded: bool = True) -> list[sp.Eq]:
     """Return the three equations of motion ``[w, v, theta]`` as ``Eq(operator, load)``.
 

@@ -10,7 +10,6 @@ with the derived one.  The speed ``v`` of the paper is ``c`` here (see
 from __future__ import annotations
 
 import sympy as sp
-
 from ftvib.derivation.symbols import (
     CM,
     CS,
@@ -20,9 +19,9 @@ from ftvib.derivation.symbols import (
     Jy,
     Jz,
     P,
-    ThetaM,
-    T_n,
     Phi_n,
+    T_n,
+    ThetaM,
     c,
     e,
     k,
@@ -32,8 +31,8 @@ from ftvib.derivation.symbols import (
     rho,
     t,
     tau,
-    theta,
     thb,
+    theta,
     v,
     vb,
     w,

@@ -20,7 +20,6 @@ from importlib import metadata
 from pathlib import Path
 
 import sympy as sp
-
 from ftvib.derivation import boundary, elimination, energy, forced, modal, motion
 from ftvib.derivation.store import atomic_write_text, cache_root, source_hash
 
@@ -145,7 +144,9 @@ def load(progress: Callable[[str], None] | None = None) -> Derived:
                     return Derived(expr=expr, audit=payload["audit"], latex=payload["latex"])
             except (ValueError, KeyError, TypeError, SyntaxError, sp.SympifyError):
                 pass
-        sys.stderr.write(f"ftvib: cached derivation {data_path.name} was unreadable; rebuilding it\n")
+        sys.stderr.write(
+            f"ftvib: cached derivation {data_path.name} was unreadable; rebuilding it\n"
+        )
     derived = derive_all(progress)
     payload = {
         "key": cache_key(),

@@ -21,8 +21,16 @@ BEAM_FIELDS: dict[str, tuple[str, str, str]] = {
     "span": ("length", "m", "span l of the simply supported beam"),
     "E": ("stress", "kp/m^2", "Young's modulus"),
     "G": ("stress", "kp/m^2", "shear modulus"),
-    "Jy": ("area_moment", "m^4", "second moment of area about the horizontal axis y (vertical bending)"),
-    "Jz": ("area_moment", "m^4", "second moment of area about the vertical axis z (lateral bending)"),
+    "Jy": (
+        "area_moment",
+        "m^4",
+        "second moment of area about the horizontal axis y (vertical bending)",
+    ),
+    "Jz": (
+        "area_moment",
+        "m^4",
+        "second moment of area about the vertical axis z (lateral bending)",
+    ),
     "Jd": ("area_moment", "m^4", "Saint-Venant torsion constant"),
     "CM": ("warping", "m^6", "warping constant about the shear centre M"),
     "zM": ("length", "m", "distance from the centroid S to the shear centre M (signed)"),

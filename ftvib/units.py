@@ -85,13 +85,21 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
     try:
         q = ureg.Quantity(text)
     except Exception as exc:  # pint raises many types for malformed strings
-        raise InputError(field, f"cannot read {text!r} as a quantity ({type(exc).__name__})") from None
+        raise InputError(
+            field, f"cannot read {text!r} as a quantity ({type(exc).__name__})"
+        ) from None
     if not isinstance(q, pint.Quantity):
-        raise InputError(field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}")
+        raise InputError(
+            field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}"
+        )
     if q.dimensionless and kind != "dimensionless":
-        raise InputError(field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}")
+        raise InputError(
+            field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}"
+        )
     if q.dimensionality != ureg.get_dimensionality(DIMENSIONS[kind]):
-        raise InputError(field, f"unit of {text!r} does not fit a {kind} (expected e.g. {expected})")
+        raise InputError(
+            field, f"unit of {text!r} does not fit a {kind} (expected e.g. {expected})"
+        )
     try:
         value = float(q.to(expected).magnitude)
     except (TypeError, ValueError, pint.errors.PintError):
