@@ -130,8 +130,21 @@ def _paths() -> tuple[Path, Path]:
     return folder / f"{key}.json", folder / f"{key}.ready"
 
 
+_MEMO: dict[Path, Derived] = {}
+
+
 def load(progress: Callable[[str], None] | None = None) -> Derived:
-    """Return the derivation's results from the cache, deriving and caching them if needed."""
+    """Return the derivation's results from the cache, deriving and caching them if needed.
+
+    The result is also kept in memory for the rest of the process.
+    """
+    data_path, _ = _paths()
+    if data_path not in _MEMO:
+        _MEMO[data_path] = _load(progress)
+    return _MEMO[data_path]
+
+
+def _load(progress: Callable[[str], None] | None) -> Derived:
     data_path, ready_path = _paths()
     if data_path.exists() and ready_path.exists():
         text = data_path.read_text(encoding="utf-8", errors="replace")

@@ -1,0 +1,100 @@
+"""Generate, cache and import kernels (see :mod:`ftvib.codegen`)."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import sys
+from collections.abc import Callable
+from functools import lru_cache
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from ftvib.codegen.source import BACKENDS
+from ftvib.codegen.specs import SPECS
+from ftvib.derivation.store import atomic_write_text, cache_root, source_hash
+
+
+@lru_cache(maxsize=1)
+def _base_key() -> str:
+    here = Path(__file__).parent
+    deriv = here.parent / "derivation" if (here.parent / "derivation").is_dir() else None
+    files = sorted(here.glob("*.py"))
+    import ftvib.derivation as dpkg
+
+    files += sorted(Path(dpkg.__file__).parent.glob("*.py"))
+    del deriv
+    try:
+        version = metadata.version("ftvib")
+    except metadata.PackageNotFoundError:  # pragma: no cover
+        version = "unknown"
+    try:
+        sympy_version = metadata.version("sympy")
+    except metadata.PackageNotFoundError:  # pragma: no cover
+        sympy_version = "unknown"
+    abi = f"{sys.implementation.cache_tag}"
+    return source_hash(*files, extra=f"ftvib={version};sympy={sympy_version};abi={abi}")
+
+
+def kernel_path(name: str, backend: str = "numpy") -> Path:
+    """Where the generated module of kernel ``name`` lives in the cache."""
+    spec = SPECS[name]
+    key = hashlib.sha256(
+        f"{_base_key()}|{name}|{','.join(spec.args)}|{backend}".encode()
+    ).hexdigest()[:24]
+    return cache_root() / "kernels" / f"{name}_{backend}_{key}.py"
+
+
+def _generate(name: str, backend: str, path: Path) -> None:
+    from ftvib.codegen.source import kernel_source
+    from ftvib.derivation.results import load
+
+    spec = SPECS[name]
+    scalar_args, outputs = spec.build(load())
+    text = kernel_source(name, spec.doc, spec.args, scalar_args, outputs, backend, path.stem)
+    marker = path.with_suffix(".ready")
+    marker.unlink(missing_ok=True)
+    atomic_write_text(path, text)
+    atomic_write_text(marker, hashlib.sha256(text.encode()).hexdigest())
+
+
+def _is_valid(path: Path) -> bool:
+    marker = path.with_suffix(".ready")
+    if not (path.exists() and marker.exists()):
+        return False
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    return marker.read_text(encoding="utf-8", errors="replace").strip() == digest
+
+
+@lru_cache(maxsize=None)
+def kernel(name: str, backend: str = "numpy") -> Callable[..., Any]:
+    """Return kernel ``name`` for ``backend`` (``numpy`` or ``mpmath``), generating it if needed.
+
+    Raises
+    ------
+    KeyError
+        For an unknown kernel name.
+    ValueError
+        For an unknown backend.
+    """
+    if name not in SPECS:
+        raise KeyError(f"unknown kernel {name!r}; known: {', '.join(SPECS)}")
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    path = kernel_path(name, backend)
+    if not _is_valid(path):
+        if path.exists():
+            sys.stderr.write(f"ftvib: cached kernel {path.name} was corrupt; regenerating it\n")
+        _generate(name, backend, path)
+    spec = importlib.util.spec_from_file_location(f"ftvib_kernel_{path.stem}", path)
+    if spec is None or spec.loader is None:  # pragma: no cover
+        raise ImportError(f"cannot import kernel {path}")
+    module = importlib.util.module_from_spec(spec)
+    try:
+        spec.loader.exec_module(module)
+    except Exception:
+        sys.stderr.write(f"ftvib: cached kernel {path.name} failed to import; regenerating it\n")
+        _generate(name, backend, path)
+        spec.loader.exec_module(module)
+    return module.kernel

@@ -1,0 +1,172 @@
+"""Which kernels exist: each is a list of derived expressions and an explicit argument order.
+
+Every kernel takes a few packed arguments; ``beam`` is always the sequence
+``(l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)`` (SI floats, or arrays that broadcast),
+in that order (:data:`ftvib.derivation.symbols.BEAM_SYMBOLS`).
+
+==================  ====================================  ====================================
+kernel              arguments                             returns (paper equation)
+==================  ====================================  ====================================
+``omega_k2``        ``n, beam``                           omega_kn^2, Eq. (7)
+``omega2_coupled``  ``n, beam``                           (lower, upper) omega_sigma_n^2, Eq. (11) at rho = i n pi/l
+``ratio_r``         ``n, omega2, beam``                   Z_n / Psi_n (m/rad), Eq. (5b)
+``modal_KM``        ``n, beam``                           K11, K12, K22, M11, M22 of mode n (energies)
+``charpoly``        ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
+``bc_column``       ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
+                                                          basis exp(rho x) then basis exp(rho (x - l))
+``duhamel``         ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
+``duhamel_rate``    ``Omega, omega, t``                   dI/dt, stable form
+``duhamel_free``    ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
+``amp_vertical``    ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
+``amp_coupled``     ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
+==================  ====================================  ====================================
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    """What one kernel computes.
+
+    Attributes
+    ----------
+    name : str
+        Kernel name.
+    args : tuple of str
+        Argument names in order; ``beam`` stands for the packed beam parameters.
+    doc : str
+        One line saying what it returns (and the paper's equation).
+    build : callable
+        ``build(derived) -> (scalar_args, outputs)``: the SymPy symbols for the non-beam
+        arguments, in order, and the list of output expressions.
+    """
+
+    name: str
+    args: tuple[str, ...]
+    doc: str
+    build: Callable[[Any], tuple[tuple[Any, ...], list[Any]]]
+
+
+def _k_of_n(expr: Any) -> Any:
+    import sympy as sp
+
+    from ftvib.derivation.symbols import k, l, n
+
+    return expr.subs(k, n * sp.pi / l)
+
+
+def _omega_k2(d: Any) -> tuple:
+    from ftvib.derivation.symbols import n
+
+    return (n,), [d.expr["omega_k2"]]
+
+
+def _omega2_coupled(d: Any) -> tuple:
+    from ftvib.derivation.symbols import n
+
+    return (n,), [_k_of_n(d.expr["omega2_lower"]), _k_of_n(d.expr["omega2_upper"])]
+
+
+def _ratio_r(d: Any) -> tuple:
+    import sympy as sp
+
+    from ftvib.derivation.symbols import n, omega
+
+    W2 = sp.Symbol("omega2", positive=True)
+    return (n, W2), [_k_of_n(d.expr["ratio_r"]).subs(omega, sp.sqrt(W2))]
+
+
+def _modal_KM(d: Any) -> tuple:
+    from ftvib.derivation.symbols import n
+
+    K, M = d.expr["K_n"], d.expr["M_n"]
+    return (n,), [_k_of_n(K[0, 0]), _k_of_n(K[0, 1]), _k_of_n(K[1, 1]), M[0, 0], M[1, 1]]
+
+
+def _charpoly(d: Any) -> tuple:
+    from ftvib.derivation.symbols import omega
+
+    return (omega,), list(d.expr["coeffs10"])
+
+
+def _bc_column(d: Any) -> tuple:
+    from ftvib.derivation.symbols import omega, rho
+
+    left, right = d.expr["bc_col_left"], d.expr["bc_col_right"]
+    return (rho, omega), [*left, *right]
+
+
+def _duhamel(name: str) -> Callable[[Any], tuple]:
+    def build(d: Any) -> tuple:
+        from ftvib.derivation.forced import t_e
+        from ftvib.derivation.symbols import Omega, omega, t
+
+        args = (Omega, omega, t, t_e) if name == "duhamel_free" else (Omega, omega, t)
+        return args, [d.expr[name]]
+
+    return build
+
+
+def _amp_vertical(d: Any) -> tuple:
+    from ftvib.derivation.symbols import P, omega
+
+    return (omega, P), [d.expr["amp_vertical"]]
+
+
+def _amp_coupled(d: Any) -> tuple:
+    from ftvib.derivation.forced import r
+    from ftvib.derivation.symbols import P, e, omega
+
+    return (omega, r, P, e), [d.expr["amp_coupled"]]
+
+
+SPECS: dict[str, KernelSpec] = {
+    s.name: s
+    for s in (
+        KernelSpec("omega_k2", ("n", "beam"), "omega_kn^2 (rad/s)^2, Eq. (7)", _omega_k2),
+        KernelSpec(
+            "omega2_coupled",
+            ("n", "beam"),
+            "(lower, upper) omega_sigma_n^2 (rad/s)^2, Eq. (11) at rho = i n pi / l",
+            _omega2_coupled,
+        ),
+        KernelSpec("ratio_r", ("n", "omega2", "beam"), "Z_n / Psi_n (m/rad), Eq. (5b)", _ratio_r),
+        KernelSpec(
+            "modal_KM", ("n", "beam"), "K11, K12, K22, M11, M22 of mode n (Sec. 2 energies)", _modal_KM
+        ),
+        KernelSpec(
+            "charpoly", ("omega", "beam"), "alpha, beta, gamma, delta, epsilon, Eq. (10)", _charpoly
+        ),
+        KernelSpec(
+            "bc_column",
+            ("rho", "omega", "beam"),
+            "column of the Eq. (12)-(13) matrix for root rho: 8 entries for the basis exp(rho x), "
+            "then 8 for exp(rho (x - l))",
+            _bc_column,
+        ),
+        KernelSpec(
+            "duhamel",
+            ("Omega", "omega", "t"),
+            "I(Omega, omega, t), Duhamel integral of Eq. (19), stable at resonance",
+            _duhamel("duhamel_stable"),
+        ),
+        KernelSpec(
+            "duhamel_rate", ("Omega", "omega", "t"), "dI/dt, stable form", _duhamel("duhamel_rate_stable")
+        ),
+        KernelSpec(
+            "duhamel_free",
+            ("Omega", "omega", "t", "t_e"),
+            "I for t > t_e (free vibration after the load left)",
+            _duhamel("duhamel_free"),
+        ),
+        KernelSpec("amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical),
+        KernelSpec(
+            "amp_coupled", ("omega", "r", "P", "e", "beam"), "e P / (omega M_n), Eq. (19b)", _amp_coupled
+        ),
+    )
+}
