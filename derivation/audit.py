@@ -33,7 +33,6 @@ from ftvib.derivation.symbols import (
     m,
     omega,
     t,
-    thb,
     vb,
     x,
     zM,
@@ -80,112 +79,101 @@ def _status(ok: bool, note: str, failure: str) -> tuple[str, str]:
     return ("identical", note) if ok else ("differs", failure)
 
 
-def audit_equations() -> list[AuditEntry]:
-    """Compare each printed equation with the derived one; see the module docstring."""
-    out: list[AuditEntry] = []
-
+def _audit5() -> AuditEntry:
     eom5 = motion.equations_of_motion(loaded=False)
     ok = _eqs_equal(eom5, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed.eq5()])
-    out.append(
-        AuditEntry(
-            "5",
-            "free-vibration equations of motion",
-            tuple(eom5),
-            *_status(ok, CS_NOTE, "printed (5a-c) do not follow from the energy"),
-        )
+    return AuditEntry(
+        "5",
+        "free-vibration equations of motion",
+        tuple(eom5),
+        *_status(ok, CS_NOTE, "printed (5a-c) do not follow from the energy"),
     )
 
+
+def _audit8() -> AuditEntry:
     v8 = elimination.v_from_theta()
     ok = _zero(v8 - printed.eq8().subs(CS_DEF))
-    out.append(
-        AuditEntry(
-            "8",
-            "lateral shape function from the rotation",
-            sp.Eq(vb, v8),
-            *_status(ok, CS_NOTE, "printed (8) differs from (5b)-(5c) eliminated"),
-        )
+    return AuditEntry(
+        "8",
+        "lateral shape function from the rotation",
+        sp.Eq(vb, v8),
+        *_status(ok, CS_NOTE, "printed (8) differs from (5b)-(5c) eliminated"),
     )
 
+
+def _audit9() -> AuditEntry:
     e9 = elimination.eighth_order_equation()
     ok = _zero(e9 - printed.eq9())
-    out.append(
-        AuditEntry(
-            "9",
-            "eighth-order equation in the rotation",
-            sp.Eq(e9, 0),
-            *_status(
-                ok,
-                "normalised as (5b) with (8) inserted, times m z_M omega^2",
-                "printed (9) is not (5b) with (8) inserted",
-            ),
-        )
+    return AuditEntry(
+        "9",
+        "eighth-order equation in the rotation",
+        sp.Eq(e9, 0),
+        *_status(
+            ok,
+            "normalised as (5b) with (8) inserted, times m z_M omega^2",
+            "printed (9) is not (5b) with (8) inserted",
+        ),
     )
 
+
+def _audit10() -> AuditEntry:
     co = elimination.coefficients()
     pco = printed.eq10()
     bad = [name for name in co if not _zero(co[name] - pco[name])]
-    out.append(
-        AuditEntry(
-            "10",
-            "coefficients of Eq. (9)",
-            tuple(sp.Eq(sp.Symbol(f"\\{name}"), co[name]) for name in co),
-            *_status(
-                not bad, "all five coefficients agree", f"coefficient(s) {', '.join(bad)} differ"
-            ),
-        )
+    return AuditEntry(
+        "10",
+        "coefficients of Eq. (9)",
+        tuple(sp.Eq(sp.Symbol(f"\\{name}"), co[name]) for name in co),
+        *_status(not bad, "all five coefficients agree", f"coefficient(s) {', '.join(bad)} differ"),
     )
 
+
+def _audit11() -> AuditEntry:
     p11 = elimination.characteristic_polynomial()
     ok = _zero(p11 - printed.eq11())
-    out.append(
-        AuditEntry(
-            "11",
-            "characteristic polynomial",
-            sp.Eq(p11, 0),
-            *_status(ok, "theta-bar = exp(rho x) in Eq. (9)", "printed (11) differs"),
-        )
+    return AuditEntry(
+        "11",
+        "characteristic polynomial",
+        sp.Eq(p11, 0),
+        *_status(ok, "theta-bar = exp(rho x) in Eq. (9)", "printed (11) differs"),
     )
 
+
+def _audit12() -> AuditEntry:
     bcs = boundary.boundary_conditions()
     derived_set = {sp.simplify(q.lhs - q.rhs) for q in bcs}
     # v-bar enters (12) through Eq. (8): replace it, then evaluate at the ends.
     v8expr = elimination.v_from_theta()
     printed_set = set()
-    for f_at, order in ((sp.Integer(0), 0), (sp.Integer(0), 2), (l, 0), (l, 2)):
-        printed_set.add(sp.simplify(sp.diff(thb, x, order).subs(x, f_at)))
-        printed_set.add(sp.simplify(sp.diff(v8expr, x, order).subs(x, f_at)))
+    for f, order, at in printed.eq12_terms():
+        f = v8expr if f == vb else f
+        printed_set.add(sp.simplify(sp.diff(f, x, order).subs(x, at)))
     ok = derived_set == printed_set
-    out.append(
-        AuditEntry(
-            "12",
-            "simply supported (fork) boundary conditions",
-            tuple(bcs),
-            *_status(
-                ok,
-                "v-bar written through Eq. (8); eight conditions on theta-bar",
-                "printed (12) differs",
-            ),
-        )
+    return AuditEntry(
+        "12",
+        "simply supported (fork) boundary conditions",
+        tuple(bcs),
+        *_status(
+            ok,
+            "v-bar written through Eq. (8); eight conditions on theta-bar",
+            "printed (12) differs",
+        ),
     )
 
+
+def _audit16() -> AuditEntry:
     eom16 = motion.equations_of_motion(loaded=True)
     ok = _eqs_equal(eom16, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed.eq16()])
-    out.append(
-        AuditEntry(
-            "16",
-            "forced equations of motion (eccentric moving load)",
-            tuple(eom16),
-            *_status(
-                ok,
-                CS_NOTE + "; the paper's load speed v is c here",
-                "printed (16) does not follow from the energy",
-            ),
-        )
+    return AuditEntry(
+        "16",
+        "forced equations of motion (eccentric moving load)",
+        tuple(eom16),
+        *_status(
+            ok,
+            CS_NOTE + "; the paper's load speed v is c here",
+            "printed (16) does not follow from the energy",
+        ),
     )
-
-    out.append(_audit18())
-    out.append(_audit19())
-    return out
 
 
 def _audit18() -> AuditEntry:
@@ -250,3 +238,22 @@ def _audit19() -> AuditEntry:
         "differs",
         f"vertical {'agrees' if ok_T else 'differs'}, coupled {'agrees' if ok_Phi else 'differs'}",
     )
+
+
+#: Audited equation label -> the function that audits it.
+AUDITS = {
+    "5": _audit5,
+    "8": _audit8,
+    "9": _audit9,
+    "10": _audit10,
+    "11": _audit11,
+    "12": _audit12,
+    "16": _audit16,
+    "18": _audit18,
+    "19": _audit19,
+}
+
+
+def audit_equations(labels: tuple[str, ...] | None = None) -> list[AuditEntry]:
+    """Audit the printed equations ``labels`` (default: all of :data:`AUDITS`), in order."""
+    return [AUDITS[label]() for label in (labels or tuple(AUDITS))]

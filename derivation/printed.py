@@ -105,14 +105,14 @@ def eq11() -> sp.Expr:
     )
 
 
+def eq12_terms() -> list[tuple[sp.Expr, int, sp.Expr]]:
+    """Eq. (12) as ``(function, derivative order, end)`` triples: each term vanishes."""
+    return [(f, order, at) for f in (thb, vb) for at in (sp.Integer(0), l) for order in (0, 2)]
+
+
 def eq12() -> list[sp.Eq]:
     """Eq. (12): theta, theta'', v, v'' vanish at both ends (shape functions)."""
-    out = []
-    for f in (thb, vb):
-        for at in (sp.Integer(0), l):
-            out.append(sp.Eq(f.subs(x, at), 0))
-            out.append(sp.Eq(_d(f, x, 2).subs(x, at), 0))
-    return out
+    return [sp.Eq(sp.diff(f, x, order).subs(x, at), 0) for f, order, at in eq12_terms()]
 
 
 def eq16() -> list[sp.Eq]:
