@@ -22,7 +22,32 @@ A module never imports from a stage after its own.  Importing :mod:`ftvib` is ch
 is loaded only when a kernel or derived equation is missing from the cache.
 """
 
-from ftvib.model import Beam, MovingLoad, paper_beam
+import os as _os
+
+
+def _add_checkout_stages() -> None:
+    """Let ``ftvib.derivation`` etc. resolve when ``ftvib`` is imported from a source checkout.
+
+    Installed, the stage folders ``derivation/``, ``codegen/``, ``reports/`` and
+    ``templates/`` sit inside ``ftvib/`` (setuptools ``package-dir``).  In a checkout they
+    sit next to it, and ``python -m pytest`` or ``python -m ftvib`` run from the checkout
+    import this ``ftvib/`` folder (the current directory comes first on ``sys.path``), so
+    the checkout's root is added to ``__path__`` to find them.  Only done when this folder
+    has no ``derivation/`` and its parent is an ftvib checkout.
+    """
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    root = _os.path.dirname(here)
+    if _os.path.isdir(_os.path.join(here, "derivation")):
+        return
+    if _os.path.isfile(_os.path.join(root, "derivation", "store.py")) and _os.path.isfile(
+        _os.path.join(root, "pyproject.toml")
+    ):
+        __path__.append(root)
+
+
+_add_checkout_stages()
+
+from ftvib.model import Beam, MovingLoad, paper_beam  # noqa: E402
 
 __version__ = "0.1.0"
 

@@ -9,6 +9,7 @@ converted to SI internally; outputs say their units.
 from __future__ import annotations
 
 import math
+import re
 from functools import lru_cache
 
 import pint
@@ -44,11 +45,20 @@ SI_UNITS: dict[str, str] = {
 #: kilopond in newton (exact, by definition of the kilogram-force).
 KP = 9.80665
 
+#: A quantity is one decimal number (sign, digits, optional exponent; ``nan``/``inf`` are
+#: matched only to be rejected as non-finite) followed by a unit expression.  No arithmetic:
+#: ``"2*3 m"`` or ``"50 m / 2"`` are rejected instead of being evaluated.
+_NUMBER = r"[+-]?(?:(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?|(?:nan|inf(?:inity)?)(?![a-z]))"
+_UNIT = r"(?:[^\W\d_]|\().*"  # starts with a letter or "(": no second number, no operator
+_NUMBER_UNIT = re.compile(
+    rf"\s*(?P<number>{_NUMBER})(?P<unit>\s*{_UNIT}|\s*)$", re.IGNORECASE | re.DOTALL
+)
+
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
     """Return the shared unit registry with ``kp`` (kilopond) defined."""
-    ureg = pint.UnitRegistry()
+    ureg: pint.UnitRegistry = pint.UnitRegistry()
     ureg.define("kilopond = kilogram_force = kp")
     return ureg
 
@@ -70,35 +80,58 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
     float
         The magnitude in the SI unit of :data:`SI_UNITS` ``[kind]``.
 
+    Notes
+    -----
+    The grammar is ``<decimal number> <unit expression>``: the number is read by
+    :func:`float`, the unit by pint's unit parser (``kp*s^2/m^2``, ``kp s^2 / m^2`` and
+    ``kp/cm^2`` are all accepted).  Arithmetic in the number is not.
+
     Raises
     ------
     InputError
-        If the value is not a string, has no unit, has a unit of the wrong dimension, or is
-        not a finite number.
+        If the value is not a string, is not a number followed by a unit, has no unit, has a
+        unit of the wrong dimension, or is not a finite number.
     """
     expected = SI_UNITS[kind]
     if not isinstance(text, str):
         raise InputError(field, f"expected a string with a number and a unit (e.g. '1 {expected}')")
     if len(text) > 200:
         raise InputError(field, "value is too long to be a quantity")
+    match = _NUMBER_UNIT.match(text)
+    if match is None:
+        raise InputError(
+            field, f"cannot read {text!r} as a number followed by a unit (e.g. '1 {expected}')"
+        )
+    number, unit_text = match.group("number"), match.group("unit").strip()
+    if not unit_text:
+        raise InputError(field, _no_unit(text, kind, expected))
     ureg = registry()
     try:
-        q = ureg.Quantity(text)
-    except Exception as exc:  # pint raises many types for malformed strings
-        raise InputError(field, f"cannot read {text!r} as a quantity ({type(exc).__name__})") from None
-    if not isinstance(q, pint.Quantity):
-        raise InputError(field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}")
-    if q.dimensionless and kind != "dimensionless":
-        raise InputError(field, f"{text!r} has no unit; expected a unit of {kind} such as {expected}")
-    if q.dimensionality != ureg.get_dimensionality(DIMENSIONS[kind]):
-        raise InputError(field, f"unit of {text!r} does not fit a {kind} (expected e.g. {expected})")
+        unit = ureg.parse_units(unit_text)
+    except Exception as exc:  # pint raises many types for malformed unit strings
+        raise InputError(
+            field, f"cannot read {unit_text!r} as a unit ({type(exc).__name__})"
+        ) from None
+    if unit.dimensionless:
+        raise InputError(field, _no_unit(text, kind, expected))
+    if unit.dimensionality != ureg.get_dimensionality(DIMENSIONS[kind]):
+        raise InputError(
+            field, f"unit of {text!r} does not fit a {kind} (expected e.g. {expected})"
+        )
+    magnitude = float(number)
+    if not math.isfinite(magnitude):
+        raise InputError(field, f"{text!r} is not a finite number")
     try:
-        value = float(q.to(expected).magnitude)
+        value = float(ureg.Quantity(magnitude, unit).to(expected).magnitude)
     except (TypeError, ValueError, pint.errors.PintError):
         raise InputError(field, f"cannot convert {text!r} to {expected}") from None
     if not math.isfinite(value):
-        raise InputError(field, f"{text!r} is not a finite number")
+        raise InputError(field, f"{text!r} is not a finite number in {expected}")
     return value
+
+
+def _no_unit(text: str, kind: str, expected: str) -> str:
+    return f"{text!r} has no unit; expected a unit of {kind} such as {expected}"
 
 
 def format_quantity(value_si: float, kind: str, unit: str | None = None, digits: int = 6) -> str:
