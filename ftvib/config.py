@@ -1,0 +1,307 @@
+"""TOML input files: the beam of the paper's Sec. 2-3 and the report title.
+
+An input file has one required table and one optional table::
+
+    [beam]                      # exactly these ten keys, each "<number> <unit>"
+    span = "50 m"
+    E = "2.1e10 kp/m^2"         # any unit of the right dimension: "2.1e6 kp/cm^2", "206 GPa"
+    G = "8.1e9 kp/m^2"
+    Jy = "0.277 m^4"
+    Jz = "1.654 m^4"
+    Jd = "6e-5 m^4"
+    CM = "0.88 m^6"
+    zM = "1.376 m"
+    m = "2512 kp*s^2/m^2"
+    ThetaM = "1476.6 kp*s^2"
+
+    [report]
+    title = "..."               # optional, at most 200 characters
+
+The unit kind of each key is :data:`ftvib.model.BEAM_FIELDS`; values are converted to SI by
+:func:`ftvib.units.parse_quantity` and checked by :class:`ftvib.model.Beam`.  Every problem
+raises :class:`ftvib.errors.InputError` naming the field (``beam.Jz``, ``report.title``, or
+``config`` for the file as a whole).  The embedded default, ``ftvib/data/paper_bridge.toml``,
+is the paper's bridge (Sec. 3.1) and gives exactly :func:`ftvib.model.paper_beam`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import tomllib
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from ftvib.errors import InputError
+from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, Beam
+from ftvib.units import SI_UNITS, parse_quantity, registry
+
+#: Largest input file accepted, in bytes.
+MAX_FILE_BYTES = 1_000_000
+
+#: Longest report title accepted, in characters.
+MAX_TITLE_CHARS = 200
+
+#: Title used when a file has no ``[report]`` table or no ``title`` in it.
+DEFAULT_TITLE = "Flexural-torsional vibration of a thin-walled beam under an eccentric moving load"
+
+#: The package-data file holding the default input (the paper's bridge).
+DEFAULT_RESOURCE = "data/paper_bridge.toml"
+
+#: ``source_name`` of the embedded default.
+DEFAULT_NAME = "<default: ftvib/data/paper_bridge.toml>"
+
+_TABLES = {"beam": "the beam (required)", "report": "report options (optional)"}
+_REPORT_KEYS = ("title",)
+
+
+@dataclass(frozen=True)
+class Config:
+    """A validated input file.
+
+    Attributes
+    ----------
+    beam : Beam
+        The beam in SI units.
+    title : str
+        The report title.
+    source_text : str
+        The TOML text the beam was read from (for the report's reproducibility appendix).
+    source_name : str
+        Where the text came from: a file path or :data:`DEFAULT_NAME`.
+    """
+
+    beam: Beam
+    title: str
+    source_text: str
+    source_name: str
+
+    @property
+    def sha256(self) -> str:
+        """SHA-256 hex digest of :attr:`source_text` encoded as UTF-8."""
+        return hashlib.sha256(self.source_text.encode("utf-8")).hexdigest()
+
+
+def default_config_text() -> str:
+    """Return the embedded default input file (the paper's bridge, with comments)."""
+    return resources.files("ftvib").joinpath(DEFAULT_RESOURCE).read_text(encoding="utf-8")
+
+
+def load_config(path: str | Path | None) -> Config:
+    """Read and validate an input file.
+
+    Parameters
+    ----------
+    path
+        A TOML file, or ``None`` for the embedded default (the paper's bridge).
+
+    Raises
+    ------
+    InputError
+        With field ``config`` if the file is missing, unreadable, too large, empty, binary,
+        not UTF-8 or not TOML; with the offending key otherwise.
+    """
+    if path is None:
+        return parse_config(default_config_text(), DEFAULT_NAME)
+    path = Path(path)
+    name = str(path)
+    if not path.exists():
+        raise InputError("config", f"file not found: {name}")
+    if path.is_dir():
+        raise InputError("config", f"{name} is a directory, not a TOML file")
+    try:
+        with path.open("rb") as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise InputError("config", f"cannot read {name}: {exc.strerror or exc}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise InputError("config", f"{name} is larger than {MAX_FILE_BYTES} bytes")
+    if b"\x00" in data:
+        raise InputError("config", f"{name} is a binary file, not TOML text")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise InputError(
+            "config", f"{name} is not UTF-8 text (byte 0x{data[exc.start]:02x} on line {line})"
+        ) from None
+    return parse_config(text.removeprefix("\ufeff"), name)
+
+
+def parse_config(text: str, name: str) -> Config:
+    """Validate TOML text and build the :class:`Config`.
+
+    Parameters
+    ----------
+    text
+        The TOML document.
+    name
+        Where it came from (used in messages and kept as ``source_name``).
+
+    Raises
+    ------
+    InputError
+        Naming the offending field: ``config`` for the document as a whole, ``beam``,
+        ``beam.<key>``, ``report`` or ``report.title``.
+    """
+    if len(text.encode("utf-8", errors="surrogatepass")) > MAX_FILE_BYTES:
+        raise InputError("config", f"{name} is larger than {MAX_FILE_BYTES} bytes")
+    if "\x00" in text:
+        raise InputError("config", f"{name} is a binary file, not TOML text")
+    if not text.strip():
+        raise InputError("config", f"{name} is empty (it needs a [beam] table)")
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError("config", f"{name} is not valid TOML: {exc}") from None
+    if not doc:
+        raise InputError("config", f"{name} is empty (it needs a [beam] table)")
+    _reject_unknown("config", doc, tuple(_TABLES), "table", prefix="")
+    if "beam" not in doc:
+        raise InputError("beam", f"{name} has no [beam] table")
+    beam = _parse_beam(doc["beam"])
+    title = _parse_report(doc.get("report", {}))
+    return Config(beam=beam, title=title, source_text=text, source_name=name)
+
+
+def _parse_beam(table: object) -> Beam:
+    if not isinstance(table, dict):
+        raise InputError("beam", "must be a table: write [beam] followed by key = value lines")
+    _reject_unknown("beam", table, tuple(BEAM_FIELDS), "key", prefix="beam.")
+    missing = [k for k in BEAM_FIELDS if k not in table]
+    if missing:
+        field = f"beam.{missing[0]}" if len(missing) == 1 else "beam"
+        example = ", ".join(f'{k} = "{_example(k)}"' for k in missing[:3])
+        raise InputError(
+            field, f"missing key{'s' if len(missing) > 1 else ''} {_names(missing)}; e.g. {example}"
+        )
+    values: dict[str, float] = {}
+    for key, (kind, _unit, _meaning) in BEAM_FIELDS.items():
+        values[key] = _parse_value(table[key], key, kind)
+    return Beam(**values)
+
+
+def _parse_value(value: object, key: str, kind: str) -> float:
+    field = f"beam.{key}"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        raise InputError(
+            field,
+            f"bare number {value!r} has no unit; write a string with a unit of {kind}, "
+            f'e.g. {key} = "{value} {BEAM_FIELDS[key][1]}" (SI: {SI_UNITS[kind]})',
+        )
+    if not isinstance(value, str):
+        raise InputError(
+            field,
+            f'must be a string with a number and a unit, e.g. {key} = "{_example(key)}" '
+            f"(got a TOML {_toml_type(value)})",
+        )
+    return parse_quantity(value, kind, field)
+
+
+def _parse_report(table: object) -> str:
+    if not isinstance(table, dict):
+        raise InputError("report", 'must be a table: write [report] followed by title = "..."')
+    _reject_unknown("report", table, _REPORT_KEYS, "key", prefix="report.")
+    if "title" not in table:
+        return DEFAULT_TITLE
+    return check_title(table["title"])
+
+
+def check_title(title: object) -> str:
+    """Return ``title`` if it is a usable report title.
+
+    Raises
+    ------
+    InputError
+        With field ``report.title`` if it is not a non-empty one-line string of at most
+        :data:`MAX_TITLE_CHARS` characters.
+    """
+    if not isinstance(title, str):
+        raise InputError("report.title", f"must be a string (got a TOML {_toml_type(title)})")
+    if not title.strip():
+        raise InputError("report.title", "must not be empty")
+    if len(title) > MAX_TITLE_CHARS:
+        raise InputError(
+            "report.title", f"is {len(title)} characters long; at most {MAX_TITLE_CHARS} allowed"
+        )
+    bad = [c for c in title if ord(c) < 32 or 127 <= ord(c) < 160]
+    if bad:
+        raise InputError(
+            "report.title", f"must be one line without control characters ({bad[0]!r})"
+        )
+    return title
+
+
+def beam_to_toml(beam: Beam, title: str) -> str:
+    """Write a beam as an input file that :func:`parse_config` reads back exactly.
+
+    Values are written in SI with the shortest round-tripping ``repr``, so
+    ``parse_config(beam_to_toml(b, t), ...).beam == b`` holds bit for bit; a comment on each
+    line gives the value in the paper's technical unit.
+    """
+    title = check_title(title)
+    ureg = registry()
+    lines = [
+        "# ftvib input file (written by ftvib.config.beam_to_toml).",
+        "# Values in SI; the comments give the paper's technical units (1 kp = 9.80665 N).",
+        f"# {' and '.join(ASSUMED_FIELDS)} are not printed by the paper; its bridge's values of",
+        "# them (`ftvib config --show`) are ASSUMPTIONS.",
+        "",
+        "[beam]",
+    ]
+    for key, (kind, unit, meaning) in BEAM_FIELDS.items():
+        value = getattr(beam, key)
+        si = SI_UNITS[kind].replace("**", "^")
+        technical = ureg.Quantity(value, SI_UNITS[kind]).to(unit).magnitude
+        entry = f'{key} = "{value!r} {si}"'
+        note = " (not printed by the paper)" if key in ASSUMED_FIELDS else ""
+        lines.append(f"{entry:<34} # = {technical:.8g} {unit}: {meaning}{note}")
+    lines += ["", "[report]", f"title = {_toml_string(title)}", ""]
+    return "\n".join(lines)
+
+
+def _reject_unknown(
+    field: str, table: dict[str, object], allowed: tuple[str, ...], what: str, prefix: str
+) -> None:
+    unknown = [k for k in table if k not in allowed]
+    if not unknown:
+        return
+    hints = []
+    for k in unknown:
+        lowered = {a.lower(): a for a in allowed}
+        close = [lowered[k.lower()]] if k.lower() in lowered else []
+        close = close or difflib.get_close_matches(k, allowed, n=1)
+        if close:
+            hints.append(f"{k!r} -> did you mean {close[0]!r}?")
+    plural = "s" if len(unknown) > 1 else ""
+    problem = f"unknown {what}{plural} {_names(unknown)}; allowed: {', '.join(allowed)}"
+    if hints:
+        problem += f" ({'; '.join(hints)})"
+    raise InputError(f"{prefix}{unknown[0]}" if len(unknown) == 1 and prefix else field, problem)
+
+
+def _names(keys: list[str]) -> str:
+    shown = ", ".join(repr(k[:40]) for k in keys[:10])
+    return shown + (f" and {len(keys) - 10} more" if len(keys) > 10 else "")
+
+
+def _example(key: str) -> str:
+    return f"1 {BEAM_FIELDS[key][1]}"
+
+
+def _toml_type(value: object) -> str:
+    if isinstance(value, bool):
+        return "boolean"
+    if isinstance(value, dict):
+        return "table"
+    if isinstance(value, list):
+        return "array"
+    if isinstance(value, (int, float)):
+        return "number"
+    return type(value).__name__
+
+
+def _toml_string(text: str) -> str:
+    """Quote ``text`` as a TOML basic string (titles carry no control characters)."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
