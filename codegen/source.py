@@ -21,8 +21,15 @@ def expression_hash(outputs: list[Any], args: tuple[Any, ...]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def kernel_source(name: str, doc: str, arg_names: tuple[str, ...], scalar_args: tuple[Any, ...],
-                  outputs: list[Any], backend: str, key: str) -> str:
+def kernel_source(
+    name: str,
+    doc: str,
+    arg_names: tuple[str, ...],
+    scalar_args: tuple[Any, ...],
+    outputs: list[Any],
+    backend: str,
+    key: str,
+) -> str:
     """Return the source of the module holding kernel ``name``.
 
     Parameters

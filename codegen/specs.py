@@ -137,7 +137,10 @@ SPECS: dict[str, KernelSpec] = {
         ),
         KernelSpec("ratio_r", ("n", "omega2", "beam"), "Z_n / Psi_n (m/rad), Eq. (5b)", _ratio_r),
         KernelSpec(
-            "modal_KM", ("n", "beam"), "K11, K12, K22, M11, M22 of mode n (Sec. 2 energies)", _modal_KM
+            "modal_KM",
+            ("n", "beam"),
+            "K11, K12, K22, M11, M22 of mode n (Sec. 2 energies)",
+            _modal_KM,
         ),
         KernelSpec(
             "charpoly", ("omega", "beam"), "alpha, beta, gamma, delta, epsilon, Eq. (10)", _charpoly
@@ -156,7 +159,10 @@ SPECS: dict[str, KernelSpec] = {
             _duhamel("duhamel_stable"),
         ),
         KernelSpec(
-            "duhamel_rate", ("Omega", "omega", "t"), "dI/dt, stable form", _duhamel("duhamel_rate_stable")
+            "duhamel_rate",
+            ("Omega", "omega", "t"),
+            "dI/dt, stable form",
+            _duhamel("duhamel_rate_stable"),
         ),
         KernelSpec(
             "duhamel_free",
@@ -164,9 +170,14 @@ SPECS: dict[str, KernelSpec] = {
             "I for t > t_e (free vibration after the load left)",
             _duhamel("duhamel_free"),
         ),
-        KernelSpec("amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical),
         KernelSpec(
-            "amp_coupled", ("omega", "r", "P", "e", "beam"), "e P / (omega M_n), Eq. (19b)", _amp_coupled
+            "amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical
+        ),
+        KernelSpec(
+            "amp_coupled",
+            ("omega", "r", "P", "e", "beam"),
+            "e P / (omega M_n), Eq. (19b)",
+            _amp_coupled,
         ),
     )
 }
