@@ -1,0 +1,159 @@
+"""Unit tests of the Hermite elements and the FE driver's bookkeeping (:mod:`ftvib.fem`).
+
+Coverage: shape functions (interpolation of cubics, nodal values), element matrices
+(symmetry, definiteness, rigid-body null space, exact integrals of polynomials), dof ordering
+and constraints, output interpolation, input validation and result shapes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ftvib import MovingLoad, paper_beam
+from ftvib.errors import InputError
+from ftvib.fem import FemResult, fem_extremes, fem_matrices, fem_response, fem_static
+from ftvib.fem_assembly import (
+    bending_stiffness,
+    consistent_mass,
+    constrained_dofs,
+    element_matrices,
+    hermite_shape,
+    interpolation_rows,
+    slope_matrix,
+)
+
+H = 1.7  # an element length that is not 1, so that h-scaling errors show
+
+
+def test_shape_functions_interpolate_cubics_exactly() -> None:
+    rng = np.random.default_rng(1)
+    c = rng.normal(size=4)
+    f = np.polynomial.Polynomial(c)
+    df = f.deriv()
+    xi = np.linspace(0.0, 1.0, 11)
+    nodal = np.array([f(0.0), df(0.0), f(H), df(H)])
+    np.testing.assert_allclose(hermite_shape(xi, H) @ nodal, f(xi * H), rtol=1e-12, atol=1e-12)
+
+
+def test_shape_functions_nodal_values() -> None:
+    np.testing.assert_allclose(hermite_shape(0.0, H), [1.0, 0.0, 0.0, 0.0], atol=1e-15)
+    np.testing.assert_allclose(hermite_shape(1.0, H), [0.0, 0.0, 1.0, 0.0], atol=1e-15)
+
+
+def _energy(matrix: np.ndarray, f: np.polynomial.Polynomial) -> float:
+    df = f.deriv()
+    u = np.array([f(0.0), df(0.0), f(H), df(H)])
+    return float(u @ matrix @ u)
+
+
+@pytest.mark.parametrize(
+    ("builder", "order"),
+    [(consistent_mass, 0), (slope_matrix, 1), (bending_stiffness, 2)],
+)
+def test_element_matrices_integrate_cubics_exactly(builder, order: int) -> None:
+    """``u^T A u = int_0^h (f^(order))^2 dx`` for any cubic ``f`` (exact quadrature)."""
+    rng = np.random.default_rng(2)
+    f = np.polynomial.Polynomial(rng.normal(size=4))
+    g = f.deriv(order) if order else f
+    exact = float((g * g).integ()(H) - (g * g).integ()(0.0))
+    assert _energy(builder(H), f) == pytest.approx(exact, rel=1e-12)
+
+
+def test_bending_null_space_is_rigid_motion() -> None:
+    kb = bending_stiffness(H)
+    for u in ([1.0, 0.0, 1.0, 0.0], [0.0, 1.0, H, 1.0]):  # translation, rotation
+        np.testing.assert_allclose(kb @ np.array(u), 0.0, atol=1e-12)
+    assert np.linalg.matrix_rank(kb) == 2
+
+
+def test_element_matrices_symmetric_and_semidefinite() -> None:
+    beam = paper_beam()
+    Ke, Me = element_matrices(
+        H,
+        EJy=beam.E * beam.Jy,
+        EJz=beam.E * beam.Jz,
+        ECM=beam.E * beam.CM,
+        GJd=beam.G * beam.Jd,
+        zM=beam.zM,
+        m=beam.m,
+        ThetaM=beam.ThetaM,
+    )
+    np.testing.assert_array_equal(Ke, Ke.T)
+    np.testing.assert_array_equal(Me, Me.T)
+    assert np.all(np.linalg.eigvalsh(Me) > 0)
+    assert np.min(np.linalg.eigvalsh(Ke)) > -1e-9 * np.max(np.abs(Ke))
+    # total mass of a unit translation of w: m h
+    u = np.zeros(12)
+    u[[0, 6]] = 1.0
+    assert u @ Me @ u == pytest.approx(beam.m * H, rel=1e-12)
+
+
+def test_matrices_dof_index_and_constraints() -> None:
+    n = 5
+    K, M, free, dof_index = fem_matrices(paper_beam(), n)
+    assert K.shape == M.shape == (6 * n, 6 * n)
+    assert free.size == 6 * n and np.all(np.diff(free) > 0)
+    np.testing.assert_array_equal(constrained_dofs(n), [0, 2, 4, 30, 32, 34])
+    assert dof_index.shape == (n + 1, 6)
+    assert np.all(dof_index[[0, n]][:, [0, 2, 4]] == -1)
+    assert np.all(dof_index[[0, n]][:, [1, 3, 5]] >= 0)
+    # dof_index and free_dofs agree
+    for node in range(n + 1):
+        for c in range(6):
+            row = dof_index[node, c]
+            if row >= 0:
+                assert free[row] == 6 * node + c
+    np.testing.assert_allclose(K, K.T, rtol=0, atol=1e-6 * np.abs(K).max())
+    assert np.all(np.linalg.eigvalsh(K) > 0)  # supports remove the rigid motions
+
+
+def test_interpolation_rows_at_node_pick_the_value_dof() -> None:
+    R = interpolation_rows(10.0, 4, np.array([0.0, 5.0, 10.0]), "theta")
+    np.testing.assert_allclose(R[0], np.eye(30)[4], atol=1e-15)
+    np.testing.assert_allclose(R[1], np.eye(30)[6 * 2 + 4], atol=1e-15)
+    np.testing.assert_allclose(R[2], np.eye(30)[6 * 4 + 4], atol=1e-15)
+
+
+def test_response_shapes_and_options() -> None:
+    beam = paper_beam()
+    load = MovingLoad(1.0e4, 1.0, 25.0)
+    res = fem_response(beam, load, x_out=[12.5, 25.0, 40.0], n_elements=4, steps_per_pass=50)
+    assert isinstance(res, FemResult)
+    assert res.t.shape == (51,) and res.w.shape == res.v.shape == res.theta.shape == (51, 3)
+    assert res.dt == pytest.approx(2.0 / 50)
+    np.testing.assert_allclose(res.x_load, 25.0 * res.t)
+    assert (res.n_elements, res.steps_per_pass, res.t_after_exit) == (4, 50, 0.0)
+    mid = fem_response(beam, load, n_elements=4, steps_per_pass=50)
+    assert mid.x_out == 25.0 and mid.w.shape == (51,)
+    np.testing.assert_allclose(mid.w, res.w[:, 1], rtol=1e-13, atol=0.0)
+    assert mid.w[0] == 0.0  # starts from rest
+
+
+def test_extremes_keys_and_signs() -> None:
+    ex = fem_extremes(paper_beam(), MovingLoad(1.0e4, 1.0, 20.0), 4, 100)
+    assert set(ex) == {"max_w", "min_v", "max_theta"}
+    assert ex["max_w"] > 0 and ex["min_v"] < 0 and ex["max_theta"] > 0  # e zM > 0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"n_elements": 1}, "n_elements"),
+        ({"n_elements": 4.0}, "n_elements"),
+        ({"steps_per_pass": 0}, "steps_per_pass"),
+        ({"t_after_exit": -1.0}, "t_after_exit"),
+        ({"x_out": 60.0}, "x_out"),
+        ({"x_out": [[1.0]]}, "x_out"),
+    ],
+)
+def test_bad_options_raise_input_error(kwargs: dict, field: str) -> None:
+    with pytest.raises(InputError) as info:
+        fem_response(paper_beam(), MovingLoad(1.0, 0.0, 10.0), **kwargs)
+    assert info.value.field == field
+
+
+def test_static_rejects_positions_outside_span() -> None:
+    with pytest.raises(InputError) as info:
+        fem_static(paper_beam(), 1.0, 0.0, -1.0, 25.0)
+    assert info.value.field == "x_load"
