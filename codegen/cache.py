@@ -6,7 +6,7 @@ import hashlib
 import importlib.util
 import sys
 from collections.abc import Callable
-from functools import lru_cache
+from functools import cache, lru_cache
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -67,7 +67,7 @@ def _is_valid(path: Path) -> bool:
     return marker.read_text(encoding="utf-8", errors="replace").strip() == digest
 
 
-@lru_cache(maxsize=None)
+@cache
 def kernel(name: str, backend: str = "numpy") -> Callable[..., Any]:
     """Return kernel ``name`` for ``backend`` (``numpy`` or ``mpmath``), generating it if needed.
 

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import pytest
 import sympy as sp
-
 from ftvib.derivation import audit, boundary, elimination, forced, modal, motion, printed
 from ftvib.derivation.symbols import (
     Omega,
@@ -30,8 +29,8 @@ from ftvib.derivation.symbols import (
     omega,
     rho,
     t,
-    theta,
     thb,
+    theta,
     v,
     x,
     zM,
