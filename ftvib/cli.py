@@ -1,7 +1,11 @@
 """The ``ftvib`` command line (also ``python -m ftvib``).
 
-Each sub-command lives in its own module of :mod:`ftvib.commands`, which defines
-``register(subparsers)`` (adds its parser) and ``run(args) -> int``.  Bad input never gives a
+Each sub-command lives in its own module, which defines ``register(subparsers)`` (adds its
+parser) and ``run(args) -> int``.  The modules are found through the entry-point group
+``ftvib.commands`` declared in ``pyproject.toml``: the solver-stage commands live in
+:mod:`ftvib.commands`, ``report`` in :mod:`ftvib.reports.command`.  This keeps the
+dispatcher free of imports from later stages (data and imports flow derivation -> codegen
+-> ftvib -> reports); only the package metadata composes them.  Bad input never gives a
 traceback: :class:`ftvib.errors.InputError` and argument errors print one line on stderr,
 ``ftvib: error: <field>: <problem>``, and exit with status 2.
 """
@@ -10,24 +14,19 @@ from __future__ import annotations
 
 import argparse
 import importlib
+from importlib import metadata
 import sys
 from collections.abc import Sequence
 
 from ftvib.errors import InputError
 
-#: Sub-command name -> module in ftvib.commands.
-COMMANDS: dict[str, str] = {
-    "derive": "derive",
-    "config": "config",
-    "cache": "cache",
-    "frequencies": "frequencies",
-    "sweep": "sweep",
-    "response": "response",
-    "table1": "table1",
-    "speed-sweep": "speed_sweep",
-    "audit": "audit",
-    "report": "report",
-}
+ENTRY_POINT_GROUP = "ftvib.commands"
+
+
+def command_modules() -> list[tuple[str, str]]:
+    """``(name, module)`` of every registered sub-command, in the order declared."""
+    eps = metadata.entry_points(group=ENTRY_POINT_GROUP)
+    return [(ep.name, ep.value) for ep in eps]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -46,9 +45,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"ftvib {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for module in COMMANDS.values():
-        mod = importlib.import_module(f"ftvib.commands.{module}")
-        mod.register(sub)
+    commands = command_modules()
+    if not commands:
+        parser.error("no sub-commands are registered: install ftvib (pip install .)")
+    for _name, module in commands:
+        importlib.import_module(module).register(sub)
     return parser
 
 

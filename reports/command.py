@@ -1,4 +1,4 @@
-"""``ftvib report``: not implemented yet."""
+"""``ftvib report``: not implemented yet (the reports stage registers it)."""
 
 from __future__ import annotations
 
