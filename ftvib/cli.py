@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
-from importlib import metadata
 import sys
 from collections.abc import Sequence
+from importlib import metadata
 
 from ftvib.errors import InputError
 
