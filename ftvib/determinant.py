@@ -1,0 +1,388 @@
+"""Coupled frequencies as the roots in omega of the 8x8 determinant of Eqs. (9)-(13).
+
+For a trial ``omega`` the characteristic equation (11),
+``alpha rho^8 + beta rho^6 + gamma rho^4 + delta rho^2 + epsilon = 0`` with the
+coefficients (10), is a quartic in ``s = rho^2``; its four roots give the eight
+``rho_j = -+sqrt(s)``, the general solution of Eq. (9) is
+``thetabar = sum_j k_j exp(rho_j (x - x0_j))`` (Eq. 13 in exponential form) and the eight
+boundary conditions (12) give ``M(omega) k = 0``.  The coupled frequencies are the
+``omega > 0`` at which ``M`` is singular with a non-trivial mode (see
+:mod:`ftvib.mode_shapes` for the acceptance test).  Everything numeric comes from the
+generated kernels ``charpoly`` and ``bc_column`` (:mod:`ftvib.codegen`).
+
+Scaling.  A column uses the basis ``exp(rho x)`` (``x0 = 0``) if ``Re rho <= 0`` and
+``exp(rho (x - l))`` (``x0 = l``) if ``Re rho > 0``, so no entry grows like
+``exp(|rho| l)``; rows are then scaled to unit max-norm and columns to unit 2-norm.
+These scalings are positive and continuous in ``omega``, so they move no root.
+
+Canonical order and phase.  The ``s``-roots are sorted by real part (then imaginary part),
+real roots are snapped to the real axis and each gives the pair ``(-sqrt(s), +sqrt(s))``
+with the principal square root (for ``s < 0``: ``(-i k, +i k)``, ``k > 0``).  For the
+simply supported beam the rows at ``x = 0`` and ``x = l`` involve only even powers of
+``rho``, so the determinant factorises into a Vandermonde-like factor in the ``s_j``
+(real, squared), ``2 i sin(k_j l)`` for each negative root ``s_j = -k_j^2`` and
+``1 - exp(-2 r_j l) > 0`` for each positive root ``s_j = r_j^2``.  Dividing by
+``i^N`` (``N`` = number of negative roots) therefore gives a real function,
+:func:`normalised_determinant`, that changes sign at every simple root.
+
+Spurious zeros.  The determinant also vanishes when two ``s``-roots coincide (two equal
+columns) and at ``omega = 0`` (``s = 0`` is a double root and Eq. 8 is singular); there the
+null vector gives ``thetabar = 0`` and the root is rejected.  For positive stiffnesses and
+masses and ``zM != 0`` the four ``s``-roots are real and distinct for every ``omega > 0``
+(two negative: the two branches of the dispersion relation ``det(K(k) - omega^2 M) = 0``
+are strictly increasing in ``k``; two positive: each eigenvalue of
+``r^4 A - r^2 B`` relative to the mass crosses ``omega^2`` once, and Descartes' rule
+allows at most two positive roots), so rejections should not occur; the test guards
+the numerics and non-physical input.
+
+Scan.  The double-precision scan (numpy kernels, vectorised over a grid of ``omega``)
+uses a grid on which each ``k_j l / pi`` changes by at most :data:`MAX_PHASE_STEP` between
+neighbours; candidates are the sign changes of :func:`normalised_determinant` and the
+interior local minima of ``log |det|`` (two close roots give no sign change); each is
+refined with :func:`mpmath.findroot` at ``digits + 10`` decimal digits and certified by a
+sign change across ``omega (1 -+ 10^-(digits + 1))``.  The number of accepted roots below
+the top of the scan is checked against the count of integers passed by the ``k_j l / pi``
+(the number of zeros of the sine factors); a mismatch raises :class:`RuntimeError`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import mpmath
+import numpy as np
+
+from ftvib._checks import check_int
+from ftvib.codegen import kernel
+from ftvib.errors import InputError
+from ftvib.model import Beam
+from ftvib.modes import beam_args
+
+#: Default number of significant digits of the determinant roots.
+DEFAULT_DIGITS = 30
+
+#: Largest ``digits`` accepted (working precision grows with it; 200 digits take minutes).
+MAX_DIGITS = 200
+
+#: Largest number of roots accepted in one call.
+MAX_COUNT = 200
+
+#: Guard digits: the working precision is ``digits + GUARD_DIGITS``.
+GUARD_DIGITS = 10
+
+#: Largest change of any ``k_j l / pi`` between neighbouring scan points.
+MAX_PHASE_STEP = 0.125
+
+
+def check_beam(beam: Beam) -> None:
+    """Refuse a beam the determinant route cannot treat (``zM = 0``).
+
+    Raises
+    ------
+    InputError
+        If ``beam.zM == 0``: Eq. (8) divides by ``zM`` (lateral bending and torsion
+        decouple; use the closed form).
+    """
+    if beam.zM == 0.0:
+        raise InputError(
+            "beam.zM",
+            "must be non-zero for the determinant method (Eq. 8 divides by zM); "
+            "use the closed form for zM = 0",
+        )
+
+
+def mp_beam(beam: Beam) -> tuple[Any, ...]:
+    """The packed beam tuple as mpmath numbers (the floats' exact binary values)."""
+    return tuple(mpmath.mpf(v) for v in beam_args(beam))
+
+
+# ------------------------------------------------------------------ roots of Eq. (11)
+
+
+def _snap_tolerance() -> Any:
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
+
+
+def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
+    """The eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
+
+    Parameters
+    ----------
+    omega
+        Circular frequency (rad/s), an mpmath number (current precision is used).
+    B
+        Packed beam tuple as mpmath numbers (:func:`mp_beam`).
+    """
+    coeffs = kernel("charpoly", "mpmath")(omega, B)
+    s_roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
+    tol = _snap_tolerance()
+    snapped = []
+    for s in s_roots:
+        s = mpmath.mpc(s)
+        snapped.append(mpmath.mpf(s.real) if abs(s.imag) <= tol * abs(s) else s)
+    snapped.sort(key=lambda z: (mpmath.re(z), mpmath.im(z)))
+    rho: list[Any] = []
+    for s in snapped:
+        if isinstance(s, mpmath.mpf) and s < 0:
+            k = mpmath.sqrt(-s)
+            rho += [mpmath.mpc(0, -k), mpmath.mpc(0, k)]
+        else:
+            r = mpmath.sqrt(s)
+            rho += [-r, r]
+    return rho
+
+
+def basis_origin(rho: Any, span: Any) -> Any:
+    """``x0`` of the scaled basis ``exp(rho (x - x0))``: ``l`` if ``Re rho > 0`` else 0."""
+    return span if mpmath.re(rho) > 0 else 0
+
+
+def boundary_matrix(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> Any:
+    """The 8x8 matrix of Eqs. (12)-(13) in the scaled basis (mpmath, not equilibrated).
+
+    Column ``j`` holds the eight boundary operators (``theta, theta'', v, v''`` at 0, then
+    at ``l``) applied to ``exp(rho_j (x - x0_j))`` (kernel ``bc_column``).
+    """
+    if rho is None:
+        rho = characteristic_roots(omega, B)
+    col = kernel("bc_column", "mpmath")
+    M = mpmath.matrix(8, 8)
+    for j, r in enumerate(rho):
+        entries = col(r, omega, B)
+        part = entries[8:] if mpmath.re(r) > 0 else entries[:8]
+        for i in range(8):
+            M[i, j] = part[i]
+    return M
+
+
+def equilibrate(M: Any) -> tuple[Any, list[Any]]:
+    """Scale rows to unit max-norm, then columns to unit 2-norm; return ``(M', col_scale)``.
+
+    ``M' = R M C^-1`` with ``C = diag(col_scale)``: a null vector ``k'`` of ``M'`` gives
+    ``k = C^-1 k'`` for ``M``.
+    """
+    A = M.copy()
+    for i in range(A.rows):
+        s = max(abs(A[i, j]) for j in range(A.cols))
+        for j in range(A.cols):
+            A[i, j] /= s
+    scale = []
+    for j in range(A.cols):
+        s = mpmath.sqrt(mpmath.fsum(abs(A[i, j]) ** 2 for i in range(A.rows)))
+        scale.append(s)
+        for i in range(A.rows):
+            A[i, j] /= s
+    return A, scale
+
+
+def normalised_determinant(omega: Any, B: Sequence[Any]) -> Any:
+    """Real, phase-normalised determinant ``Re(det(M') / i^N)`` (mpmath); see module notes."""
+    rho = characteristic_roots(omega, B)
+    A, _ = equilibrate(boundary_matrix(omega, B, rho))
+    n_neg = sum(1 for r in rho if mpmath.re(r) == 0 and mpmath.im(r) > 0)
+    return mpmath.re(mpmath.det(A) / mpmath.mpc(0, 1) ** n_neg)
+
+
+# ------------------------------------------------------------------ double-precision scan
+
+
+def _s_roots_np(omega: np.ndarray, args: tuple[float, ...]) -> np.ndarray:
+    """Sorted, snapped roots ``s`` of Eq. (11) for each omega: shape (N, 4) complex."""
+    c = [
+        np.broadcast_to(np.asarray(ci, dtype=float), omega.shape)
+        for ci in kernel("charpoly")(omega, args)
+    ]
+    a = [ci / c[0] for ci in c]
+    comp = np.zeros(omega.shape + (4, 4))
+    comp[:, 0, :] = -np.stack(a[1:], axis=-1)
+    comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
+    s = np.linalg.eigvals(comp).astype(complex)
+    real = np.abs(s.imag) <= 1e-9 * np.abs(s)
+    s = np.where(real, s.real + 0j, s)
+    order = np.lexsort((s.imag, s.real), axis=-1)
+    return np.take_along_axis(s, order, axis=-1)
+
+
+def _scan_values(omega: np.ndarray, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Normalised determinant (N,) and phases ``k_j l / pi`` (N, 4) on a grid (numpy)."""
+    s = _s_roots_np(omega, args)
+    root = np.sqrt(s)
+    rho = np.stack([-root, root], axis=-1).reshape(omega.shape + (8,))
+    entries = kernel("bc_column")(rho, omega[:, None], args)
+    full = np.stack([np.broadcast_to(np.asarray(e, dtype=complex), rho.shape) for e in entries])
+    right = rho.real > 0
+    M = np.where(right[None], full[8:], full[:8])  # (8 rows, N, 8 cols)
+    M = np.moveaxis(M, 0, 1)  # (N, rows, cols)
+    M = M / np.max(np.abs(M), axis=2, keepdims=True)
+    M = M / np.linalg.norm(M, axis=1, keepdims=True)
+    is_neg = (s.imag == 0) & (s.real < 0)
+    det = np.linalg.det(M) / (1j ** np.sum(is_neg, axis=-1))
+    phase = np.where(is_neg, np.sqrt(np.where(is_neg, -s.real, 0.0)) * args[0] / np.pi, 0.0)
+    return det.real, phase
+
+
+def phase_count(omega: float, args: tuple[float, ...]) -> int:
+    """Number of integers passed by the ``k_j l / pi`` up to ``omega`` (zeros of the sines)."""
+    _, phase = _scan_values(np.array([float(omega)]), args)
+    return int(np.sum(np.floor(phase[0])))
+
+
+def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """A grid on ``(0, omega_max]`` with phase steps below :data:`MAX_PHASE_STEP`.
+
+    Returns
+    -------
+    omega, det : ndarray
+        The grid and the normalised determinant on it.
+    """
+    n = 64
+    omega = omega_max * (np.arange(1, n + 1) / n) ** 2  # uniform in sqrt(omega)
+    for _ in range(40):
+        det, phase = _scan_values(omega, args)
+        step = np.max(np.abs(np.diff(phase, axis=0)), axis=1)
+        bad = np.nonzero(step > MAX_PHASE_STEP)[0]
+        if bad.size == 0:
+            return omega, det
+        omega = np.sort(np.concatenate([omega, 0.5 * (omega[bad] + omega[bad + 1])]))
+    raise RuntimeError("determinant scan: grid refinement did not converge")  # pragma: no cover
+
+
+def candidate_brackets(
+    omega: np.ndarray, det: np.ndarray, args: tuple[float, ...]
+) -> list[tuple[float, float]]:
+    """Intervals with a sign change of the determinant, including those found by subdividing
+    the neighbourhood of each interior local minimum of ``log |det|`` without a sign change."""
+    brackets = []
+    sign = np.sign(det)
+    for i in np.nonzero(sign[:-1] * sign[1:] < 0)[0]:
+        brackets.append((float(omega[i]), float(omega[i + 1])))
+    logd = np.log(np.abs(det) + np.finfo(float).tiny)
+    for i in range(1, len(omega) - 1):
+        if (
+            logd[i] < logd[i - 1]
+            and logd[i] < logd[i + 1]
+            and sign[i - 1] == sign[i] == sign[i + 1]
+        ):
+            brackets += _subdivide(float(omega[i - 1]), float(omega[i + 1]), args, depth=3)
+    return sorted(set(brackets))
+
+
+def _subdivide(
+    a: float, b: float, args: tuple[float, ...], depth: int
+) -> list[tuple[float, float]]:
+    w = np.linspace(a, b, 33)
+    d, _ = _scan_values(w, args)
+    sign = np.sign(d)
+    found = [(float(w[i]), float(w[i + 1])) for i in np.nonzero(sign[:-1] * sign[1:] < 0)[0]]
+    if found or depth == 0:
+        return found
+    j = int(np.argmin(np.abs(d[1:-1]))) + 1
+    return _subdivide(float(w[j - 1]), float(w[j + 1]), args, depth - 1)
+
+
+# ------------------------------------------------------------------ roots
+
+
+@dataclass(frozen=True)
+class DeterminantRoot:
+    """A certified root of the normalised determinant (before the mode acceptance test).
+
+    Attributes
+    ----------
+    omega : mpmath.mpf
+        The root (rad/s) at the working precision.
+    digits : int
+        Significant digits it is certified to (sign change across ``omega (1 -+ 10^-digits)``).
+    """
+
+    omega: Any
+    digits: int
+
+
+def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> float:
+    """Illinois (regula falsi) on the double-precision determinant, to ~1e-15 relative."""
+    f = lambda w: float(_scan_values(np.array([w]), args)[0][0])  # noqa: E731
+    a, b = bracket
+    fa, fb = f(a), f(b)
+    side = 0
+    for _ in range(100):
+        c = (a * fb - b * fa) / (fb - fa)
+        if not a < c < b:
+            c = 0.5 * (a + b)
+        fc = f(c)
+        if fc == 0.0 or (b - a) <= 4e-16 * b:
+            return c
+        if fc * fb < 0:
+            a, fa = b, fb
+            b, fb = c, fc
+            side = 0
+        else:
+            b, fb = c, fc
+            if side == 1:
+                fa *= 0.5
+            side = 1
+        if a > b:
+            a, b, fa, fb = b, a, fb, fa
+    return 0.5 * (a + b)
+
+
+def refine(
+    bracket: tuple[float, float], args: tuple[float, ...], B: Sequence[Any], digits: int
+) -> DeterminantRoot:
+    """Refine a sign-change bracket and certify the root to ``digits`` significant digits.
+
+    Illinois in double precision, then :func:`mpmath.findroot` (Anderson-Bjoerck, a
+    bracketing solver) at the current mpmath precision on ``omega0 (1 -+ 1e-11)`` if the
+    sign changes there, else on the whole bracket; certified when
+    :func:`normalised_determinant` changes sign across ``omega (1 -+ 10^-(digits + 1))``.
+    """
+    f = lambda w: normalised_determinant(w, B)  # noqa: E731
+    w0 = mpmath.mpf(_refine_double(bracket, args))
+    a, b = w0 * (1 - mpmath.mpf("1e-11")), w0 * (1 + mpmath.mpf("1e-11"))
+    if not (bracket[0] <= a and b <= bracket[1]) or f(a) * f(b) > 0:
+        a, b = mpmath.mpf(bracket[0]), mpmath.mpf(bracket[1])
+    root = mpmath.findroot(f, (a, b), solver="anderson", verify=False, maxsteps=400)
+    delta = abs(root) * mpmath.mpf(10) ** (-(digits + 1))
+    if not (a <= root <= b) or f(root - delta) * f(root + delta) > 0:
+        raise RuntimeError(f"determinant root near {mpmath.nstr(root, 15)} rad/s not certified")
+    return DeterminantRoot(omega=root, digits=digits)
+
+
+def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any]:
+    """The ``count`` lowest accepted coupled frequencies from the determinant.
+
+    Returns the accepted modes (:class:`ftvib.mode_shapes.DeterminantMode`), lowest first,
+    computed at ``digits + GUARD_DIGITS`` decimal digits.
+    """
+    from ftvib.mode_shapes import accept, null_mode
+
+    check_beam(beam)
+    check_int(digits, "digits", 1, MAX_DIGITS)
+    check_int(count, "count", 1, MAX_COUNT)
+    args = beam_args(beam)
+    omega_max = 1.0
+    while phase_count(omega_max, args) < count + 1:
+        omega_max *= 2.0
+    with mpmath.workdps(digits + GUARD_DIGITS):
+        B = mp_beam(beam)
+        while True:
+            grid, det = scan_grid(omega_max, args)
+            modes: list[Any] = []
+            for bracket in candidate_brackets(grid, det, args):
+                root = refine(bracket, args, B, digits)
+                mode = null_mode(root.omega, B)
+                if accept(mode):
+                    modes.append(mode)
+                if len(modes) == count:
+                    # Completeness: one root per sign-change bracket, so exactly ``count``
+                    # zeros of the sine factors lie below the end of this bracket.
+                    expected = phase_count(bracket[1], args)
+                    if expected != count:
+                        raise RuntimeError(
+                            f"determinant scan up to {bracket[1]:.6g} rad/s accepted {count} "
+                            f"roots, the characteristic roots say {expected}"
+                        )
+                    return modes
+            omega_max *= 2.0
