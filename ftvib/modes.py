@@ -72,26 +72,36 @@ def vertical_omegas(beam: Beam, n_max: int) -> np.ndarray:
     return np.sqrt(kernel("omega_k2")(n, beam_args(beam)))
 
 
+def mode_vectors(n: np.ndarray, omega2: np.ndarray, args: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """``(Z_n, Psi_n)`` amplitudes (unnormalised) of the modes at ``omega2``; arrays broadcast.
+
+    The null vector of ``K_n - omega^2 M_n`` (kernel ``modal_KM``) taken from the row with
+    the larger norm: row 1 (Eq. 5b) gives ``(-K12, K11 - omega^2 M11)``, row 2 (Eq. 5c)
+    ``(K22 - omega^2 M22, -K12)``.  Row 1 alone (``r`` of kernel ``ratio_r``) loses all
+    accuracy for the lateral root of a weakly coupled section (``zM`` small), where both
+    of its entries are rounding noise; with the larger row ``Z / Psi`` is accurate, and
+    at ``zM = 0`` it is exactly ``inf`` (lateral) or 0 (torsional).
+    """
+    K11, K12, K22, M11, M22 = kernel("modal_KM")(n, args)
+    row1 = (-K12 * np.ones_like(omega2), K11 - omega2 * M11)
+    row2 = (K22 - omega2 * M22, -K12 * np.ones_like(omega2))
+    use1 = np.hypot(*row1) >= np.hypot(*row2)
+    return np.where(use1, row1[0], row2[0]), np.where(use1, row1[1], row2[1])
+
+
 def coupled_modes(beam: Beam, n_max: int) -> CoupledModes:
     """Closed-form coupled modes for ``n = 1..n_max`` (both roots of Eq. 11 per ``n``)."""
     n = np.arange(1, n_max + 1)
     args = beam_args(beam)
     lower, upper = kernel("omega2_coupled")(n, args)
     omega2 = np.stack([lower, upper], axis=1)
-    nn = np.stack([n, n], axis=1)
-    if beam.zM == 0.0:
-        # Decoupled limit: the lateral mode has no rotation (r infinite); the torsional none
-        # of v.  Report r = inf for the pure lateral root and 0 for the torsional root.
-        lat2 = np.asarray(kernel("omega_k2")(n, args)) * beam.Jz / beam.Jy
-        is_lat = np.isclose(omega2, lat2[:, None], rtol=1e-12, atol=0.0)
-        r = np.where(is_lat, np.inf, 0.0)
-    else:
-        r = np.asarray(kernel("ratio_r")(nn, omega2, args), dtype=float)
-        is_lat = beam.m * r**2 > beam.ThetaM
-    with np.errstate(invalid="ignore"):
-        norm = np.sqrt(1.0 + r**2)
-        v_part = np.where(np.isinf(r), 1.0, r / norm)
-        theta_part = np.where(np.isinf(r), 0.0, 1.0 / norm)
+    Z, Psi = mode_vectors(n[:, None], omega2, args)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.where(Psi != 0, Z / np.where(Psi != 0, Psi, 1.0), np.inf) + 0.0
+    norm = np.hypot(Z, Psi)
+    sign = np.where(Psi != 0, np.sign(Psi), np.sign(Z))  # theta_part > 0, else v_part > 0
+    v_part, theta_part = sign * Z / norm + 0.0, sign * Psi / norm + 0.0
+    is_lat = beam.m * v_part**2 > beam.ThetaM * theta_part**2
     return CoupledModes(
         n=n, omega=np.sqrt(omega2), r=r, lateral=is_lat, v_part=v_part, theta_part=theta_part
     )

@@ -33,6 +33,7 @@ from ftvib._checks import check_int
 from ftvib.codegen import kernel
 from ftvib.errors import InputError
 from ftvib.model import BEAM_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
+from ftvib.modes import mode_vectors
 from ftvib.units import SI_UNITS, registry
 
 #: The five parameters of the paper's Fig. 3.
@@ -112,7 +113,9 @@ def ranked_coupled_batch(
     lateral : ndarray of bool, shape (P, count)
         True for lateral-dominant modes (``M11 Z^2 > M22 Psi^2``).
     """
-    shape = np.broadcast(*[np.asarray(a) for a in args]).shape
+    shape = np.broadcast(*[np.asarray(a) for a in args]).shape or (1,)
+    if len(shape) != 1:
+        raise ValueError("ranked_coupled_batch: parameters must be scalars or 1-D arrays")
     args = tuple(np.broadcast_to(np.asarray(a, dtype=float), shape)[None, :] for a in args)
     n = np.arange(1, count + 1, dtype=float)[:, None]
     lower, upper = kernel("omega2_coupled")(n, args)
@@ -120,16 +123,8 @@ def ranked_coupled_batch(
         [np.broadcast_to(lower, (count,) + shape), np.broadcast_to(upper, (count,) + shape)]
     )
     nn = np.concatenate([n, n]) * np.ones(shape)
-    K11, K12, K22, M11, M22 = (
-        np.broadcast_to(q, (count,) + shape) for q in kernel("modal_KM")(n, args)
-    )
-    K11, K12, K22, M11, M22 = (np.concatenate([q, q]) for q in (K11, K12, K22, M11, M22))
-    # Mode vector (Z, Psi) from the better-conditioned row of (K - omega^2 M) (Z, Psi) = 0.
-    row1 = (-K12, K11 - omega2 * M11)
-    row2 = (K22 - omega2 * M22, -K12)
-    use1 = np.hypot(*row1) >= np.hypot(*row2)
-    Z = np.where(use1, row1[0], row2[0])
-    Psi = np.where(use1, row1[1], row2[1])
+    Z, Psi = mode_vectors(nn, omega2, args)
+    M11, M22 = (np.broadcast_to(q, omega2.shape) for q in kernel("modal_KM")(nn, args)[3:])
     lateral = M11 * Z**2 > M22 * Psi**2
     order = np.argsort(omega2, axis=0, kind="stable")[:count]
     pick = lambda q: np.take_along_axis(q, order, axis=0).T  # noqa: E731
