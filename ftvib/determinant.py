@@ -256,8 +256,8 @@ def candidate_brackets(
     the neighbourhood of each interior local minimum of ``log |det|`` without a sign change."""
     brackets = []
     sign = np.sign(det)
-    for i in np.nonzero(sign[:-1] * sign[1:] < 0)[0]:
-        brackets.append((float(omega[i]), float(omega[i + 1])))
+    for k in np.nonzero(sign[:-1] * sign[1:] < 0)[0]:
+        brackets.append((float(omega[k]), float(omega[k + 1])))
     logd = np.log(np.abs(det) + np.finfo(float).tiny)
     for i in range(1, len(omega) - 1):
         if (
@@ -302,30 +302,24 @@ class DeterminantRoot:
 
 
 def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> float:
-    """Illinois (regula falsi) on the double-precision determinant, to ~1e-15 relative."""
+    """Illinois (modified regula falsi) on the double-precision determinant, ~1e-15 relative."""
     f = lambda w: float(_scan_values(np.array([w]), args)[0][0])  # noqa: E731
-    a, b = bracket
-    fa, fb = f(a), f(b)
-    side = 0
+    x0, x1 = bracket
+    f0, f1 = f(x0), f(x1)
     for _ in range(100):
-        c = (a * fb - b * fa) / (fb - fa)
-        if not a < c < b:
-            c = 0.5 * (a + b)
-        fc = f(c)
-        if fc == 0.0 or (b - a) <= 4e-16 * b:
-            return c
-        if fc * fb < 0:
-            a, fa = b, fb
-            b, fb = c, fc
-            side = 0
+        lo, hi = min(x0, x1), max(x0, x1)
+        x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
+        if not lo < x2 < hi:
+            x2 = 0.5 * (x0 + x1)
+        f2 = f(x2)
+        if f2 == 0.0 or hi - lo <= 4e-16 * hi:
+            return x2
+        if f2 * f1 < 0:
+            x0, f0 = x1, f1
         else:
-            b, fb = c, fc
-            if side == 1:
-                fa *= 0.5
-            side = 1
-        if a > b:
-            a, b, fa, fb = b, a, fb, fa
-    return 0.5 * (a + b)
+            f0 *= 0.5  # Illinois: the retained end's value is halved
+        x1, f1 = x2, f2
+    return x1
 
 
 def refine(

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import mpmath
 
@@ -165,7 +166,7 @@ def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFreq
         : count + 2
     ]
     strings: dict[tuple[int, int], str] = {}
-    exact: dict[tuple[int, int], object] = {}
+    exact: dict[tuple[int, int], Any] = {}
     if digits is not None:
         check_digits(digits)
         k = kernel("omega2_coupled", "mpmath")

@@ -212,7 +212,7 @@ class Sweep:
             for i in range(count):
                 row += [
                     repr(float(self.omega[p, i])),
-                    int(self.n[p, i]),
+                    str(int(self.n[p, i])),
                     "lateral" if self.lateral[p, i] else "torsional",
                 ]
             out.writerow(row)
@@ -244,7 +244,7 @@ def sweep(
         raise InputError(parameter, "values must be finite")
     if parameter in POSITIVE_FIELDS and np.any(values <= 0):
         raise InputError(parameter, "values must be positive")
-    fields = beam.as_dict()
+    fields: dict[str, Any] = dict(beam.as_dict())
     fields[parameter] = values
     if hold == "CS":
         if parameter not in ("Jz", "zM"):
