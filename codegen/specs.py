@@ -4,22 +4,23 @@ Every kernel takes a few packed arguments; ``beam`` is always the sequence
 ``(l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)`` (SI floats, or arrays that broadcast),
 in that order (:data:`ftvib.derivation.symbols.BEAM_SYMBOLS`).
 
-==================  ====================================  ====================================
-kernel              arguments                             returns (paper equation)
-==================  ====================================  ====================================
-``omega_k2``        ``n, beam``                           omega_kn^2, Eq. (7)
-``omega2_coupled``  ``n, beam``                           (lower, upper) omega_sigma_n^2, Eq. (11) at rho = i n pi/l
-``ratio_r``         ``n, omega2, beam``                   Z_n / Psi_n (m/rad), Eq. (5b)
-``modal_KM``        ``n, beam``                           K11, K12, K22, M11, M22 of mode n (energies)
-``charpoly``        ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
-``bc_column``       ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
-                                                          basis exp(rho x) then basis exp(rho (x - l))
-``duhamel``         ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
-``duhamel_rate``    ``Omega, omega, t``                   dI/dt, stable form
-``duhamel_free``    ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
-``amp_vertical``    ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
-``amp_coupled``     ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
-==================  ====================================  ====================================
+======================  ====================================  ====================================
+kernel                  arguments                             returns (paper equation)
+======================  ====================================  ====================================
+``omega_k2``            ``n, beam``                           omega_kn^2, Eq. (7)
+``omega2_coupled``      ``n, beam``                           (lower, upper) omega_sigma_n^2, Eq. (11) at rho = i n pi/l
+``ratio_r``             ``n, omega2, beam``                   Z_n / Psi_n (m/rad), Eq. (5b)
+``modal_KM``            ``n, beam``                           K11, K12, K22, M11, M22 of mode n (energies)
+``charpoly``            ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
+``bc_column``           ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
+                                                              basis exp(rho x) then basis exp(rho (x - l))
+``duhamel``             ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
+``duhamel_rate``        ``Omega, omega, t``                   dI/dt, stable form
+``duhamel_free``        ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
+``duhamel_free_rate``   ``Omega, omega, t, t_e``              dI/dt after the load left (d/dt of ``duhamel_free``)
+``amp_vertical``        ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
+``amp_coupled``         ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
+======================  ====================================  ====================================
 """
 
 from __future__ import annotations
@@ -54,7 +55,6 @@ class KernelSpec:
 
 def _k_of_n(expr: Any) -> Any:
     import sympy as sp
-
     from ftvib.derivation.symbols import k, l, n
 
     return expr.subs(k, n * sp.pi / l)
@@ -74,7 +74,6 @@ def _omega2_coupled(d: Any) -> tuple:
 
 def _ratio_r(d: Any) -> tuple:
     import sympy as sp
-
     from ftvib.derivation.symbols import n, omega
 
     W2 = sp.Symbol("omega2", positive=True)
@@ -112,6 +111,13 @@ def _duhamel(name: str) -> Callable[[Any], tuple]:
     return build
 
 
+def _duhamel_free_rate(d: Any) -> tuple:
+    from ftvib.derivation.forced import t_e
+    from ftvib.derivation.symbols import Omega, omega, t
+
+    return (Omega, omega, t, t_e), [d.expr["duhamel_free"].diff(t)]
+
+
 def _amp_vertical(d: Any) -> tuple:
     from ftvib.derivation.symbols import P, omega
 
@@ -137,7 +143,10 @@ SPECS: dict[str, KernelSpec] = {
         ),
         KernelSpec("ratio_r", ("n", "omega2", "beam"), "Z_n / Psi_n (m/rad), Eq. (5b)", _ratio_r),
         KernelSpec(
-            "modal_KM", ("n", "beam"), "K11, K12, K22, M11, M22 of mode n (Sec. 2 energies)", _modal_KM
+            "modal_KM",
+            ("n", "beam"),
+            "K11, K12, K22, M11, M22 of mode n (Sec. 2 energies)",
+            _modal_KM,
         ),
         KernelSpec(
             "charpoly", ("omega", "beam"), "alpha, beta, gamma, delta, epsilon, Eq. (10)", _charpoly
@@ -156,7 +165,10 @@ SPECS: dict[str, KernelSpec] = {
             _duhamel("duhamel_stable"),
         ),
         KernelSpec(
-            "duhamel_rate", ("Omega", "omega", "t"), "dI/dt, stable form", _duhamel("duhamel_rate_stable")
+            "duhamel_rate",
+            ("Omega", "omega", "t"),
+            "dI/dt, stable form",
+            _duhamel("duhamel_rate_stable"),
         ),
         KernelSpec(
             "duhamel_free",
@@ -164,9 +176,20 @@ SPECS: dict[str, KernelSpec] = {
             "I for t > t_e (free vibration after the load left)",
             _duhamel("duhamel_free"),
         ),
-        KernelSpec("amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical),
         KernelSpec(
-            "amp_coupled", ("omega", "r", "P", "e", "beam"), "e P / (omega M_n), Eq. (19b)", _amp_coupled
+            "amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical
+        ),
+        KernelSpec(
+            "amp_coupled",
+            ("omega", "r", "P", "e", "beam"),
+            "e P / (omega M_n), Eq. (19b)",
+            _amp_coupled,
+        ),
+        KernelSpec(
+            "duhamel_free_rate",
+            ("Omega", "omega", "t", "t_e"),
+            "dI/dt for t > t_e (time derivative of duhamel_free)",
+            _duhamel_free_rate,
         ),
     )
 }

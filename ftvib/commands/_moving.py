@@ -1,0 +1,128 @@
+"""Options shared by the moving-load commands (``response``, ``table1``, ``speed-sweep``).
+
+Quantities are unit strings read by :func:`ftvib.units.parse_quantity` (``"1500 kp"``,
+``"20 m/s"``); a bare number is an error naming the expected unit.  Every bad value raises
+:class:`ftvib.errors.InputError` with the option's name as the field.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+from ftvib.errors import InputError
+from ftvib.model import Beam, paper_beam
+from ftvib.units import parse_quantity
+
+
+def add_beam_options(p: argparse.ArgumentParser) -> None:
+    """``--config FILE`` and ``--json``."""
+    p.add_argument(
+        "--config",
+        metavar="FILE",
+        default=None,
+        help="TOML input file with a [beam] table (default: the paper's bridge)",
+    )
+    p.add_argument("--json", action="store_true", help="print machine-readable JSON on stdout")
+
+
+def add_modes_option(p: argparse.ArgumentParser) -> None:
+    """``--modes N``."""
+    from ftvib.series import DEFAULT_MODES
+
+    p.add_argument(
+        "--modes",
+        type=int,
+        default=DEFAULT_MODES,
+        metavar="N",
+        help=f"half-wave numbers n = 1..N, each one vertical and two coupled modes "
+        f"(default {DEFAULT_MODES})",
+    )
+
+
+def _beam_from_args(args: argparse.Namespace) -> Beam:
+    """The beam of ``--config`` (via :func:`ftvib.config.load_config` when available).
+
+    Without ``--config`` the embedded default, the paper's bridge.
+    """
+    path = getattr(args, "config", None)
+    try:
+        from ftvib.config import load_config
+    except ImportError:
+        if path is not None:
+            raise InputError(
+                "--config", "configuration files are not supported by this build"
+            ) from None
+        return paper_beam()
+    loaded = load_config(path)
+    return getattr(loaded, "beam", loaded)
+
+
+def quantity(text: str | None, kind: str, field: str) -> float:
+    """Parse a unit string to SI (``InputError`` naming ``field`` otherwise)."""
+    if text is None:
+        raise InputError(field, "is required")
+    return parse_quantity(text, kind, field)
+
+
+def positive(value: float, field: str) -> float:
+    """``value`` if it is > 0, else ``InputError``."""
+    if not value > 0:
+        raise InputError(field, "must be positive")
+    return value
+
+
+def section(text: str | None, beam: Beam) -> float | None:
+    """``--at``: a position in ``[0, l]`` (``None`` for midspan)."""
+    if text is None:
+        return None
+    x = quantity(text, "length", "--at")
+    if x < 0 or x > beam.span:
+        raise InputError("--at", f"{text!r} is outside the span [0, {beam.span:g} m]")
+    return x
+
+
+def modes(value: int) -> int:
+    """``--modes``: an integer >= 1."""
+    if value < 1:
+        raise InputError("--modes", f"must be at least 1 (got {value})")
+    return value
+
+
+def after_exit(text: str | None) -> float:
+    """``--after-exit``: a time >= 0 (default 0)."""
+    if text is None:
+        return 0.0
+    t = quantity(text, "time", "--after-exit")
+    if t < 0 or not math.isfinite(t):
+        raise InputError("--after-exit", "must be a time >= 0")
+    return t
+
+
+def print_json(obj: Any) -> None:
+    """JSON on stdout (indent 2; NaN is an error, numpy values are converted)."""
+
+    def default(o: Any) -> Any:
+        tolist = getattr(o, "tolist", None)
+        if callable(tolist):
+            return tolist()
+        raise TypeError(f"{type(o).__name__} is not JSON serialisable")
+
+    sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False, default=default) + "\n")
+
+
+def write_csv(path_text: str, header: list[str], columns: list[Any]) -> None:
+    """Write columns to ``path_text`` atomically (floats with 17 significant digits)."""
+    from ftvib.derivation.store import atomic_write_text
+
+    lines = [",".join(header)]
+    for row in zip(*columns, strict=True):
+        lines.append(",".join(v if isinstance(v, str) else repr(float(v)) for v in row))
+    try:
+        atomic_write_text(Path(path_text), "\n".join(lines) + "\n")
+    except OSError as exc:
+        raise InputError("--csv", f"cannot write {path_text}: {exc.strerror or exc}") from None

@@ -1,0 +1,59 @@
+"""Unit tests of :func:`ftvib.extremes.refine` on functions with known extremes.
+
+Coverage: an interior maximum and minimum found to rounding from a coarse grid; the result
+does not depend on the grid; boundary extremes are kept at the end of the window; a
+constant row; several rows at once.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ftvib.extremes import refine
+
+OM = np.array([1.0, 1.7, 2.9])
+AMP = np.array([1.0, 0.3, 0.1])
+
+
+def _f(rows, t):
+    return np.sum(AMP[:, None] * np.sin(OM[:, None] * t[None] + rows[None]), axis=0)
+
+
+def _df(rows, t):
+    return np.sum(AMP[:, None] * OM[:, None] * np.cos(OM[:, None] * t[None] + rows[None]), axis=0)
+
+
+def _dense(rows_n: int, t_end: float):
+    tt = np.linspace(0, t_end, 2_000_001)
+    return np.array([_f(np.full(tt.size, r), tt) for r in range(rows_n)])
+
+
+@pytest.mark.parametrize("n", [15, 40, 401])
+def test_interior_extremes(n: int) -> None:
+    t_end = 9.0
+    t = np.tile(np.linspace(0, t_end, n), (2, 1))
+    rows = np.arange(2)[:, None] * np.ones_like(t, dtype=int)
+    f = _f(rows.ravel(), t.ravel()).reshape(t.shape)
+    res = refine(t, f, lambda r, tq: _f(r, tq), lambda r, tq: _df(r, tq))
+    dense = _dense(2, t_end)
+    # The dense reference has step 4.5e-6: its maximum is within f'' h^2 / 8 ~ 1e-11.
+    np.testing.assert_allclose(res["max"], dense.max(axis=1), atol=1e-10)
+    np.testing.assert_allclose(res["min"], dense.min(axis=1), atol=1e-10)
+    # At an interior extreme the derivative is zero.
+    r = np.arange(2)
+    assert np.all(np.abs(_df(r, res["t_max"])) < 1e-8)
+
+
+def test_boundary_extreme_kept() -> None:
+    t = np.linspace(0, 1.0, 11)[None]
+    f = t**2
+    res = refine(t, f, lambda r, tq: tq**2, lambda r, tq: 2 * tq)
+    assert res["max"][0] == 1.0 and res["t_max"][0] == 1.0
+    assert res["min"][0] == 0.0 and res["t_min"][0] == 0.0
+
+
+def test_constant_row() -> None:
+    t = np.linspace(0, 1.0, 7)[None]
+    res = refine(t, np.zeros_like(t), lambda r, tq: 0 * tq, lambda r, tq: 0 * tq)
+    assert res["max"][0] == 0.0 and res["min"][0] == 0.0
