@@ -2,10 +2,10 @@
 
 The response histories of :mod:`ftvib.series` are sums of closed-form functions of time whose
 derivatives are also closed forms (the ``duhamel_rate`` kernels).  An extreme is found in two
-steps: on a dense grid the largest few discrete local maxima (and the end points) are taken
-as candidates; from each candidate the zero of the analytic derivative uphill of it is
-bracketed (probing one grid step away, doubling the step until the derivative changes sign)
-and found by the Illinois variant of regula falsi (Dowell & Jarratt, *BIT* 11 (1971)
+steps: on a dense grid the largest few discrete local maxima and the two end points of the
+window are taken as candidates; from each candidate the zero of the analytic derivative
+uphill of it is bracketed (probing one grid step away, doubling the step until the
+derivative changes sign) and found by the Illinois variant of regula falsi (Dowell & Jarratt, *BIT* 11 (1971)
 168-174), which keeps the root bracketed and converges superlinearly.  The largest refined
 value is the maximum.  When the probing reaches an end of the time window first, the extreme
 is on the boundary and the end point is kept.
@@ -34,16 +34,19 @@ Fn = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
 
 def _candidates(f: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """Indices (S, k) of the k largest discrete local maxima per row, and a validity mask."""
+    """Indices (S, k + 2) of both end points and the k largest local maxima, and validity."""
     S, T = f.shape
-    mask = np.ones_like(f, dtype=bool)
+    mask = np.zeros_like(f, dtype=bool)
     if T > 2:
         mask[:, 1:-1] = (f[:, 1:-1] >= f[:, :-2]) & (f[:, 1:-1] >= f[:, 2:])
     score = np.where(mask, f, -np.inf)
     k = min(k, T)
     idx = np.argpartition(-score, k - 1, axis=1)[:, :k]
     valid = np.isfinite(np.take_along_axis(score, idx, axis=1))
-    return idx, valid
+    ends = np.broadcast_to(np.array([0, T - 1]), (S, 2))
+    return np.concatenate([ends, idx], axis=1), np.concatenate(
+        [np.ones((S, 2), bool), valid], axis=1
+    )
 
 
 def _illinois(a, b, ga, gb, g: Fn, tol: np.ndarray) -> np.ndarray:
@@ -157,8 +160,14 @@ def refine(
     x = np.where(better, x, t_i).reshape(S, 2 * K)
     fx = np.where(better, fx, f_i).reshape(S, 2 * K)
     score = np.where(ok.reshape(S, 2 * K), sign.reshape(S, 2 * K) * fx, -np.inf)
-    best_max = np.argmax(score[:, :K], axis=1)
-    best_min = K + np.argmax(score[:, K:], axis=1)
+    # The best candidate; among equal values (e.g. a response that is zero throughout) the
+    # earliest.
+    best = []
+    for part in (slice(0, K), slice(K, 2 * K)):
+        sc, xx = score[:, part], x[:, part]
+        tie = sc == sc.max(axis=1, keepdims=True)
+        best.append(part.start + np.argmin(np.where(tie, xx, np.inf), axis=1))
+    best_max, best_min = best
     r = np.arange(S)
     return {
         "max": fx[r, best_max],

@@ -207,11 +207,14 @@ def family_sum(
     if k.size == 0:
         return out
     t_e = series.beam.span / c
-    step = max(1, _CHUNK // (k.size * T))
-    for s0 in range(0, S, step):
-        sl = slice(s0, s0 + step)
-        modal = _modal_functions(k, omega, c[sl], t[sl], t_e[sl], rate)
-        out[:, sl] = np.einsum("qm,smt->qst", a, modal)
+    t_step = max(1, min(T, _CHUNK // k.size))
+    s_step = max(1, _CHUNK // (k.size * t_step))
+    for s0 in range(0, S, s_step):
+        sl = slice(s0, s0 + s_step)
+        for t0 in range(0, T, t_step):
+            tl = slice(t0, t0 + t_step)
+            modal = _modal_functions(k, omega, c[sl], t[sl, tl], t_e[sl], rate)
+            out[:, sl, tl] = np.einsum("qm,smt->qst", a, modal)
     return out
 
 

@@ -36,8 +36,7 @@ def add_modes_option(p: argparse.ArgumentParser) -> None:
 
     p.add_argument(
         "--modes",
-        type=int,
-        default=DEFAULT_MODES,
+        default=str(DEFAULT_MODES),
         metavar="N",
         help=f"half-wave numbers n = 1..N, each one vertical and two coupled modes "
         f"(default {DEFAULT_MODES})",
@@ -86,11 +85,24 @@ def section(text: str | None, beam: Beam) -> float | None:
     return x
 
 
-def modes(value: int) -> int:
-    """``--modes``: an integer >= 1."""
-    if value < 1:
-        raise InputError("--modes", f"must be at least 1 (got {value})")
+#: Largest ``--modes`` accepted (memory: three modes per half-wave, times the time grid).
+MAX_MODES = 1000
+
+
+def integer(text: str | int, field: str, low: int, high: int) -> int:
+    """An integer option in ``[low, high]`` (``InputError`` naming ``field`` otherwise)."""
+    try:
+        value = int(str(text).strip())
+    except ValueError:
+        raise InputError(field, f"must be an integer (got {text!r})") from None
+    if not low <= value <= high:
+        raise InputError(field, f"must be between {low} and {high} (got {value})")
     return value
+
+
+def modes(text: str | int) -> int:
+    """``--modes``: an integer in ``[1, MAX_MODES]``."""
+    return integer(text, "--modes", 1, MAX_MODES)
 
 
 def after_exit(text: str | None) -> float:

@@ -9,6 +9,7 @@ from ftvib.commands._moving import (
     add_beam_options,
     add_modes_option,
     after_exit,
+    integer,
     modes,
     positive,
     print_json,
@@ -32,9 +33,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--eccentricity", required=True, metavar="LENGTH", help='e.g. "1 m"')
     p.add_argument("--from", dest="c_from", required=True, metavar="SPEED", help='e.g. "5 m/s"')
     p.add_argument("--to", dest="c_to", required=True, metavar="SPEED", help='e.g. "100 m/s"')
-    p.add_argument(
-        "--steps", type=int, default=200, metavar="N", help="number of speeds (default 200)"
-    )
+    p.add_argument("--steps", default="200", metavar="N", help="number of speeds (default 200)")
     p.add_argument("--at", metavar="LENGTH", help="section, in [0, span] (default midspan)")
     p.add_argument(
         "--after-exit", metavar="TIME", help="free vibration after the load left (default 0 s)"
@@ -59,17 +58,12 @@ def run(args: argparse.Namespace) -> int:
     c1 = positive(quantity(args.c_to, "speed", "--to"), "--to")
     if c1 <= c0:
         raise InputError("--to", "must be larger than --from")
-    if args.steps < 2:
-        raise InputError("--steps", f"must be at least 2 (got {args.steps})")
-    if args.steps > 100_000:
-        raise InputError("--steps", "must be at most 100000")
+    steps = integer(args.steps, "--steps", 2, 100_000)
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
     beam = _beam_from_args(args)
     x = section(args.at, beam)
-    sw = speed_sweep(
-        beam, P, e, np.linspace(c0, c1, args.steps), x=x, modes=N, t_after_exit=t_after
-    )
+    sw = speed_sweep(beam, P, e, np.linspace(c0, c1, steps), x=x, modes=N, t_after_exit=t_after)
     if args.csv:
         amp = {
             q: (
@@ -90,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     print(
         f"Speed sweep: P = {P / KP:g} kp, e = {e:g} m, section x = {sw.x:g} m, "
-        f"{args.steps} speeds {c0:g}..{c1:g} m/s, modes n = 1..{N}"
+        f"{steps} speeds {c0:g}..{c1:g} m/s, modes n = 1..{N}"
     )
     st = sw.static
     print(

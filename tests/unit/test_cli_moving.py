@@ -116,6 +116,8 @@ def test_speed_sweep_json(capsys: pytest.CaptureFixture[str]) -> None:
         (["--at", "51 m"], "--at"),
         (["--at", "-1 m"], "--at"),
         (["--modes", "0"], "--modes"),
+        (["--modes", "many"], "--modes"),
+        (["--modes", "1001"], "--modes"),
         (["--after-exit", "-1 s"], "--after-exit"),
         (["--config", "/nonexistent/beam.toml"], None),
     ],

@@ -57,3 +57,5 @@ def test_constant_row() -> None:
     t = np.linspace(0, 1.0, 7)[None]
     res = refine(t, np.zeros_like(t), lambda r, tq: 0 * tq, lambda r, tq: 0 * tq)
     assert res["max"][0] == 0.0 and res["min"][0] == 0.0
+    # Ties go to the earliest time.
+    assert res["t_max"][0] == 0.0 and res["t_min"][0] == 0.0

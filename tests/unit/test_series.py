@@ -89,3 +89,13 @@ def test_input_checks() -> None:
     with pytest.raises(InputError):
         check_section(beam, float("nan"))
     assert check_section(beam, None) == 25.0
+
+
+def test_response_at_a_support_is_zero() -> None:
+    from ftvib.model import MovingLoad
+    from ftvib.response import moving_load_response
+
+    r = moving_load_response(paper_beam(), MovingLoad(1e4, 1.0, 20.0), x=0.0, n_times=11)
+    assert np.all(r.w == 0) and np.all(r.v == 0) and np.all(r.theta == 0)
+    assert r.extremes["w"]["max"].t == 0.0
+    assert not r.truncation_estimate["warning"]
