@@ -4,22 +4,23 @@ Every kernel takes a few packed arguments; ``beam`` is always the sequence
 ``(l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)`` (SI floats, or arrays that broadcast),
 in that order (:data:`ftvib.derivation.symbols.BEAM_SYMBOLS`).
 
-==================  ====================================  ====================================
-kernel              arguments                             returns (paper equation)
-==================  ====================================  ====================================
-``omega_k2``        ``n, beam``                           omega_kn^2, Eq. (7)
-``omega2_coupled``  ``n, beam``                           (lower, upper) omega_sigma_n^2, Eq. (11) at rho = i n pi/l
-``ratio_r``         ``n, omega2, beam``                   Z_n / Psi_n (m/rad), Eq. (5b)
-``modal_KM``        ``n, beam``                           K11, K12, K22, M11, M22 of mode n (energies)
-``charpoly``        ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
-``bc_column``       ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
-                                                          basis exp(rho x) then basis exp(rho (x - l))
-``duhamel``         ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
-``duhamel_rate``    ``Omega, omega, t``                   dI/dt, stable form
-``duhamel_free``    ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
-``amp_vertical``    ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
-``amp_coupled``     ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
-==================  ====================================  ====================================
+======================  ====================================  ====================================
+kernel                  arguments                             returns (paper equation)
+======================  ====================================  ====================================
+``omega_k2``            ``n, beam``                           omega_kn^2, Eq. (7)
+``omega2_coupled``      ``n, beam``                           (lower, upper) omega_sigma_n^2, Eq. (11) at rho = i n pi/l
+``ratio_r``             ``n, omega2, beam``                   Z_n / Psi_n (m/rad), Eq. (5b)
+``modal_KM``            ``n, beam``                           K11, K12, K22, M11, M22 of mode n (energies)
+``charpoly``            ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
+``bc_column``           ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
+                                                              basis exp(rho x) then basis exp(rho (x - l))
+``duhamel``             ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
+``duhamel_rate``        ``Omega, omega, t``                   dI/dt, stable form
+``duhamel_free``        ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
+``duhamel_free_rate``   ``Omega, omega, t, t_e``              dI/dt after the load left (d/dt of ``duhamel_free``)
+``amp_vertical``        ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
+``amp_coupled``         ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
+======================  ====================================  ====================================
 """
 
 from __future__ import annotations
@@ -110,6 +111,13 @@ def _duhamel(name: str) -> Callable[[Any], tuple]:
     return build
 
 
+def _duhamel_free_rate(d: Any) -> tuple:
+    from ftvib.derivation.forced import t_e
+    from ftvib.derivation.symbols import Omega, omega, t
+
+    return (Omega, omega, t, t_e), [d.expr["duhamel_free"].diff(t)]
+
+
 def _amp_vertical(d: Any) -> tuple:
     from ftvib.derivation.symbols import P, omega
 
@@ -176,6 +184,12 @@ SPECS: dict[str, KernelSpec] = {
             ("omega", "r", "P", "e", "beam"),
             "e P / (omega M_n), Eq. (19b)",
             _amp_coupled,
+        ),
+        KernelSpec(
+            "duhamel_free_rate",
+            ("Omega", "omega", "t", "t_e"),
+            "dI/dt for t > t_e (time derivative of duhamel_free)",
+            _duhamel_free_rate,
         ),
     )
 }
