@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ftvib.config import Config, load_config
+from ftvib.model import Beam
 
 
 def add_config_argument(parser: argparse.ArgumentParser) -> None:
@@ -36,6 +37,11 @@ def load_from_args(args: argparse.Namespace) -> Config:
         If the file is missing or invalid (the CLI prints one line and exits 2).
     """
     return load_config(getattr(args, "config", None))
+
+
+def beam_from_args(args: argparse.Namespace) -> Beam:
+    """The beam of ``--config`` (the paper's bridge if not given)."""
+    return load_from_args(args).beam
 
 
 def add_json_argument(parser: argparse.ArgumentParser) -> None:

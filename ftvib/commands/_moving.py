@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ftvib.errors import InputError
-from ftvib.model import Beam, paper_beam
+from ftvib.model import Beam
 from ftvib.units import parse_quantity
 
 
@@ -41,24 +41,6 @@ def add_modes_option(p: argparse.ArgumentParser) -> None:
         help=f"half-wave numbers n = 1..N, each one vertical and two coupled modes "
         f"(default {DEFAULT_MODES})",
     )
-
-
-def _beam_from_args(args: argparse.Namespace) -> Beam:
-    """The beam of ``--config`` (via :func:`ftvib.config.load_config` when available).
-
-    Without ``--config`` the embedded default, the paper's bridge.
-    """
-    path = getattr(args, "config", None)
-    try:
-        from ftvib.config import load_config
-    except ImportError:
-        if path is not None:
-            raise InputError(
-                "--config", "configuration files are not supported by this build"
-            ) from None
-        return paper_beam()
-    loaded = load_config(path)
-    return getattr(loaded, "beam", loaded)
 
 
 def quantity(text: str | None, kind: str, field: str) -> float:

@@ -27,11 +27,10 @@ from typing import Any
 from ftvib.commands._common import (
     add_config_argument,
     add_json_argument,
-    load_from_args,
+    beam_from_args,
     print_json,
 )
 from ftvib.errors import InputError
-from ftvib.model import Beam
 
 #: Defaults of the options.
 DEFAULT_COUNT = 10
@@ -78,11 +77,6 @@ def parse_int(text: str, field: str) -> int:
         raise InputError(field, f"expected an integer, got {text!r}") from None
 
 
-def _beam_from_args(args: argparse.Namespace) -> Beam:
-    """The beam of ``--config`` (the paper's bridge if not given)."""
-    return load_from_args(args).beam
-
-
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
     from ftvib.determinant import MAX_COUNT as DET_MAX_COUNT
@@ -108,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
     digits = check_digits(
         parse_int(args.digits, "--digits"), "--digits", DET_MAX_DIGITS if det else MAX_DIGITS
     )
-    beam = _beam_from_args(args)
+    beam = beam_from_args(args)
     vertical = vertical_frequencies(beam, count)
     coupled = coupled_frequencies(beam, count, digits, args.method)
     if args.json:

@@ -9,8 +9,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ftvib.commands._common import beam_from_args
 from ftvib.commands._moving import (
-    _beam_from_args,
     add_beam_options,
     add_modes_option,
     after_exit,
@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     c = positive(quantity(args.speed, "speed", "--speed"), "--speed")
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    beam = _beam_from_args(args)
+    beam = beam_from_args(args)
     x = section(args.at, beam)
     resp = moving_load_response(
         beam, MovingLoad(P=P, e=e, speed=c), x=x, modes=N, t_after_exit=t_after

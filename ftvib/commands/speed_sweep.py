@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ftvib.commands._common import beam_from_args
 from ftvib.commands._moving import (
-    _beam_from_args,
     add_beam_options,
     add_modes_option,
     after_exit,
@@ -61,7 +61,7 @@ def run(args: argparse.Namespace) -> int:
     steps = integer(args.steps, "--steps", 2, 100_000)
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    beam = _beam_from_args(args)
+    beam = beam_from_args(args)
     x = section(args.at, beam)
     sw = speed_sweep(beam, P, e, np.linspace(c0, c1, steps), x=x, modes=N, t_after_exit=t_after)
     if args.csv:

@@ -23,12 +23,12 @@ import numpy as np
 from ftvib.commands._common import (
     add_config_argument,
     add_json_argument,
-    load_from_args,
+    beam_from_args,
     print_json,
 )
 from ftvib.commands.frequencies import parse_int
 from ftvib.errors import InputError
-from ftvib.model import BEAM_FIELDS, Beam
+from ftvib.model import BEAM_FIELDS
 
 if TYPE_CHECKING:
     from ftvib.parametric import Sweep
@@ -78,11 +78,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _beam_from_args(args: argparse.Namespace) -> Beam:
-    """The beam of ``--config`` (the paper's bridge if not given)."""
-    return load_from_args(args).beam
-
-
 def run(args: argparse.Namespace) -> int:
     """Compute and print the sweep; return 0."""
     from ftvib._checks import check_int
@@ -98,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
     count = check_int(parse_int(args.count, "--count"), "--count", 1, MAX_COUNT)
     if args.hold not in ("CM", "CS"):
         raise InputError("--hold", f"unknown value {args.hold!r}; choose CM or CS")
-    beam = _beam_from_args(args)
+    beam = beam_from_args(args)
     kind = BEAM_FIELDS[parameter][0]
     if args.start is None or args.stop is None:
         lo, hi = default_range(parameter, beam)

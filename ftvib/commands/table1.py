@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ftvib.commands._common import beam_from_args
 from ftvib.commands._moving import (
-    _beam_from_args,
     add_beam_options,
     add_modes_option,
     modes,
@@ -31,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     from ftvib.table1 import compute_table1
 
     N = modes(args.modes)
-    rows = compute_table1(_beam_from_args(args), modes=N)
+    rows = compute_table1(beam_from_args(args), modes=N)
     if args.json:
         print_json({"rows": [r.as_json() for r in rows]})
         return 0
