@@ -1,0 +1,70 @@
+"""Load cases and the model interface every audit step evaluates.
+
+A *table model* maps a beam and a set of load cases to the three midspan extremes of each
+case, ``{"w": max w, "v": min v, "theta": max theta}`` (arrays over the cases, SI units), the
+quantities Table 1 prints.  The audit never computes a response itself: it calls such a
+model (:func:`ftvib.audit.tablemodel.response_model` for this project's closed form, or a
+synthetic one in the tests).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftvib.audit.printed import PrintedTable
+from ftvib.model import Beam
+from ftvib.units import KP
+
+
+@dataclass(frozen=True)
+class LoadCases:
+    """Load cases: arrays of the same length.
+
+    Attributes
+    ----------
+    P : ndarray
+        Load magnitudes in N.
+    e : ndarray
+        Eccentricities in m.
+    speed : ndarray
+        Speeds in m/s.
+    """
+
+    P: np.ndarray
+    e: np.ndarray
+    speed: np.ndarray
+
+    def __len__(self) -> int:
+        return int(np.asarray(self.P).size)
+
+    def scaled(self, **factors: float) -> LoadCases:
+        """A copy with ``P``, ``e`` or ``speed`` multiplied by the given factors."""
+        return LoadCases(
+            P=self.P * factors.get("P", 1.0),
+            e=self.e * factors.get("e", 1.0),
+            speed=self.speed * factors.get("speed", 1.0),
+        )
+
+
+#: ``model(beam, cases) -> {"w": ..., "v": ..., "theta": ...}`` (arrays over the cases).
+TableModel = Callable[[Beam, LoadCases], dict[str, np.ndarray]]
+
+#: ``model(beam) -> {"w": ..., "v": ..., "theta": ...}`` for fixed load cases.
+BeamModel = Callable[[Beam], dict[str, np.ndarray]]
+
+
+def cases_of(table: PrintedTable) -> LoadCases:
+    """The load cases of a printed table (``P`` converted from kp to N)."""
+    return LoadCases(P=table.P_kp * KP, e=table.e.copy(), speed=table.speed.copy())
+
+
+def at_cases(model: TableModel, cases: LoadCases) -> BeamModel:
+    """Fix the load cases of a table model: ``beam -> model(beam, cases)``."""
+
+    def beam_model(beam: Beam) -> dict[str, np.ndarray]:
+        return model(beam, cases)
+
+    return beam_model

@@ -1,0 +1,271 @@
+"""The paper's qualitative statements, checked against the computation (audit step 4).
+
+Each statement of Sec. 3.1, Sec. 3.2 and the Conclusions is transcribed once in
+:data:`CLAIMS`: the section, the text quoted from the paper, the parameter it is about and
+a predicate.  Statements of Conclusion (2) that repeat Sec. 3.2 are not transcribed again.
+A predicate is evaluated in several *scopes* (for the frequency claims the parameter ranges
+of :data:`ftvib.audit.freqstudy.RANGE_SETS`, for the forced-response claims the paper's load
+cases and a finer speed grid over the same speed ranges); the verdict is the one in the
+first (primary) scope, and the evidence says whether every other scope agrees.
+
+Words are given numbers once, here: a change is *negligible* below :data:`NEGLIGIBLE`,
+*considerable* from :data:`CONSIDERABLE`, and a computed change is *about* a quoted
+percentage ``q`` when it lies within ``max(ABOUT_REL q, ABOUT_ABS)`` of it.  Changes are
+taken from the low to the high end of a range.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ftvib.audit.claims_response import RESPONSE_CLAIMS, RESPONSE_SCOPES
+from ftvib.audit.context import Claim, ClaimContext, Outcome
+from ftvib.audit.freqstudy import RANGE_SETS, RangeSet
+
+#: Below this relative change an effect is negligible.
+NEGLIGIBLE = 0.01
+
+#: A computed change is "about" a quoted q when within max(ABOUT_REL q, ABOUT_ABS) of it.
+ABOUT_REL = 0.3
+ABOUT_ABS = 0.01
+
+#: The verdict words.
+HOLDS, FAILS, UNCHECKED = "holds", "does not hold", "cannot be checked"
+
+
+@dataclass(frozen=True)
+class ClaimResult:
+    """A claim's verdict.
+
+    Attributes
+    ----------
+    claim : Claim
+        The claim.
+    verdict : str
+        ``"holds"``, ``"does not hold"`` or ``"cannot be checked"`` (primary scope).
+    evidence : str
+        Computed numbers and the agreement of the other scopes.
+    robust : bool or None
+        True if every scope gives the same verdict (None if it cannot be checked).
+    outcomes : dict of str to Outcome
+        Scope name -> outcome.
+    """
+
+    claim: Claim
+    verdict: str
+    evidence: str
+    robust: bool | None
+    outcomes: dict[str, Outcome]
+
+
+def _pct(x: float) -> str:
+    return f"{100.0 * x:+.2f}%"
+
+
+def _changes(ctx: ClaimContext, parameter: str, rs: RangeSet, hold: str = "CM") -> str:
+    var = ctx.study.variation(parameter, rs, hold)
+    lo, hi = var.values[0], var.values[-1]
+    parts = ", ".join(f"w{i + 1} {_pct(c)}" for i, c in enumerate(var.change))
+    return f"{parameter} {lo:.4g}..{hi:.4g} (SI): {parts}"
+
+
+def _about(change: float, quoted: float) -> bool:
+    return abs(abs(change) - quoted) <= max(ABOUT_REL * quoted, ABOUT_ABS)
+
+
+def _within(change: float, lo: float, hi: float) -> bool:
+    return lo - ABOUT_ABS <= abs(change) <= hi + ABOUT_ABS
+
+
+def _direction(ctx: ClaimContext, parameter: str, rs: RangeSet, idx, sign: int, hold="CM") -> bool:
+    var = ctx.study.variation(parameter, rs, hold)
+    return all(var.monotone(i) == sign for i in idx)
+
+
+# ---------------------------------------------------------------- Sec. 3.1 predicates
+
+
+def _only_jz_cm(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    eff = {p: ctx.study.variation(p, rs).effect for p in ("Jz", "CM", "m", "ThetaM", "Jd")}
+    holds = min(eff["Jz"], eff["CM"]) > max(eff["m"], eff["ThetaM"], eff["Jd"])
+    text = "largest |change| of w1..w3: " + ", ".join(f"{p} {v:.2%}" for p, v in eff.items())
+    return Outcome(holds, text)
+
+
+def _jz_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    var = ctx.study.variation("Jz", rs)
+    holds = _direction(ctx, "Jz", rs, (0, 1), -1) and all(_about(c, 0.095) for c in var.change[:2])
+    cs = ctx.study.variation("Jz", rs, "CS")
+    cs_holds = _direction(ctx, "Jz", rs, (0, 1), -1, "CS") and all(
+        _about(c, 0.095) for c in cs.change[:2]
+    )
+    text = (
+        f"CM fixed: {_changes(ctx, 'Jz', rs)} (Jz adds stiffness and no mass: by Rayleigh's "
+        f"principle no frequency can fall); CS = CM + zM^2 Jz fixed instead: "
+        f"{_changes(ctx, 'Jz', rs, 'CS')}, under which reading the statement "
+        f"{'holds' if cs_holds else 'does not hold either'}"
+    )
+    return Outcome(holds, text)
+
+
+def _jz_w3(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    var = ctx.study.variation("Jz", rs)
+    cs = ctx.study.variation("Jz", rs, "CS")
+    text = (
+        f"w3 changes {_pct(var.change[2])} with CM fixed, {_pct(cs.change[2])} with CS fixed "
+        f"(negligible: below {NEGLIGIBLE:.0%})"
+    )
+    return Outcome(abs(var.change[2]) < NEGLIGIBLE, text)
+
+
+def _cm_increase(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    return Outcome(_direction(ctx, "CM", rs, (0, 1, 2), +1), _changes(ctx, "CM", rs))
+
+
+def _cm_amounts(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    c = ctx.study.variation("CM", rs).change
+    holds = _within(c[0], 0.05, 0.07) and _within(c[1], 0.05, 0.07) and _about(c[2], 0.01)
+    return Outcome(holds and abs(c[2]) < min(abs(c[0]), abs(c[1])), _changes(ctx, "CM", rs))
+
+
+def _m_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    c = ctx.study.variation("m", rs).change
+    holds = _direction(ctx, "m", rs, (0, 1, 2), -1) and all(_within(x, 0.01, 0.05) for x in c)
+    return Outcome(holds, _changes(ctx, "m", rs))
+
+
+def _thetam_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    c = ctx.study.variation("ThetaM", rs).change
+    holds = (
+        _direction(ctx, "ThetaM", rs, (0, 1, 2), -1)
+        and _about(c[0], 0.02)
+        and _about(c[1], 0.02)
+        and _about(c[2], 0.07)
+    )
+    return Outcome(holds, _changes(ctx, "ThetaM", rs))
+
+
+def _jd_insignificant(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    var = ctx.study.variation("Jd", rs)
+    return Outcome(
+        var.effect < NEGLIGIBLE, f"{_changes(ctx, 'Jd', rs)} (negligible: below {NEGLIGIBLE:.0%})"
+    )
+
+
+def _conclusion_1(ctx: ClaimContext, rs: RangeSet) -> Outcome:
+    eff = {p: ctx.study.variation(p, rs).effect for p in ("Jz", "CM", "m", "ThetaM", "Jd")}
+    rest = max(eff["m"], eff["ThetaM"], eff["Jd"])
+    holds = eff["Jz"] > eff["CM"] > rest and rest < NEGLIGIBLE
+    text = (
+        "the strong axis is z (Jz = 1.654 > Jy = 0.277 m^4); largest |change| of w1..w3: "
+        + ", ".join(f"{p} {v:.2%}" for p, v in eff.items())
+        + f" (negligible: below {NEGLIGIBLE:.0%})"
+    )
+    return Outcome(holds, text)
+
+
+FREQUENCY_CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "only-Jz-CM",
+        "3.1",
+        "only the variation of J_z and C_M has a considerable effect on ω_σi",
+        None,
+        _only_jz_cm,
+    ),
+    Claim(
+        "Jz-decrease",
+        "3.1",
+        "as J_z increases both ω_σ1 and ω_σ2 decrease to about 9.50%",
+        "Jz",
+        _jz_decrease,
+    ),
+    Claim(
+        "Jz-w3", "3.1", "while the effect on ω_σ3 is negligible", "Jz", _jz_w3
+    ),
+    Claim(
+        "CM-increase",
+        "3.1",
+        "the increase of C_M is associated with increase of all ω_σi",
+        "CM",
+        _cm_increase,
+    ),
+    Claim(
+        "CM-amounts",
+        "3.1",
+        "more pronounced on ω_σ1 and ω_σ2 (≅5–7%) and less on ω_σ3 (∼1%)",
+        "CM",
+        _cm_amounts,
+    ),
+    Claim(
+        "m-decrease",
+        "3.1",
+        "if m is varied from 2000 to 2740 kp/m all ω_σi decrease from 1% to 5%, starting from "
+        "the higher mode",
+        "m",
+        _m_decrease,
+    ),
+    Claim(
+        "ThetaM-decrease",
+        "3.1",
+        "as Θ_M increases, ω_σ1 and ω_σ2 both decrease to about 2%, while ω_σ3 decreases by 7%",
+        "ThetaM",
+        _thetam_decrease,
+    ),
+    Claim(
+        "Jd-insignificant",
+        "3.1",
+        "the effect of J_d on all three frequencies can be is insignificant",
+        "Jd",
+        _jd_insignificant,
+    ),
+    Claim(
+        "conclusion-1",
+        "4",
+        "The coupled out-of-plane lateral–torsional free motions of the beam are significantly "
+        "affected primarily by the change of the strong-axis moment of inertia of the "
+        "cross-section, and secondarily by the change of the warping coefficient; the effect "
+        "of the remaining cross-sectional and geometrical properties on the free vibration "
+        "characteristics of the beam can be considered as negligible",
+        None,
+        _conclusion_1,
+    ),
+)  # fmt: skip
+
+#: Every transcribed statement, in the paper's order.
+CLAIMS: tuple[Claim, ...] = FREQUENCY_CLAIMS + RESPONSE_CLAIMS
+
+
+def _word(holds: bool | None) -> str:
+    return UNCHECKED if holds is None else HOLDS if holds else FAILS
+
+
+def check_claim(claim: Claim, ctx: ClaimContext) -> ClaimResult:
+    """Evaluate one claim in every scope of its kind; the first scope gives the verdict."""
+    scopes = RANGE_SETS if claim.kind == "frequency" else RESPONSE_SCOPES
+    outcomes = {s.name: claim.check(ctx, s) for s in scopes}
+    first = next(iter(outcomes.values()))
+    verdict = _word(first.holds)
+    checked = {name: o.holds for name, o in outcomes.items() if o.holds is not None}
+    if first.holds is None:
+        robust = None
+        tail = ""
+    else:
+        robust = all(h == first.holds for h in checked.values())
+        names = ", ".join(checked)
+        if robust:
+            tail = f" Same verdict in every scope tried ({names})."
+        else:
+            other = "; ".join(
+                f"{s.name} ({s.description}): {_word(outcomes[s.name].holds)}: "
+                f"{outcomes[s.name].evidence}"
+                for s in scopes[1:]
+                if outcomes[s.name].holds is not None and outcomes[s.name].holds != first.holds
+            )
+            tail = f" Not robust: {other}."
+    evidence = f"{scopes[0].name} ({scopes[0].description}): {first.evidence}.{tail}"
+    return ClaimResult(claim, verdict, evidence, robust, outcomes)
+
+
+def check_claims(ctx: ClaimContext, claims: tuple[Claim, ...] = CLAIMS) -> list[ClaimResult]:
+    """Evaluate every claim (in order)."""
+    return [check_claim(c, ctx) for c in claims]

@@ -1,0 +1,345 @@
+"""Single-input least-squares fits of the printed columns (audit step 3).
+
+For each column ``y`` (``w``, ``v``, ``theta``) and each beam input ``p`` it depends on, the
+one value of ``p`` (all other inputs at their defaults) that minimises the relative
+residual
+
+.. math::
+
+    S(p) = \\sum_i \\left(\\frac{f_i(p) - y_i}{y_i}\\right)^2
+
+over the printed entries is found by a grid scan in ``ln p`` over ``[p_0/F, p_0 F]``
+(:data:`FIT_FACTOR`) refined by golden-section search (:mod:`ftvib.audit.minimise`).
+Relative residuals weigh the light and the heavy load alike.
+
+Uncertainty from the rounding of the printed digits: each ``y_i`` is known to ``+-h_i``
+(half a unit of its last digit).  Linearising the normal equation
+``sum_i w_i J_i (f_i - y_i) = 0`` (``J_i = df_i/d ln p``, ``w_i = 1/y_i^2``) gives
+``d ln p / d y_i = w_i J_i / sum_j w_j J_j^2``; the reported uncertainty is the worst case
+``p sum_i |d ln p / d y_i| h_i`` (every entry at the end of its rounding interval).
+
+A fit *explains* a column when its rms relative residual is at most
+:data:`EXPLAIN_FACTOR` times the rounding level of the column (the rms of
+``h_i / (sqrt 3 |y_i|)``, what rounding alone leaves for an exact model), and the minimum
+lies inside the searched range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ftvib.audit.cases import BeamModel
+from ftvib.audit.minimise import scan_then_refine
+from ftvib.audit.printed import COLUMNS, PrintedTable
+from ftvib.errors import InputError
+from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, Beam
+
+#: The searched range is ``[p0 / FIT_FACTOR, p0 * FIT_FACTOR]`` (wide enough for a unit slip
+#: of ``g = 9.81``).
+FIT_FACTOR = 10.0
+
+#: Grid points of the scan in ``ln p`` (step ``2 ln(FIT_FACTOR) / (GRID - 1)``).
+GRID = 33
+
+#: Tolerance of the golden-section refinement in ``ln p``.
+LOG_TOL = 1e-5
+
+#: Relative step in ``ln p`` of the finite-difference Jacobian.
+JACOBIAN_STEP = 1e-4
+
+#: A fit explains a column when its rms residual is at most this times the rounding level.
+EXPLAIN_FACTOR = 2.0
+
+#: A best fit stands out when the next-best residual is at least this times larger.
+STANDOUT_RATIO = 2.0
+
+
+@dataclass(frozen=True)
+class Fit:
+    """One single-input fit of one column.
+
+    Values of the parameter are in the paper's units (:data:`ftvib.model.BEAM_FIELDS`).
+
+    Attributes
+    ----------
+    column, parameter : str
+        The column fitted and the input varied (config name).
+    unit : str
+        Unit of ``printed``, ``fitted`` and ``uncertainty``.
+    assumed : bool
+        True if the default is an assumption (E, G: not printed by the paper).
+    printed : float
+        The printed (or assumed) value.
+    fitted : float
+        The least-squares value.
+    uncertainty : float
+        Worst-case effect of the rounding of the printed digits on ``fitted``.
+    rms_before, rms_after : float
+        Rms relative residual at ``printed`` and at ``fitted``.
+    at_bound : bool
+        The minimum lies at an end of the searched range.
+    explains : bool
+        The fit leaves residuals at the rounding level (see module docstring).
+    """
+
+    column: str
+    parameter: str
+    unit: str
+    assumed: bool
+    printed: float
+    fitted: float
+    uncertainty: float
+    rms_before: float
+    rms_after: float
+    at_bound: bool
+    explains: bool
+
+    @property
+    def ratio(self) -> float:
+        """``fitted / printed``."""
+        return self.fitted / self.printed
+
+
+@dataclass(frozen=True)
+class ColumnVerdict:
+    """What the fits say about one column.
+
+    Attributes
+    ----------
+    column : str
+        The column.
+    rounding_level : float
+        Rms relative residual rounding alone would leave.
+    best : Fit or None
+        The fit with the smallest residual.
+    explained : bool
+        The best fit explains the column.
+    stands_out : bool
+        The best fit's residual is :data:`STANDOUT_RATIO` times below every fit of a
+        parameter that is not equivalent to it.
+    equivalent : list of str
+        Parameters whose fits are indistinguishable from the best one (same residual and
+        same relative change, e.g. ``E`` and ``Jy``, which ``w`` contains only as ``E Jy``).
+    uniform_factor : float
+        The factor ``s`` minimising the residual of ``s f(p_0)`` (a uniform scale, which
+        no frequency-changing input reproduces exactly), and ``uniform_rms`` its residual.
+    uniform_rms : float
+    text : str
+        Plain-language verdict.
+    """
+
+    column: str
+    rounding_level: float
+    best: Fit | None
+    explained: bool
+    stands_out: bool
+    equivalent: list[str]
+    uniform_factor: float
+    uniform_rms: float
+    text: str
+
+
+def paper_unit_factor(name: str) -> float:
+    """Factor converting the SI value of beam field ``name`` to the paper's unit."""
+    from ftvib.units import SI_UNITS, registry
+
+    kind, unit, _ = BEAM_FIELDS[name]
+    return float(registry().Quantity(1.0, SI_UNITS[kind]).to(unit).magnitude)
+
+
+def rms_relative(f: np.ndarray, y: np.ndarray) -> float:
+    """Rms of ``(f - y) / y`` over the finite, nonzero entries of ``y``."""
+    mask = np.isfinite(y) & (y != 0)
+    return float(np.sqrt(np.mean(((f[mask] - y[mask]) / y[mask]) ** 2)))
+
+
+def rounding_level(table: PrintedTable, column: str) -> float:
+    """Rms relative residual that the rounding alone leaves: rms of ``h / (sqrt(3) |y|)``."""
+    y, h = table.values[column], table.half_units[column]
+    mask = np.isfinite(y) & (y != 0)
+    return float(np.sqrt(np.mean((h[mask] / (math.sqrt(3.0) * np.abs(y[mask]))) ** 2)))
+
+
+class _Evaluator:
+    """Model evaluations of ``beam`` with one parameter changed, memoised by ``ln p``."""
+
+    def __init__(self, model: BeamModel, beam: Beam, parameter: str) -> None:
+        self.model, self.beam, self.parameter = model, beam, parameter
+        self.p0 = getattr(beam, parameter)
+        self.cache: dict[float, dict[str, np.ndarray] | None] = {}
+
+    def __call__(self, log_ratio: float) -> dict[str, np.ndarray] | None:
+        if log_ratio not in self.cache:
+            try:
+                beam = self.beam.with_(**{self.parameter: self.p0 * math.exp(log_ratio)})
+                out = {k: np.asarray(v, dtype=float) for k, v in self.model(beam).items()}
+            except (InputError, FloatingPointError, ZeroDivisionError):
+                out = None
+            self.cache[log_ratio] = out
+        return self.cache[log_ratio]
+
+
+def fit_parameter(
+    model: BeamModel,
+    beam: Beam,
+    table: PrintedTable,
+    parameter: str,
+    columns: tuple[str, ...] = COLUMNS,
+) -> list[Fit]:
+    """Fit one beam input to each of ``columns`` (one evaluation grid shared by all).
+
+    Parameters
+    ----------
+    model : callable
+        ``model(beam) -> {"w", "v", "theta"}`` at the table's load cases (SI units).
+    beam : Beam
+        The defaults.
+    table : PrintedTable
+        The printed values.
+    parameter : str
+        Beam field to vary.
+    columns : tuple of str
+        Columns to fit.
+
+    Returns
+    -------
+    list of Fit
+    """
+    ev = _Evaluator(model, beam, parameter)
+    grid = np.linspace(-math.log(FIT_FACTOR), math.log(FIT_FACTOR), GRID)
+    factor = paper_unit_factor(parameter)
+    fits = []
+    for column in columns:
+        y = table.values[column]
+
+        def objective(s: float, column: str = column, y: np.ndarray = y) -> float:
+            out = ev(s)
+            return float("nan") if out is None else rms_relative(out[column], y) ** 2
+
+        sampled = np.array([objective(s) for s in grid])
+        s_best, s_value, at_bound = scan_then_refine(sampled, grid, objective, tol=LOG_TOL)
+        p_fit = ev.p0 * math.exp(s_best)
+        unc = _uncertainty(ev, s_best, column, table) * p_fit
+        fits.append(
+            Fit(
+                column=column,
+                parameter=parameter,
+                unit=BEAM_FIELDS[parameter][1],
+                assumed=parameter in ASSUMED_FIELDS,
+                printed=ev.p0 * factor,
+                fitted=p_fit * factor,
+                uncertainty=unc * factor,
+                rms_before=math.sqrt(objective(0.0)),
+                rms_after=math.sqrt(s_value),
+                at_bound=at_bound,
+                explains=(not at_bound)
+                and math.sqrt(s_value) <= EXPLAIN_FACTOR * rounding_level(table, column),
+            )
+        )
+    return fits
+
+
+def _uncertainty(ev: _Evaluator, s: float, column: str, table: PrintedTable) -> float:
+    """Worst-case ``|d ln p|`` from +-half a unit in every printed entry (linearised)."""
+    up, down = ev(s + JACOBIAN_STEP), ev(s - JACOBIAN_STEP)
+    if up is None or down is None:
+        return float("nan")
+    J = (up[column] - down[column]) / (2.0 * JACOBIAN_STEP)
+    y, h = table.values[column], table.half_units[column]
+    mask = np.isfinite(y) & (y != 0)
+    w = 1.0 / y[mask] ** 2
+    denom = float(np.sum(w * J[mask] ** 2))
+    if denom == 0.0:
+        return float("inf")
+    return float(np.sum(np.abs(w * J[mask]) * h[mask]) / denom)
+
+
+def fit_columns(
+    model: BeamModel,
+    beam: Beam,
+    table: PrintedTable,
+    dependencies: dict[str, list[str]],
+) -> list[Fit]:
+    """Every single-input fit: each column against each beam input it depends on.
+
+    Returns
+    -------
+    list of Fit
+        Grouped by column (in table order), each group ranked by residual after the fit.
+    """
+    parameters = [p for p in BEAM_FIELDS if any(p in dependencies[c] for c in COLUMNS)]
+    fits: list[Fit] = []
+    for parameter in parameters:
+        cols = tuple(c for c in COLUMNS if parameter in dependencies[c])
+        fits.extend(fit_parameter(model, beam, table, parameter, cols))
+    return rank(fits)
+
+
+def rank(fits: list[Fit]) -> list[Fit]:
+    """Fits grouped by column (table order), each group by residual after the fit."""
+    return sorted(fits, key=lambda f: (COLUMNS.index(f.column), f.rms_after))
+
+
+def uniform_factor(f: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """The scale ``s`` minimising the relative residual of ``s f``, and that residual."""
+    mask = np.isfinite(y) & (y != 0)
+    q = f[mask] / y[mask]
+    s = float(np.sum(q) / np.sum(q**2))
+    return s, rms_relative(s * f, y)
+
+
+def column_verdicts(
+    fits: list[Fit], table: PrintedTable, baseline: dict[str, np.ndarray]
+) -> list[ColumnVerdict]:
+    """Say for each column whether one input explains it (see :class:`ColumnVerdict`)."""
+    out = []
+    for column in COLUMNS:
+        group = [f for f in fits if f.column == column]
+        level = rounding_level(table, column)
+        s, s_rms = uniform_factor(np.asarray(baseline[column]), table.values[column])
+        if not group:
+            out.append(ColumnVerdict(column, level, None, False, False, [], s, s_rms, "no fits"))
+            continue
+        best = group[0]
+        same = [
+            f.parameter
+            for f in group[1:]
+            if math.isclose(f.rms_after, best.rms_after, rel_tol=1e-3, abs_tol=1e-9)
+            and math.isclose(abs(math.log(f.ratio)), abs(math.log(best.ratio)), rel_tol=1e-3)
+        ]
+        others = [f for f in group[1:] if f.parameter not in same]
+        stands_out = not others or others[0].rms_after >= STANDOUT_RATIO * best.rms_after
+        out.append(
+            ColumnVerdict(
+                column, level, best, best.explains, stands_out, same, s, s_rms,
+                _verdict_text(column, best, same, stands_out, level, s, s_rms),
+            )
+        )  # fmt: skip
+    return out
+
+
+def _verdict_text(
+    column: str,
+    best: Fit,
+    same: list[str],
+    stands_out: bool,
+    level: float,
+    s: float,
+    s_rms: float,
+) -> str:
+    names = " (or equivalently " + ", ".join(same) + ")" if same else ""
+    move = (
+        f"{best.parameter}{names} = {best.fitted:.4g} +- {best.uncertainty:.2g} {best.unit} "
+        f"instead of {best.printed:.4g} ({'assumed' if best.assumed else 'printed'}; "
+        f"x{best.ratio:.3f}) takes the rms residual from {best.rms_before:.2%} to "
+        f"{best.rms_after:.2%} (rounding level {level:.2%})"
+    )
+    uniform = f"; a uniform factor {s:.3f} on every entry would leave {s_rms:.2%}"
+    if best.explains and stands_out:
+        return f"{column}: one input explains the column: {move}{uniform}"
+    if best.explains:
+        return f"{column}: several inputs explain the column equally; best {move}{uniform}"
+    return f"{column}: no single input explains the column; best {move}{uniform}"

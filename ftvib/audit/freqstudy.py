@@ -1,0 +1,173 @@
+"""The parametric study of Sec. 3.1 as evidence for the paper's claims.
+
+The paper varies one of ``Jz, Jd, CM, m, ThetaM`` at a time (the other four at their basic
+values, ``l``, ``Jy``, ``zM`` fixed) and plots the three first coupled frequencies
+``omega_sigma_1..3`` (Fig. 3, not reproduced in the text).  Here they are the three lowest
+coupled frequencies over all ``n`` and both roots of Eq. (11)
+(:func:`ftvib.modes.ranked_coupled`), sampled on a geometric grid over a range of the
+parameter.
+
+Ranges: the paper prints one, ``m`` from 2000 to 2740 kp s^2/m^2; the others are not
+printed (Fig. 3 is missing from the text).  :data:`RANGE_SETS` are the ranges tried: the
+``primary`` set (``m`` as printed, the others 0.5x..2x the basic value) and others, so that
+a verdict can be said to hold, or not, for every reasonable range.
+
+Two readings of "``Jz`` varies": ``CM`` held fixed (the paper lists ``CM`` among the basic
+values) or ``CS = CM + zM^2 Jz`` held fixed, ``CM = CS0 - zM^2 Jz``; the second needs
+``CM > 0`` and so limits ``Jz`` to below ``CS0 / zM^2`` (about 1.28x the basic value for the
+paper's bridge): its range is clipped where ``CM`` would fall below :data:`CM_FLOOR` of its
+basic value.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ftvib.model import Beam
+from ftvib.modes import ranked_coupled
+from ftvib.units import KP
+
+#: The parameters varied in Sec. 3.1.
+STUDY_PARAMETERS: tuple[str, ...] = ("Jz", "Jd", "CM", "m", "ThetaM")
+
+#: Number of coupled frequencies studied (omega_sigma_1..3).
+N_FREQUENCIES = 3
+
+#: Grid points over a range (geometric).
+N_POINTS = 9
+
+#: In the "CS fixed" reading of a Jz variation, CM may not fall below this fraction of its
+#: basic value.
+CM_FLOOR = 0.1
+
+#: The paper's printed range of m (kp s^2/m^2), Sec. 3.1.
+PAPER_M_RANGE_KP = (2000.0, 2740.0)
+
+
+@dataclass(frozen=True)
+class RangeSet:
+    """Ranges of the varied parameters, as factors of the basic values.
+
+    Attributes
+    ----------
+    name : str
+        Short name.
+    description : str
+        What the ranges are and where they come from.
+    factors : dict of str to (float, float)
+        Parameter -> (low, high) factor of the basic value.
+    m_absolute_kp : (float, float) or None
+        If given, the range of ``m`` in kp s^2/m^2 (overrides ``factors["m"]``).
+    """
+
+    name: str
+    description: str
+    factors: dict[str, tuple[float, float]]
+    m_absolute_kp: tuple[float, float] | None = None
+
+    def bounds(self, beam: Beam, parameter: str) -> tuple[float, float]:
+        """The (low, high) values of ``parameter`` in SI."""
+        if parameter == "m" and self.m_absolute_kp is not None:
+            return self.m_absolute_kp[0] * KP, self.m_absolute_kp[1] * KP
+        lo, hi = self.factors[parameter]
+        base = getattr(beam, parameter)
+        return lo * base, hi * base
+
+
+def _uniform(lo: float, hi: float) -> dict[str, tuple[float, float]]:
+    return {p: (lo, hi) for p in STUDY_PARAMETERS}
+
+
+#: The range sets tried; the first is the primary one.
+RANGE_SETS: tuple[RangeSet, ...] = (
+    RangeSet(
+        "primary",
+        "m 2000..2740 kp s^2/m^2 as printed; the others 0.5x..2x the basic value (not printed)",
+        _uniform(0.5, 2.0),
+        PAPER_M_RANGE_KP,
+    ),
+    RangeSet("narrow", "every parameter 0.8x..1.25x the basic value", _uniform(0.8, 1.25)),
+    RangeSet("wide", "every parameter 0.25x..4x the basic value", _uniform(0.25, 4.0)),
+    RangeSet(
+        "lower half",
+        "every parameter 0.5x..1x the basic value (decreases only)",
+        _uniform(0.5, 1.0),
+    ),
+    RangeSet(
+        "upper half", "every parameter 1x..2x the basic value (increases only)", _uniform(1.0, 2.0)
+    ),
+)
+
+
+def omega_sigma(beam: Beam) -> np.ndarray:
+    """``omega_sigma_1..3`` (rad/s): the three lowest coupled frequencies."""
+    return np.array([w for _, _, w, _ in ranked_coupled(beam, N_FREQUENCIES)])
+
+
+@dataclass(frozen=True)
+class Variation:
+    """``omega_sigma_1..3`` along a range of one parameter.
+
+    Attributes
+    ----------
+    parameter : str
+        The varied parameter.
+    hold : str
+        ``"CM"`` (CM fixed) or ``"CS"`` (CS fixed; only for ``Jz``).
+    values : ndarray, shape (N_POINTS,)
+        Parameter values (SI), increasing.
+    omegas : ndarray, shape (N_POINTS, 3)
+        ``omega_sigma_1..3`` at each value.
+    """
+
+    parameter: str
+    hold: str
+    values: np.ndarray
+    omegas: np.ndarray
+
+    @property
+    def change(self) -> np.ndarray:
+        """Relative change of each frequency from the low to the high end of the range."""
+        return self.omegas[-1] / self.omegas[0] - 1.0
+
+    @property
+    def effect(self) -> float:
+        """Largest ``|change|`` over the three frequencies."""
+        return float(np.max(np.abs(self.change)))
+
+    def monotone(self, i: int) -> int:
+        """+1 if frequency ``i`` increases along the whole range, -1 if it decreases, else 0."""
+        d = np.diff(self.omegas[:, i])
+        return 1 if np.all(d > 0) else -1 if np.all(d < 0) else 0
+
+
+@dataclass
+class FrequencyStudy:
+    """Cached variations of ``omega_sigma_1..3`` for one beam."""
+
+    beam: Beam
+    _cache: dict[tuple, Variation] = field(default_factory=dict)
+
+    def variation(self, parameter: str, ranges: RangeSet, hold: str = "CM") -> Variation:
+        """``omega_sigma_1..3`` along ``ranges``' range of ``parameter``."""
+        key = (parameter, ranges.name, hold)
+        if key not in self._cache:
+            lo, hi = ranges.bounds(self.beam, parameter)
+            b = self.beam
+            if hold == "CS":
+                if parameter != "Jz":
+                    raise ValueError("the CS-fixed reading applies to Jz only")
+                CS0 = b.CS
+                hi = min(hi, (CS0 - CM_FLOOR * b.CM) / b.zM**2)
+            values = np.geomspace(lo, hi, N_POINTS)
+            omegas = []
+            for value in values:
+                if hold == "CS":
+                    beam = b.with_(Jz=float(value), CM=float(CS0 - b.zM**2 * value))
+                else:
+                    beam = b.with_(**{parameter: float(value)})
+                omegas.append(omega_sigma(beam))
+            self._cache[key] = Variation(parameter, hold, values, np.array(omegas))
+        return self._cache[key]
