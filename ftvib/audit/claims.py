@@ -20,7 +20,9 @@ from dataclasses import dataclass
 
 from ftvib.audit.claims_response import RESPONSE_CLAIMS, RESPONSE_SCOPES
 from ftvib.audit.context import Claim, ClaimContext, Outcome
-from ftvib.audit.freqstudy import RANGE_SETS, RangeSet
+from ftvib.audit.freqstudy import CM_FLOOR, RANGE_SETS, RangeSet
+from ftvib.model import BEAM_FIELDS
+from ftvib.parametric import to_unit
 
 #: Below this relative change an effect is negligible.
 NEGLIGIBLE = 0.01
@@ -64,9 +66,9 @@ def _pct(x: float) -> str:
 
 def _changes(ctx: ClaimContext, parameter: str, rs: RangeSet, hold: str = "CM") -> str:
     var = ctx.study.variation(parameter, rs, hold)
-    lo, hi = var.values[0], var.values[-1]
-    parts = ", ".join(f"w{i + 1} {_pct(c)}" for i, c in enumerate(var.change))
-    return f"{parameter} {lo:.4g}..{hi:.4g} (SI): {parts}"
+    lo, hi = (float(to_unit(v, parameter)) for v in (var.values[0], var.values[-1]))
+    parts = ", ".join(f"omega_sigma_{i + 1} {_pct(c)}" for i, c in enumerate(var.change))
+    return f"{parameter} {lo:.4g}..{hi:.4g} {BEAM_FIELDS[parameter][1]}: {parts}"
 
 
 def _about(change: float, quoted: float) -> bool:
@@ -88,7 +90,9 @@ def _direction(ctx: ClaimContext, parameter: str, rs: RangeSet, idx, sign: int, 
 def _only_jz_cm(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     eff = {p: ctx.study.variation(p, rs).effect for p in ("Jz", "CM", "m", "ThetaM", "Jd")}
     holds = min(eff["Jz"], eff["CM"]) > max(eff["m"], eff["ThetaM"], eff["Jd"])
-    text = "largest |change| of w1..w3: " + ", ".join(f"{p} {v:.2%}" for p, v in eff.items())
+    text = "largest |change| of omega_sigma_1..3: " + ", ".join(
+        f"{p} {v:.2%}" for p, v in eff.items()
+    )
     return Outcome(holds, text)
 
 
@@ -96,14 +100,20 @@ def _jz_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     var = ctx.study.variation("Jz", rs)
     holds = _direction(ctx, "Jz", rs, (0, 1), -1) and all(_about(c, 0.095) for c in var.change[:2])
     cs = ctx.study.variation("Jz", rs, "CS")
-    cs_holds = _direction(ctx, "Jz", rs, (0, 1), -1, "CS") and all(
-        _about(c, 0.095) for c in cs.change[:2]
+    cs_falls = _direction(ctx, "Jz", rs, (0, 1), -1, "CS")
+    cs_about = all(_about(c, 0.095) for c in cs.change[:2])
+    cs_word = (
+        "the statement holds"
+        if cs_falls and cs_about
+        else "omega_sigma_1, omega_sigma_2 do fall, but not by about 9.5%"
+        if cs_falls
+        else "the statement does not hold either"
     )
     text = (
         f"CM fixed: {_changes(ctx, 'Jz', rs)} (Jz adds stiffness and no mass: by Rayleigh's "
-        f"principle no frequency can fall); CS = CM + zM^2 Jz fixed instead: "
-        f"{_changes(ctx, 'Jz', rs, 'CS')}, under which reading the statement "
-        f"{'holds' if cs_holds else 'does not hold either'}"
+        f"principle no frequency can fall); CS = CM + zM^2 Jz fixed instead (CM kept above "
+        f"{CM_FLOOR:.0%} of its basic value): {_changes(ctx, 'Jz', rs, 'CS')}, under which "
+        f"reading {cs_word}"
     )
     return Outcome(holds, text)
 
@@ -112,7 +122,7 @@ def _jz_w3(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     var = ctx.study.variation("Jz", rs)
     cs = ctx.study.variation("Jz", rs, "CS")
     text = (
-        f"w3 changes {_pct(var.change[2])} with CM fixed, {_pct(cs.change[2])} with CS fixed "
+        f"omega_sigma_3 changes {_pct(var.change[2])} with CM fixed, {_pct(cs.change[2])} with CS fixed "
         f"(negligible: below {NEGLIGIBLE:.0%})"
     )
     return Outcome(abs(var.change[2]) < NEGLIGIBLE, text)
@@ -157,7 +167,7 @@ def _conclusion_1(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     rest = max(eff["m"], eff["ThetaM"], eff["Jd"])
     holds = eff["Jz"] > eff["CM"] > rest and rest < NEGLIGIBLE
     text = (
-        "the strong axis is z (Jz = 1.654 > Jy = 0.277 m^4); largest |change| of w1..w3: "
+        "the strong axis is z (Jz = 1.654 > Jy = 0.277 m^4); largest |change| of omega_sigma_1..3: "
         + ", ".join(f"{p} {v:.2%}" for p, v in eff.items())
         + f" (negligible: below {NEGLIGIBLE:.0%})"
     )
@@ -168,46 +178,49 @@ FREQUENCY_CLAIMS: tuple[Claim, ...] = (
     Claim(
         "only-Jz-CM",
         "3.1",
-        "only the variation of J_z and C_M has a considerable effect on ω_σi",
+        "only the variation of J_z and C_M has a considerable effect on $\\omega_{\\sigma i}$",
         None,
         _only_jz_cm,
     ),
     Claim(
         "Jz-decrease",
         "3.1",
-        "as J_z increases both ω_σ1 and ω_σ2 decrease to about 9.50%",
+        "as J_z increases both $\\omega_{\\sigma 1}$ and $\\omega_{\\sigma 2}$ decrease to about "
+        "9.50%",
         "Jz",
         _jz_decrease,
     ),
     Claim(
-        "Jz-w3", "3.1", "while the effect on ω_σ3 is negligible", "Jz", _jz_w3
+        "Jz-w3", "3.1", "while the effect on $\\omega_{\\sigma 3}$ is negligible", "Jz", _jz_w3
     ),
     Claim(
         "CM-increase",
         "3.1",
-        "the increase of C_M is associated with increase of all ω_σi",
+        "the increase of C_M is associated with increase of all $\\omega_{\\sigma i}$",
         "CM",
         _cm_increase,
     ),
     Claim(
         "CM-amounts",
         "3.1",
-        "more pronounced on ω_σ1 and ω_σ2 (≅5–7%) and less on ω_σ3 (∼1%)",
+        "more pronounced on $\\omega_{\\sigma 1}$ and $\\omega_{\\sigma 2}$ ($\\cong 5\\text{--}7\\%$) "
+        "and less on $\\omega_{\\sigma 3}$ ($\\sim 1\\%$)",
         "CM",
         _cm_amounts,
     ),
     Claim(
         "m-decrease",
         "3.1",
-        "if m is varied from 2000 to 2740 kp/m all ω_σi decrease from 1% to 5%, starting from "
-        "the higher mode",
+        "if m is varied from 2000 to 2740 kp/m all $\\omega_{\\sigma i}$ decrease from 1% to 5%, "
+        "starting from the higher mode",
         "m",
         _m_decrease,
     ),
     Claim(
         "ThetaM-decrease",
         "3.1",
-        "as Θ_M increases, ω_σ1 and ω_σ2 both decrease to about 2%, while ω_σ3 decreases by 7%",
+        "as Θ_M increases, $\\omega_{\\sigma 1}$ and $\\omega_{\\sigma 2}$ both decrease to about "
+        "2%, while $\\omega_{\\sigma 3}$ decreases by 7%",
         "ThetaM",
         _thetam_decrease,
     ),

@@ -1,5 +1,8 @@
 """The paper's statements on the forced response (Sec. 3.2, Conclusion 2), as predicates.
 
+A quoted text that the extraction of the paper splits (a figure caption inserted at a page
+break) has ``[...]`` at the break.
+
 Scopes (:data:`RESPONSE_SCOPES`): the paper's load cases (Table 1: ``P_z`` = 1500 kp at
 20..40 m/s and 50000 kp at 10..25 m/s, ``e`` = 1 and 2 m), and the same loads on a 1 m/s
 speed grid over the same speed ranges.  The evidence also says what the printed table
@@ -232,9 +235,9 @@ RESPONSE_CLAIMS: tuple[Claim, ...] = (
     _claim(
         "e-coupled-only",
         "3.2",
-        "This is not the case for the eccentricity e, the variation of which affects only "
-        "the coupled vibrations, i.e out-of-plane flexural and rotation, since its value "
-        "appears only in Φ_n(t), as given in Eq. (19b)",
+        "This is not the case for the eccentricity $e,$ the variation of which affects only "
+        "the [...] coupled vibrations, i.e out-of-plane flexural and rotation, since its "
+        "value appears only in $\\Phi_n(t)$, as given in Eq. (19b)",
         "e",
         _e_coupled_only,
     ),
@@ -249,7 +252,7 @@ RESPONSE_CLAIMS: tuple[Claim, ...] = (
         "max-positions",
         "3.2",
         "their maximum values occur for different load positions, depending on the "
-        "specific value of v",
+        "specific value of v .",
         "speed",
         _positions_differ,
     ),

@@ -3,14 +3,14 @@
 The paper varies one of ``Jz, Jd, CM, m, ThetaM`` at a time (the other four at their basic
 values, ``l``, ``Jy``, ``zM`` fixed) and plots the three first coupled frequencies
 ``omega_sigma_1..3`` (Fig. 3, not reproduced in the text).  Here they are the three lowest
-coupled frequencies over all ``n`` and both roots of Eq. (11)
-(:func:`ftvib.modes.ranked_coupled`), sampled on a geometric grid over a range of the
-parameter.
+coupled frequencies over all ``n`` and both roots of Eq. (11), computed by
+:func:`ftvib.parametric.sweep` on a geometric grid over a range of the parameter.
 
 Ranges: the paper prints one, ``m`` from 2000 to 2740 kp s^2/m^2; the others are not
 printed (Fig. 3 is missing from the text).  :data:`RANGE_SETS` are the ranges tried: the
-``primary`` set (``m`` as printed, the others 0.5x..2x the basic value) and others, so that
-a verdict can be said to hold, or not, for every reasonable range.
+``primary`` set is the parametric study's (:data:`ftvib.parametric.PAPER_M_RANGE` for ``m``,
+:data:`ftvib.parametric.RANGE_FACTORS` times the basic value for the others), the others
+are there so that a verdict can be said to hold, or not, for every reasonable range.
 
 Two readings of "``Jz`` varies": ``CM`` held fixed (the paper lists ``CM`` among the basic
 values) or ``CS = CM + zM^2 Jz`` held fixed, ``CM = CS0 - zM^2 Jz``; the second needs
@@ -26,11 +26,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ftvib.model import Beam
-from ftvib.modes import ranked_coupled
+from ftvib.parametric import FIG3_PARAMETERS, PAPER_M_RANGE, RANGE_FACTORS, sweep
 from ftvib.units import KP
 
 #: The parameters varied in Sec. 3.1.
-STUDY_PARAMETERS: tuple[str, ...] = ("Jz", "Jd", "CM", "m", "ThetaM")
+STUDY_PARAMETERS: tuple[str, ...] = FIG3_PARAMETERS
 
 #: Number of coupled frequencies studied (omega_sigma_1..3).
 N_FREQUENCIES = 3
@@ -43,7 +43,7 @@ N_POINTS = 9
 CM_FLOOR = 0.1
 
 #: The paper's printed range of m (kp s^2/m^2), Sec. 3.1.
-PAPER_M_RANGE_KP = (2000.0, 2740.0)
+PAPER_M_RANGE_KP: tuple[float, float] = PAPER_M_RANGE
 
 
 @dataclass(frozen=True)
@@ -84,8 +84,10 @@ def _uniform(lo: float, hi: float) -> dict[str, tuple[float, float]]:
 RANGE_SETS: tuple[RangeSet, ...] = (
     RangeSet(
         "primary",
-        "m 2000..2740 kp s^2/m^2 as printed; the others 0.5x..2x the basic value (not printed)",
-        _uniform(0.5, 2.0),
+        f"m {PAPER_M_RANGE_KP[0]:g}..{PAPER_M_RANGE_KP[1]:g} kp s^2/m^2 as printed; the others "
+        f"{RANGE_FACTORS[0]:g}x..{RANGE_FACTORS[1]:g}x the basic value (not printed), as in "
+        "ftvib.parametric",
+        _uniform(*RANGE_FACTORS),
         PAPER_M_RANGE_KP,
     ),
     RangeSet("narrow", "every parameter 0.8x..1.25x the basic value", _uniform(0.8, 1.25)),
@@ -99,11 +101,6 @@ RANGE_SETS: tuple[RangeSet, ...] = (
         "upper half", "every parameter 1x..2x the basic value (increases only)", _uniform(1.0, 2.0)
     ),
 )
-
-
-def omega_sigma(beam: Beam) -> np.ndarray:
-    """``omega_sigma_1..3`` (rad/s): the three lowest coupled frequencies."""
-    return np.array([w for _, _, w, _ in ranked_coupled(beam, N_FREQUENCIES)])
 
 
 @dataclass(frozen=True)
@@ -159,15 +156,8 @@ class FrequencyStudy:
             if hold == "CS":
                 if parameter != "Jz":
                     raise ValueError("the CS-fixed reading applies to Jz only")
-                CS0 = b.CS
-                hi = min(hi, (CS0 - CM_FLOOR * b.CM) / b.zM**2)
+                hi = min(hi, (b.CS - CM_FLOOR * b.CM) / b.zM**2)
             values = np.geomspace(lo, hi, N_POINTS)
-            omegas = []
-            for value in values:
-                if hold == "CS":
-                    beam = b.with_(Jz=float(value), CM=float(CS0 - b.zM**2 * value))
-                else:
-                    beam = b.with_(**{parameter: float(value)})
-                omegas.append(omega_sigma(beam))
-            self._cache[key] = Variation(parameter, hold, values, np.array(omegas))
+            result = sweep(parameter, values, b, N_FREQUENCIES, hold)
+            self._cache[key] = Variation(parameter, hold, values, result.omega)
         return self._cache[key]

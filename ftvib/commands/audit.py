@@ -1,18 +1,44 @@
-"""``ftvib audit``: not implemented yet."""
+"""``ftvib audit``: reproducibility audit of the paper's printed inputs, Table 1 and claims.
+
+Runs :func:`ftvib.audit.run_audit` for the beam of ``--config`` (default the paper's
+bridge) and prints the five parts (consistency, dependencies, fits, claims, variants) as
+text, or with ``--json`` the document of issue 6.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 
+from ftvib.commands._common import (
+    add_config_argument,
+    add_json_argument,
+    load_from_args,
+    print_json,
+)
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``audit`` parser."""
-    p = sub.add_parser("audit", help="(not implemented yet)")
+    p = sub.add_parser(
+        "audit",
+        help="audit the paper: Table 1 consistency, dependencies, fits, claims, model variants",
+        description=__doc__.splitlines()[0],
+    )
+    add_config_argument(p)
+    add_json_argument(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Say that the command does not exist yet."""
-    sys.stderr.write("ftvib: error: audit: not implemented yet\n")
-    return 2
+    """Run the audit and print it."""
+    from ftvib.audit import run_audit
+    from ftvib.audit.text import format_report
+
+    config = load_from_args(args)
+    report = run_audit(config)
+    if args.json:
+        print_json(report.to_json())
+    else:
+        sys.stdout.write(format_report(report, config.source_name))
+    return 0

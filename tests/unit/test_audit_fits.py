@@ -1,0 +1,92 @@
+"""Unit tests of the single-input fits (:mod:`ftvib.audit.fits`, :mod:`ftvib.audit.minimise`).
+
+Coverage: golden-section search finds a known minimum; on a synthetic moving-force model
+(quasi-static deflection times the dynamic factor ``1 / (1 - alpha^2)``, regression-free:
+the model is defined here) a table computed with ``m`` changed by 30 % and rounded like
+Table 1 leads the fit of ``w`` to ``m`` and its true value, explained to the rounding level
+and standing out; a uniformly scaled table is explained by no frequency-changing input;
+inputs the synthetic ``w`` contains only as ``E Jy`` are reported as equivalent.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from ftvib.audit.cases import LoadCases, at_cases, cases_of
+from ftvib.audit.fits import column_verdicts, fit_columns, fit_parameter
+from ftvib.audit.minimise import golden_section
+from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
+from ftvib.model import Beam, paper_beam
+from ftvib.units import KP
+
+
+def synthetic(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
+    """Midspan static deflection times the moving-force dynamic factor (first mode only)."""
+    l = beam.span
+    omega1 = (math.pi / l) ** 2 * math.sqrt(beam.E * beam.Jy / beam.m)
+    alpha = math.pi * cases.speed / (l * omega1)
+    w = cases.P * l**3 / (48 * beam.E * beam.Jy) / (1 - alpha**2)
+    k_t = beam.G * beam.Jd + beam.E * beam.CM * (math.pi / l) ** 2
+    theta = cases.e * cases.P * l / (4 * k_t) * 1e-2
+    return {"w": w, "v": -theta * beam.zM, "theta": theta}
+
+
+def rounded_table(beam: Beam) -> PrintedTable:
+    t = load_table1()
+    out = synthetic(beam, cases_of(t))
+    for col in COLUMNS:
+        step = 2.0 * t.half_units[col]
+        t = t.with_values(col, np.round(out[col] / step) * step)
+    return t
+
+
+def test_golden_section_finds_minimum() -> None:
+    x, fx = golden_section(lambda s: (s - 0.3) ** 2 + 1.0, -2.0, 2.0, tol=1e-8)
+    assert x == pytest.approx(0.3, abs=1e-7)
+    assert fx == pytest.approx(1.0)
+
+
+def test_fit_recovers_changed_mass() -> None:
+    beam = paper_beam()
+    true_m = 1.3 * beam.m
+    table = rounded_table(beam.with_(m=true_m))
+    model = at_cases(synthetic, cases_of(table))
+    deps = {"w": ["span", "E", "Jy", "m"], "v": [], "theta": []}
+    fits = fit_columns(model, beam, table, deps)
+    best = fits[0]
+    assert best.column == "w" and best.parameter == "m"
+    # Fitted value in kp s^2/m^2: the true value within the rounding uncertainty (plus the
+    # golden-section tolerance 1e-5 in ln m).
+    assert abs(best.fitted - true_m / KP) <= best.uncertainty + 1e-4 * best.fitted
+    assert best.uncertainty < 0.05 * best.fitted
+    verdict = column_verdicts(fits, table, model(beam))[0]
+    assert verdict.explained and verdict.stands_out
+    assert "one input explains" in verdict.text
+
+
+def test_uniform_scale_is_not_explained_by_frequency_parameter() -> None:
+    beam = paper_beam()
+    table = rounded_table(beam)
+    table = table.with_values("w", np.round(1.3 * table.values["w"], 5))
+    model = at_cases(synthetic, cases_of(table))
+    fit = fit_parameter(model, beam, table, "m", ("w",))[0]
+    # m changes only the dynamic factor, never a uniform 1.3: the residual stays far above
+    # the rounding level (about 0.3 % for this table).
+    assert fit.rms_after > 0.02 and not fit.explains
+    verdict = column_verdicts([fit], table, model(beam))[0]
+    assert verdict.uniform_factor == pytest.approx(1.3, rel=1e-2)
+    assert "no single input explains" in verdict.text
+
+
+def test_product_inputs_are_equivalent() -> None:
+    beam = paper_beam()
+    table = rounded_table(beam.with_(E=0.8 * beam.E))
+    model = at_cases(synthetic, cases_of(table))
+    fits = fit_columns(model, beam, table, {"w": ["E", "Jy"], "v": [], "theta": []})
+    verdict = column_verdicts(fits, table, model(beam))[0]
+    assert verdict.best.ratio == pytest.approx(0.8, rel=1e-3)
+    assert verdict.equivalent == [fits[1].parameter]
+    assert verdict.explained
