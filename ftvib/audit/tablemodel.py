@@ -1,0 +1,90 @@
+"""This project's Table 1 model for the audit: the closed-form moving-load response.
+
+Wraps the batch evaluation behind :func:`ftvib.table1.compute_table1` (modal series of
+:mod:`ftvib.series`, extremes refined by :func:`ftvib.response.batch_extremes`, Eqs. 17-19)
+for arbitrary load cases, so that the audit can perturb ``P``, ``e`` and the speed, and
+optionally with a subset of the modes (``select``, used by the model variants) or with the
+free vibration after the load has left the span.  The extremes are those Table 1 prints:
+max ``w``, min ``v``, max ``theta`` at midspan (:data:`ftvib.table1.COLUMNS`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from ftvib.audit.cases import LoadCases, TableModel
+from ftvib.audit.context import PositionModel
+from ftvib.model import Beam
+
+#: ``select(series) -> series`` with some modes removed (see :mod:`ftvib.audit.variants`).
+Selection = Callable[[object], object]
+
+
+def table_extremes(
+    beam: Beam,
+    cases: LoadCases,
+    *,
+    modes: int | None = None,
+    select: Selection | None = None,
+    t_after_exit: float = 0.0,
+) -> dict[str, dict[str, np.ndarray]]:
+    """Midspan extremes of every case.
+
+    Parameters
+    ----------
+    beam : Beam
+        The beam.
+    cases : LoadCases
+        Load cases (SI).
+    modes : int, optional
+        Half-wave numbers ``n = 1..modes`` (default :data:`ftvib.series.DEFAULT_MODES`).
+    select : callable, optional
+        Applied to the :class:`ftvib.series.ModalSeries` before evaluation.
+    t_after_exit : float
+        Also search the free vibration for this long after the load left the span (s).
+
+    Returns
+    -------
+    dict
+        ``{"w"|"v"|"theta": {"value": (S,), "x_load": (S,)}}``: the extreme Table 1 prints
+        and the load position (m) at which it occurs.
+    """
+    from ftvib.response import auto_times, batch_extremes, time_grid
+    from ftvib.series import DEFAULT_MODES, check_modes, modal_series
+    from ftvib.table1 import COLUMNS
+
+    N = DEFAULT_MODES if modes is None else check_modes(modes)
+    series = modal_series(beam, N, 0.5 * beam.span)
+    if select is not None:
+        series = select(series)
+    c = np.asarray(cases.speed, dtype=float)
+    n_pass = auto_times(series, float(beam.span / c.min()))
+    t = time_grid(beam.span, c, n_pass, t_after_exit)
+    ext = batch_extremes(series, cases.P, cases.e, c, t, [N])
+    return {
+        q: {"value": np.asarray(ext[(q, N)][kind]), "x_load": c * ext[(q, N)][f"t_{kind}"]}
+        for q, kind in COLUMNS.items()
+    }
+
+
+def response_model(
+    modes: int | None = None, select: Selection | None = None, t_after_exit: float = 0.0
+) -> TableModel:
+    """A :data:`~ftvib.audit.cases.TableModel` from :func:`table_extremes`."""
+
+    def model(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
+        ext = table_extremes(beam, cases, modes=modes, select=select, t_after_exit=t_after_exit)
+        return {q: d["value"] for q, d in ext.items()}
+
+    return model
+
+
+def position_model(modes: int | None = None) -> PositionModel:
+    """Load positions at the extremes, from :func:`table_extremes`."""
+
+    def positions(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
+        return {q: d["x_load"] for q, d in table_extremes(beam, cases, modes=modes).items()}
+
+    return positions
