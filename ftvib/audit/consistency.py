@@ -25,7 +25,7 @@ agree on (the intersection of their intervals).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from itertools import combinations
 
 import numpy as np
@@ -87,11 +87,37 @@ class Violation:
 
 
 @dataclass(frozen=True)
+class MissingEntry:
+    """An entry missing from (or illegible in) the table, and what the laws imply for it.
+
+    Attributes
+    ----------
+    row : int
+        Row index.
+    column : str
+        Column.
+    implied : float or None
+        The implied value (None if no printed entry of the column shares its speed).
+    implied_range : tuple of float or None
+        The implied interval.
+    note : str
+        Plain-language explanation.
+    """
+
+    row: int
+    column: str
+    implied: float | None
+    implied_range: tuple[float, float] | None
+    note: str
+
+
+@dataclass(frozen=True)
 class ConsistencyResult:
-    """All relations checked and the entries that break them."""
+    """All relations checked, the entries that break them and the missing entries."""
 
     relations: list[Relation]
     violations: list[Violation]
+    missing: list[MissingEntry] = field(default_factory=list)
 
     @property
     def n_failed(self) -> int:
@@ -174,7 +200,44 @@ def check_consistency(table: PrintedTable) -> ConsistencyResult:
             ]
             relations.extend(rels)
             violations.extend(_blame(table, column, rows, u, rels))
-    return ConsistencyResult(relations=relations, violations=violations)
+    return ConsistencyResult(relations, violations, _implied_missing(table, violations))
+
+
+def _implied_missing(table: PrintedTable, violations: list[Violation]) -> list[MissingEntry]:
+    """What the printed (and not blamed) entries at the same speed imply for a missing one."""
+    blamed = {(v.row, v.column) for v in violations if v.decided}
+    out = []
+    for column in COLUMNS:
+        present = table.present(column)
+        scale = load_scale(table, column)
+        for i in np.flatnonzero(~present):
+            others = [
+                j
+                for j in np.flatnonzero(present)
+                if table.speed[j] == table.speed[i] and (j, column) not in blamed
+            ]
+            where = _describe(table, i)
+            if not others:
+                out.append(
+                    MissingEntry(
+                        int(i),
+                        column,
+                        None,
+                        None,
+                        f"{column} at {where}: missing, and no printed entry shares its speed",
+                    )
+                )
+                continue
+            u = [_u_interval(table, column, j) for j in others]
+            lo, hi = max(a for a, _ in u), min(b for _, b in u)
+            ilo, ihi = sorted((float(lo * scale[i]), float(hi * scale[i])))
+            note = (
+                f"{column} at {where} is missing (illegible in the source); the laws and the "
+                f"{len(others)} printed entr{'y' if len(others) == 1 else 'ies'} at the same "
+                f"speed imply {0.5 * (ilo + ihi):.5f} (interval [{ilo:.6g}, {ihi:.6g}])"
+            )
+            out.append(MissingEntry(int(i), column, 0.5 * (ilo + ihi), (ilo, ihi), note))
+    return out
 
 
 def _blame(
@@ -206,7 +269,7 @@ def _blame(
             hi = min(u[j][1] for j in others)
             if lo > hi:  # the others disagree among themselves too: no single implied value
                 lo = hi = float("nan")
-            ilo, ihi = sorted((lo * scale[i], hi * scale[i]))
+            ilo, ihi = sorted((float(lo * scale[i]), float(hi * scale[i])))
             note = (
                 f"{column} at {_describe(table, i)} breaks {bad[i]} of its {total[i]} relations "
                 f"(same speed, {'linear in P, independent of e' if column == 'w' else 'linear in e P'}); "
@@ -216,7 +279,7 @@ def _blame(
             out.append(Violation(i, column, float(y[i]), 0.5 * (ilo + ihi), (ilo, ihi), True, note))
         elif bad[i] and not any(j in blamed for j in partners[i]):
             j = partners[i][0]
-            ilo, ihi = sorted((u[j][0] * scale[i], u[j][1] * scale[i]))
+            ilo, ihi = sorted((float(u[j][0] * scale[i]), float(u[j][1] * scale[i])))
             note = (
                 f"{column} at {_describe(table, i)} and at {_describe(table, j)} disagree "
                 f"(ratio {scale[i] / scale[j]:g} required); undecidable which is wrong: "
@@ -225,4 +288,19 @@ def _blame(
             out.append(
                 Violation(i, column, float(y[i]), 0.5 * (ilo + ihi), (ilo, ihi), False, note)
             )
+    return out
+
+
+def without_blamed(table: PrintedTable, result: ConsistencyResult) -> PrintedTable:
+    """The table with every entry the majority rule blames set to missing (NaN).
+
+    The fits and the model variants use this table: an entry the table itself contradicts
+    would otherwise pull every fit towards a transcription error.
+    """
+    out = table
+    for v in result.violations:
+        if v.decided:
+            col = out.values[v.column].copy()
+            col[v.row] = np.nan
+            out = out.with_values(v.column, col)
     return out

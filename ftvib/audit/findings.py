@@ -17,10 +17,11 @@ from typing import Any
 
 from ftvib.audit.cases import TableModel, at_cases, cases_of
 from ftvib.audit.claims import HOLDS, UNCHECKED, ClaimResult, check_claims
-from ftvib.audit.consistency import ConsistencyResult, check_consistency
+from ftvib.audit.consistency import ConsistencyResult, check_consistency, without_blamed
 from ftvib.audit.context import ClaimContext, PositionModel
 from ftvib.audit.dependencies import INPUTS, Dependencies, dependencies
-from ftvib.audit.fits import ColumnVerdict, Fit, column_verdicts, fit_columns
+from ftvib.audit.explain import ColumnVerdict, column_verdicts
+from ftvib.audit.fits import Fit, fit_columns
 from ftvib.audit.freqstudy import FrequencyStudy
 from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
 from ftvib.audit.variants import VariantResult
@@ -50,7 +51,8 @@ class AuditReport:
     dependencies : Dependencies
         Step 2.
     fits : list of Fit
-        Step 3, grouped by column, each group ranked by residual after the fit.
+        Step 3, grouped by column, each group ranked by residual after the fit; fitted to
+        the printed table without the entries step 1 blames (as are the variants).
     fit_verdicts : list of ColumnVerdict
         Step 3, one verdict per column.
     claims : list of ClaimResult
@@ -120,6 +122,7 @@ class AuditReport:
         """The findings in plain words, one sentence or two each."""
         out = [_consistency_line(self.consistency)]
         out.extend(v.note for v in self.consistency.violations)
+        out.extend(m.note for m in self.consistency.missing)
         out.append(_dependency_line(self.dependencies))
         out.extend(v.text for v in self.fit_verdicts)
         out.append(_claims_line(self.claims))
@@ -235,14 +238,15 @@ def run_audit(
     seconds["dependencies"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     beam_model = at_cases(model, cases)
-    fits = fit_columns(beam_model, beam, table, deps.symbolic)
-    verdicts = column_verdicts(fits, table, beam_model(beam))
+    fit_table = without_blamed(table, consistency)
+    fits = fit_columns(beam_model, beam, fit_table, deps.symbolic)
+    verdicts = column_verdicts(fits, fit_table, beam_model(beam), beam_model, beam)
     seconds["fits"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     ctx = ClaimContext(beam, FrequencyStudy(beam), table, model, positions)
     claims = check_claims(ctx)
     seconds["claims"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    results = compute_variants(beam, table) if variants else []
+    results = compute_variants(beam, fit_table) if variants else []
     seconds["variants"] = time.perf_counter() - t0
     return AuditReport(beam, table, consistency, deps, fits, verdicts, claims, results, seconds)

@@ -21,13 +21,14 @@ Uncertainty from the rounding of the printed digits: each ``y_i`` is known to ``
 A fit *explains* a column when its rms relative residual is at most
 :data:`EXPLAIN_FACTOR` times the rounding level of the column (the rms of
 ``h_i / (sqrt 3 |y_i|)``, what rounding alone leaves for an exact model), and the minimum
-lies inside the searched range.
+lies inside the searched range.  What the fits of a column say together (which input, if
+any, explains it) is :mod:`ftvib.audit.explain`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -52,9 +53,6 @@ JACOBIAN_STEP = 1e-4
 
 #: A fit explains a column when its rms residual is at most this times the rounding level.
 EXPLAIN_FACTOR = 2.0
-
-#: A best fit stands out when the next-best residual is at least this times larger.
-STANDOUT_RATIO = 2.0
 
 
 @dataclass(frozen=True)
@@ -83,6 +81,9 @@ class Fit:
         The minimum lies at an end of the searched range.
     explains : bool
         The fit leaves residuals at the rounding level (see module docstring).
+    rms_all : dict of str to float
+        Rms relative residual of every column at the fitted value (the side effects of the
+        change on the other columns).
     """
 
     column: str
@@ -96,50 +97,12 @@ class Fit:
     rms_after: float
     at_bound: bool
     explains: bool
+    rms_all: dict[str, float] = field(default_factory=dict)
 
     @property
     def ratio(self) -> float:
         """``fitted / printed``."""
         return self.fitted / self.printed
-
-
-@dataclass(frozen=True)
-class ColumnVerdict:
-    """What the fits say about one column.
-
-    Attributes
-    ----------
-    column : str
-        The column.
-    rounding_level : float
-        Rms relative residual rounding alone would leave.
-    best : Fit or None
-        The fit with the smallest residual.
-    explained : bool
-        The best fit explains the column.
-    stands_out : bool
-        The best fit's residual is :data:`STANDOUT_RATIO` times below every fit of a
-        parameter that is not equivalent to it.
-    equivalent : list of str
-        Parameters whose fits are indistinguishable from the best one (same residual and
-        same relative change, e.g. ``E`` and ``Jy``, which ``w`` contains only as ``E Jy``).
-    uniform_factor : float
-        The factor ``s`` minimising the residual of ``s f(p_0)`` (a uniform scale, which
-        no frequency-changing input reproduces exactly), and ``uniform_rms`` its residual.
-    uniform_rms : float
-    text : str
-        Plain-language verdict.
-    """
-
-    column: str
-    rounding_level: float
-    best: Fit | None
-    explained: bool
-    stands_out: bool
-    equivalent: list[str]
-    uniform_factor: float
-    uniform_rms: float
-    text: str
 
 
 def paper_unit_factor(name: str) -> float:
@@ -223,6 +186,11 @@ def fit_parameter(
         s_best, s_value, at_bound = scan_then_refine(sampled, grid, objective, tol=LOG_TOL)
         p_fit = ev.p0 * math.exp(s_best)
         unc = _uncertainty(ev, s_best, column, table) * p_fit
+        at_fit = ev(s_best)
+        rms_all = {
+            c: rms_relative(at_fit[c], table.values[c]) if at_fit is not None else float("nan")
+            for c in COLUMNS
+        }
         fits.append(
             Fit(
                 column=column,
@@ -237,6 +205,7 @@ def fit_parameter(
                 at_bound=at_bound,
                 explains=(not at_bound)
                 and math.sqrt(s_value) <= EXPLAIN_FACTOR * rounding_level(table, column),
+                rms_all=rms_all,
             )
         )
     return fits
@@ -281,65 +250,3 @@ def fit_columns(
 def rank(fits: list[Fit]) -> list[Fit]:
     """Fits grouped by column (table order), each group by residual after the fit."""
     return sorted(fits, key=lambda f: (COLUMNS.index(f.column), f.rms_after))
-
-
-def uniform_factor(f: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """The scale ``s`` minimising the relative residual of ``s f``, and that residual."""
-    mask = np.isfinite(y) & (y != 0)
-    q = f[mask] / y[mask]
-    s = float(np.sum(q) / np.sum(q**2))
-    return s, rms_relative(s * f, y)
-
-
-def column_verdicts(
-    fits: list[Fit], table: PrintedTable, baseline: dict[str, np.ndarray]
-) -> list[ColumnVerdict]:
-    """Say for each column whether one input explains it (see :class:`ColumnVerdict`)."""
-    out = []
-    for column in COLUMNS:
-        group = [f for f in fits if f.column == column]
-        level = rounding_level(table, column)
-        s, s_rms = uniform_factor(np.asarray(baseline[column]), table.values[column])
-        if not group:
-            out.append(ColumnVerdict(column, level, None, False, False, [], s, s_rms, "no fits"))
-            continue
-        best = group[0]
-        same = [
-            f.parameter
-            for f in group[1:]
-            if math.isclose(f.rms_after, best.rms_after, rel_tol=1e-3, abs_tol=1e-9)
-            and math.isclose(abs(math.log(f.ratio)), abs(math.log(best.ratio)), rel_tol=1e-3)
-        ]
-        others = [f for f in group[1:] if f.parameter not in same]
-        stands_out = not others or others[0].rms_after >= STANDOUT_RATIO * best.rms_after
-        out.append(
-            ColumnVerdict(
-                column, level, best, best.explains, stands_out, same, s, s_rms,
-                _verdict_text(column, best, same, stands_out, level, s, s_rms),
-            )
-        )  # fmt: skip
-    return out
-
-
-def _verdict_text(
-    column: str,
-    best: Fit,
-    same: list[str],
-    stands_out: bool,
-    level: float,
-    s: float,
-    s_rms: float,
-) -> str:
-    names = " (or equivalently " + ", ".join(same) + ")" if same else ""
-    move = (
-        f"{best.parameter}{names} = {best.fitted:.4g} +- {best.uncertainty:.2g} {best.unit} "
-        f"instead of {best.printed:.4g} ({'assumed' if best.assumed else 'printed'}; "
-        f"x{best.ratio:.3f}) takes the rms residual from {best.rms_before:.2%} to "
-        f"{best.rms_after:.2%} (rounding level {level:.2%})"
-    )
-    uniform = f"; a uniform factor {s:.3f} on every entry would leave {s_rms:.2%}"
-    if best.explains and stands_out:
-        return f"{column}: one input explains the column: {move}{uniform}"
-    if best.explains:
-        return f"{column}: several inputs explain the column equally; best {move}{uniform}"
-    return f"{column}: no single input explains the column; best {move}{uniform}"

@@ -60,6 +60,8 @@ def _consistency(report: AuditReport) -> str:
             f"({'blamed' if v.decided else 'undecidable'})"
         )
         lines.append(_wrap(v.note, "        "))
+    for m in c.missing:
+        lines.append(_wrap(m.note))
     return "\n".join(lines)
 
 

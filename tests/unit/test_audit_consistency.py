@@ -3,7 +3,7 @@
 Coverage: a table that obeys the laws exactly (after rounding to the printed digits) has no
 violation; one transposed entry in a group of four is blamed, with the true value implied;
 a disagreement in a group of two is undecidable and lists both entries; a missing entry
-takes part in no relation; half-units follow the printed digits.
+takes part in no relation and gets the value the laws imply; half-units follow the printed digits.
 """
 
 from __future__ import annotations
@@ -88,3 +88,8 @@ def test_missing_entry_is_skipped() -> None:
     result = check_consistency(t)
     assert {r.column for r in result.relations} == {"w", "v"}
     assert result.violations == []
+    # ... but the laws imply it: theta(e=2) = 2 theta(e=1) = 0.00042 +- 1e-5.
+    (missing,) = result.missing
+    assert (missing.row, missing.column) == (1, "theta")
+    assert missing.implied == pytest.approx(0.00042)
+    assert missing.implied_range == pytest.approx((0.00041, 0.00043))

@@ -5,7 +5,8 @@ Coverage: golden-section search finds a known minimum; on a synthetic moving-for
 the model is defined here) a table computed with ``m`` changed by 30 % and rounded like
 Table 1 leads the fit of ``w`` to ``m`` and its true value, explained to the rounding level
 and standing out; a uniformly scaled table is explained by no frequency-changing input;
-inputs the synthetic ``w`` contains only as ``E Jy`` are reported as equivalent.
+inputs the synthetic ``w`` contains only as ``E Jy`` are reported as equivalent and told
+apart by the other columns; a one-digit misprint of a printed input is found.
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ import numpy as np
 import pytest
 
 from ftvib.audit.cases import LoadCases, at_cases, cases_of
-from ftvib.audit.fits import column_verdicts, fit_columns, fit_parameter
+from ftvib.audit.explain import column_verdicts, numeral, one_digit_edits
+from ftvib.audit.fits import fit_columns, fit_parameter
 from ftvib.audit.minimise import golden_section
 from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
 from ftvib.model import Beam, paper_beam
@@ -30,7 +32,7 @@ def synthetic(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
     alpha = math.pi * cases.speed / (l * omega1)
     w = cases.P * l**3 / (48 * beam.E * beam.Jy) / (1 - alpha**2)
     k_t = beam.G * beam.Jd + beam.E * beam.CM * (math.pi / l) ** 2
-    theta = cases.e * cases.P * l / (4 * k_t) * 1e-2
+    theta = cases.e * cases.P * l / (4 * k_t)
     return {"w": w, "v": -theta * beam.zM, "theta": theta}
 
 
@@ -64,7 +66,8 @@ def test_fit_recovers_changed_mass() -> None:
     assert best.uncertainty < 0.05 * best.fitted
     verdict = column_verdicts(fits, table, model(beam))[0]
     assert verdict.explained and verdict.stands_out
-    assert "one input explains" in verdict.text
+    assert verdict.consistent[0].parameter == "m"
+    assert "m is the one input that explains w" in verdict.text
 
 
 def test_uniform_scale_is_not_explained_by_frequency_parameter() -> None:
@@ -88,5 +91,37 @@ def test_product_inputs_are_equivalent() -> None:
     fits = fit_columns(model, beam, table, {"w": ["E", "Jy"], "v": [], "theta": []})
     verdict = column_verdicts(fits, table, model(beam))[0]
     assert verdict.best.ratio == pytest.approx(0.8, rel=1e-3)
-    assert verdict.equivalent == [fits[1].parameter]
+    assert verdict.equivalent == {"E": ["Jy"], "Jy": ["E"]}
     assert verdict.explained
+
+
+def test_other_columns_tell_equivalent_inputs_apart() -> None:
+    # The synthetic v and theta contain E (through E CM) but not Jy: a table with Jy
+    # changed is explained in w by E and Jy alike, but E spoils v and theta.
+    beam = paper_beam()
+    table = rounded_table(beam.with_(Jy=0.8 * beam.Jy))
+    model = at_cases(synthetic, cases_of(table))
+    fits = fit_columns(model, beam, table, {"w": ["E", "Jy"], "v": [], "theta": []})
+    verdict = column_verdicts(fits, table, model(beam), model, beam)[0]
+    assert {f.parameter for f in verdict.explaining} == {"E", "Jy"}
+    assert [f.parameter for f in verdict.consistent] == ["Jy"]
+    assert verdict.stands_out
+    assert "E at that value spoils the other columns" in verdict.text
+
+
+def test_misprint_candidate_found() -> None:
+    # Jy printed 0.277, table computed with 0.227 (one digit replaced).
+    beam = paper_beam()
+    table = rounded_table(beam.with_(Jy=0.227))
+    model = at_cases(synthetic, cases_of(table))
+    fits = fit_columns(model, beam, table, {"w": ["Jy"], "v": [], "theta": []})
+    verdict = column_verdicts(fits, table, model(beam), model, beam)[0]
+    assert [(m.printed, m.candidate) for m in verdict.misprints] == [("0.277", "0.227")]
+
+
+def test_one_digit_edits() -> None:
+    assert numeral(6e-05) == "0.00006" and numeral(1476.6) == "1476.6" and numeral(50.0) == "50"
+    edits = one_digit_edits("0.277")
+    assert "0.227" in edits and "0.727" in edits and "0.772" not in edits
+    assert "2.077" not in edits  # swapping across the decimal point is not a digit swap
+    assert all(len(e) == 5 for e in edits)
