@@ -236,6 +236,19 @@ def _with_text(v: ColumnVerdict, basic: dict[str, float]) -> ColumnVerdict:
         + "; ".join(f"{_move(f)} leaves {f.rms_after:.2%}" for f in v.explaining)
         + "."
     ]
+    pairs = sorted(
+        {
+            tuple(sorted((f.parameter, g)))
+            for f in v.explaining
+            for g in v.equivalent.get(f.parameter, [])
+        }
+    )
+    if pairs:
+        parts.append(
+            "Indistinguishable in this column (they enter it only together): "
+            + ", ".join(f"{a} and {b}" for a, b in pairs)
+            + "."
+        )
     inconsistent = [f for f in v.explaining if f not in v.consistent]
     for f in inconsistent:
         worse = ", ".join(

@@ -24,6 +24,7 @@ from ftvib.audit.explain import ColumnVerdict, column_verdicts
 from ftvib.audit.fits import Fit, fit_columns
 from ftvib.audit.freqstudy import FrequencyStudy
 from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
+from ftvib.audit.reconcile import Reconciliation, reconcile
 from ftvib.audit.variants import VariantResult
 from ftvib.model import Beam
 
@@ -55,6 +56,8 @@ class AuditReport:
         the printed table without the entries step 1 blames (as are the variants).
     fit_verdicts : list of ColumnVerdict
         Step 3, one verdict per column.
+    reconciliation : Reconciliation
+        Step 3: the inputs changed to reach agreement and the deviations with the changes.
     claims : list of ClaimResult
         Step 4.
     variants : list of VariantResult
@@ -69,6 +72,7 @@ class AuditReport:
     dependencies: Dependencies
     fits: list[Fit]
     fit_verdicts: list[ColumnVerdict]
+    reconciliation: Reconciliation
     claims: list[ClaimResult]
     variants: list[VariantResult]
     seconds: dict[str, float] = field(default_factory=dict)
@@ -125,6 +129,7 @@ class AuditReport:
         out.extend(m.note for m in self.consistency.missing)
         out.append(_dependency_line(self.dependencies))
         out.extend(v.text for v in self.fit_verdicts)
+        out.append(self.reconciliation.text())
         out.append(_claims_line(self.claims))
         out.extend(
             f'Claim not supported ({r.claim.section}): "{r.claim.text}"'
@@ -176,13 +181,21 @@ def _variant_lines(variants: list[VariantResult]) -> list[str]:
     if not variants:
         return []
     out = []
+    basic = variants[0]
     for c in COLUMNS:
         ok = [v for v in variants if v.rms.get(c) is not None and math.isfinite(v.rms[c])]
-        if ok:
-            best = min(ok, key=lambda v: v.rms[c])
+        if not ok or basic.rms.get(c) is None:
+            continue
+        best = min(ok, key=lambda v: v.rms[c])
+        if best.rms[c] >= basic.rms[c] * (1.0 - 1e-3):
+            out.append(
+                f"Model variants, {c}: no reading reproduces Table 1 better than the basic one "
+                f"(rms relative deviation {basic.rms[c]:.2%})."
+            )
+        else:
             out.append(
                 f"Model variants, {c}: best '{best.name}' (rms relative deviation "
-                f"{best.rms[c]:.2%}; basic reading {variants[0].rms.get(c, float('nan')):.2%})."
+                f"{best.rms[c]:.2%}; basic reading {basic.rms[c]:.2%})."
             )
     out.extend(f"Variant '{v.name}': {v.note}" for v in variants if v.note and not v.computable)
     return out
@@ -241,6 +254,7 @@ def run_audit(
     fit_table = without_blamed(table, consistency)
     fits = fit_columns(beam_model, beam, fit_table, deps.symbolic)
     verdicts = column_verdicts(fits, fit_table, beam_model(beam), beam_model, beam)
+    reconciliation = reconcile(verdicts, beam_model, beam, fit_table)
     seconds["fits"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     ctx = ClaimContext(beam, FrequencyStudy(beam), table, model, positions)
@@ -249,4 +263,6 @@ def run_audit(
     t0 = time.perf_counter()
     results = compute_variants(beam, fit_table) if variants else []
     seconds["variants"] = time.perf_counter() - t0
-    return AuditReport(beam, table, consistency, deps, fits, verdicts, claims, results, seconds)
+    return AuditReport(
+        beam, table, consistency, deps, fits, verdicts, reconciliation, claims, results, seconds
+    )

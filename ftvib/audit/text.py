@@ -90,6 +90,7 @@ def _fits(report: AuditReport) -> str:
         )
     lines.append("")
     lines.extend(_wrap(v.text) for v in report.fit_verdicts)
+    lines.append(_wrap(report.reconciliation.text()))
     return "\n".join(lines)
 
 
