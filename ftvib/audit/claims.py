@@ -102,13 +102,16 @@ def _jz_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     cs = ctx.study.variation("Jz", rs, "CS")
     cs_falls = _direction(ctx, "Jz", rs, (0, 1), -1, "CS")
     cs_about = all(_about(c, 0.095) for c in cs.change[:2])
-    cs_word = (
-        "the statement holds"
-        if cs_falls and cs_about
-        else "omega_sigma_1, omega_sigma_2 do fall, but not by about 9.5%"
-        if cs_falls
-        else "the statement does not hold either"
-    )
+    if cs_falls and cs_about:
+        cs_word = "the statement holds"
+    elif cs_falls:
+        cs_word = "omega_sigma_1, omega_sigma_2 do fall, but not by about 9.5%"
+    elif all(c < 0 for c in cs.change[:2]):
+        cs_word = (
+            "omega_sigma_1, omega_sigma_2 fall overall, but not monotonically nor by about 9.5%"
+        )
+    else:
+        cs_word = "the statement does not hold either"
     text = (
         f"CM fixed: {_changes(ctx, 'Jz', rs)} (Jz adds stiffness and no mass: by Rayleigh's "
         f"principle no frequency can fall); CS = CM + zM^2 Jz fixed instead (CM kept above "

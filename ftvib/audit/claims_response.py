@@ -11,6 +11,7 @@ itself shows, where it bears on the statement.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -71,6 +72,12 @@ def _groups(cases: LoadCases) -> dict[tuple[float, float], np.ndarray]:
     return {k: np.array(sorted(v)) for k, v in out.items()}
 
 
+def _ratio(a: float, b: float) -> float:
+    """``a / b`` for magnitudes, 0 for 0/0 and inf for a/0 (a column identically zero)."""
+    a, b = float(a), float(b)
+    return a / b if b > 0 else (0.0 if a == 0 else math.inf)
+
+
 def _label(P: float, e: float) -> str:
     return f"P={P / KP:g} kp, e={e:g} m"
 
@@ -85,7 +92,7 @@ def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     cases = scope.cases(ctx.table)
     base, double = ctx.model(ctx.beam, cases), ctx.model(ctx.beam, cases.scaled(P=2.0))
     dev = {
-        c: float(np.max(np.abs(double[c] - 2.0 * base[c])) / np.max(np.abs(2.0 * base[c])))
+        c: _ratio(np.max(np.abs(double[c] - 2.0 * base[c])), np.max(np.abs(2.0 * base[c])))
         for c in COLUMNS
     }
     nonzero = all(np.max(np.abs(base[c])) > 0 for c in COLUMNS)
@@ -101,7 +108,7 @@ def _e_coupled_only(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
         return _no_model()
     cases = scope.cases(ctx.table)
     base, double = ctx.model(ctx.beam, cases), ctx.model(ctx.beam, cases.scaled(e=2.0))
-    rel = {c: float(np.max(np.abs(double[c] - base[c])) / np.max(np.abs(base[c]))) for c in COLUMNS}
+    rel = {c: _ratio(np.max(np.abs(double[c] - base[c])), np.max(np.abs(base[c]))) for c in COLUMNS}
     holds = rel["w"] < LINEAR_TOL and rel["v"] > CONSIDERABLE and rel["theta"] > CONSIDERABLE
     text = "doubling e changes " + ", ".join(f"{c} by {r:.3g} (relative)" for c, r in rel.items())
     return Outcome(holds, text)
@@ -208,7 +215,7 @@ def _speed_considerable(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
         idx = cases.P == P
         idx &= cases.e == e
         spans = {
-            c: float(np.max(np.abs(out[c][idx])) / np.min(np.abs(out[c][idx])) - 1) for c in COLUMNS
+            c: _ratio(np.max(np.abs(out[c][idx])), np.min(np.abs(out[c][idx]))) - 1 for c in COLUMNS
         }
         holds &= all(s >= CONSIDERABLE for s in spans.values())
         parts.append(

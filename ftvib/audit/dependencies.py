@@ -53,7 +53,8 @@ NOT_INPUTS = ("n", "t", "t_e")
 #: Relative change of a column above which a perturbed input counts as a dependency.
 NUMERIC_THRESHOLD = 1e-7
 
-#: Relative perturbation of each input in the numerical check.
+#: Relative perturbation of each input in the numerical check (an input that is zero is
+#: shifted by this much in SI units instead).
 PERTURBATION = 0.1
 
 
@@ -181,7 +182,10 @@ def numeric_dependencies(
     factor = 1.0 + PERTURBATION
     for name in INPUTS:
         if name in BEAM_FIELDS:
-            out = model(beam.with_(**{name: getattr(beam, name) * factor}), cases)
+            value = getattr(beam, name)
+            # a zero value (zM = 0) cannot be scaled: shift it by PERTURBATION (SI units)
+            new = value * factor if value != 0.0 else PERTURBATION
+            out = model(beam.with_(**{name: new}), cases)
         else:
             out = model(beam, cases.scaled(**{name: factor}))
         for column in COLUMNS:

@@ -108,7 +108,10 @@ def uniform_factor(f: np.ndarray, y: np.ndarray) -> tuple[float, float]:
     """The scale ``s`` minimising the relative residual of ``s f``, and that residual."""
     mask = np.isfinite(y) & (y != 0)
     q = f[mask] / y[mask]
-    s = float(np.sum(q) / np.sum(q**2))
+    denom = float(np.sum(q**2))
+    if denom == 0.0:  # the computed column is zero where the table is not
+        return math.nan, rms_relative(f, y)
+    s = float(np.sum(q) / denom)
     return s, rms_relative(s * f, y)
 
 
@@ -133,6 +136,8 @@ def one_digit_edits(text: str) -> list[str]:
 
 
 def _equivalent(a: Fit, b: Fit) -> bool:
+    if not (math.isfinite(a.ratio) and math.isfinite(b.ratio)) or a.ratio <= 0 or b.ratio <= 0:
+        return False
     return math.isclose(a.rms_after, b.rms_after, rel_tol=1e-3, abs_tol=1e-9) and math.isclose(
         abs(math.log(a.ratio)), abs(math.log(b.ratio)), rel_tol=1e-3
     )

@@ -159,13 +159,20 @@ def _dependency_line(d: Dependencies) -> str:
     for c in COLUMNS:
         missing = [p for p in INPUTS if p not in d.symbolic[c]]
         parts.append(f"{c} on {', '.join(d.symbolic[c])} (not {', '.join(missing) or '-'})")
-    check = (
-        ""
-        if d.agree is None
-        else "; confirmed by perturbing each input"
-        if d.agree
-        else "; the numerical check DISAGREES: " + str(d.numeric)
-    )
+    if d.agree is None:
+        check = ""
+    elif d.agree:
+        check = "; confirmed by perturbing each input"
+    else:
+        diffs = []
+        for c in COLUMNS:
+            lost = [p for p in d.symbolic[c] if p not in d.numeric[c]]
+            extra = [p for p in d.numeric[c] if p not in d.symbolic[c]]
+            if lost:
+                diffs.append(f"{c} does not change with {', '.join(lost)} at this beam")
+            if extra:
+                diffs.append(f"{c} changes with {', '.join(extra)}, absent from the derivation")
+        check = "; the numerical check differs: " + "; ".join(diffs)
     return "Dependencies from the derivation: " + "; ".join(parts) + check + "."
 
 

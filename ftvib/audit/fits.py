@@ -102,7 +102,7 @@ class Fit:
     @property
     def ratio(self) -> float:
         """``fitted / printed``."""
-        return self.fitted / self.printed
+        return self.fitted / self.printed if self.printed != 0 else math.nan
 
 
 def paper_unit_factor(name: str) -> float:
@@ -234,12 +234,19 @@ def fit_columns(
 ) -> list[Fit]:
     """Every single-input fit: each column against each beam input it depends on.
 
+    Inputs whose default is zero (a zero ``zM``) are not fitted: the search is in ``ln p``.
+
     Returns
     -------
     list of Fit
         Grouped by column (in table order), each group ranked by residual after the fit.
     """
-    parameters = [p for p in BEAM_FIELDS if any(p in dependencies[c] for c in COLUMNS)]
+    # A parameter whose default is zero (zM = 0) has no scale to fit in ln p.
+    parameters = [
+        p
+        for p in BEAM_FIELDS
+        if any(p in dependencies[c] for c in COLUMNS) and getattr(beam, p) != 0.0
+    ]
     fits: list[Fit] = []
     for parameter in parameters:
         cols = tuple(c for c in COLUMNS if parameter in dependencies[c])

@@ -153,9 +153,11 @@ class FrequencyStudy:
         if key not in self._cache:
             lo, hi = ranges.bounds(self.beam, parameter)
             b = self.beam
+            if hold == "CS" and parameter != "Jz":
+                raise ValueError("the CS-fixed reading applies to Jz only")
+            if hold == "CS" and b.zM == 0.0:
+                hold = "CM"  # CS = CM: the two readings coincide
             if hold == "CS":
-                if parameter != "Jz":
-                    raise ValueError("the CS-fixed reading applies to Jz only")
                 hi = min(hi, (b.CS - CM_FLOOR * b.CM) / b.zM**2)
             values = np.geomspace(lo, hi, N_POINTS)
             result = sweep(parameter, values, b, N_FREQUENCIES, hold)

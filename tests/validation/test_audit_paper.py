@@ -17,6 +17,9 @@ import pytest
 from ftvib.audit import AuditReport, run_audit
 from ftvib.model import paper_beam
 
+# The whole audit runs once for this module (about 15 s on 2 cores).
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def report() -> AuditReport:
