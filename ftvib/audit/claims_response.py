@@ -49,7 +49,9 @@ class ResponseScope:
         base = cases_of(table)
         if self.speed_step is None:
             return base
-        P, e, c = [], [], []
+        P: list[float] = []
+        e: list[float] = []
+        c: list[float] = []
         for (p, ecc), speeds in _groups(base).items():
             grid = np.arange(speeds.min(), speeds.max() + 0.5 * self.speed_step, self.speed_step)
             P.extend([p] * grid.size)

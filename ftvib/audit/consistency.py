@@ -216,7 +216,7 @@ def _implied_missing(table: PrintedTable, violations: list[Violation]) -> list[M
                 for j in np.flatnonzero(present)
                 if table.speed[j] == table.speed[i] and (j, column) not in blamed
             ]
-            where = _describe(table, i)
+            where = _describe(table, int(i))
             if not others:
                 out.append(
                     MissingEntry(
@@ -228,7 +228,7 @@ def _implied_missing(table: PrintedTable, violations: list[Violation]) -> list[M
                     )
                 )
                 continue
-            u = [_u_interval(table, column, j) for j in others]
+            u = [_u_interval(table, column, int(j)) for j in others]
             lo, hi = max(a for a, _ in u), min(b for _, b in u)
             ilo, ihi = sorted((float(lo * scale[i]), float(hi * scale[i])))
             note = (

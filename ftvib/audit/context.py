@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -82,5 +83,5 @@ class Claim:
     section: str
     text: str
     parameter: str | None
-    check: Callable[[ClaimContext, object], Outcome]
+    check: Callable[[ClaimContext, Any], Outcome]
     kind: str = "frequency"

@@ -164,6 +164,7 @@ def _dependency_line(d: Dependencies) -> str:
     elif d.agree:
         check = "; confirmed by perturbing each input"
     else:
+        assert d.numeric is not None  # agree is None exactly when numeric is None
         diffs = []
         for c in COLUMNS:
             lost = [p for p in d.symbolic[c] if p not in d.numeric[c]]
@@ -188,21 +189,23 @@ def _variant_lines(variants: list[VariantResult]) -> list[str]:
     if not variants:
         return []
     out = []
-    basic = variants[0]
     for c in COLUMNS:
-        ok = [v for v in variants if v.rms.get(c) is not None and math.isfinite(v.rms[c])]
-        if not ok or basic.rms.get(c) is None:
+        ok = [
+            (rms, v) for v in variants if (rms := v.rms.get(c)) is not None and math.isfinite(rms)
+        ]
+        basic = variants[0].rms.get(c)
+        if not ok or basic is None:
             continue
-        best = min(ok, key=lambda v: v.rms[c])
-        if best.rms[c] >= basic.rms[c] * (1.0 - 1e-3):
+        best_rms, best = min(ok, key=lambda pair: pair[0])
+        if best_rms >= basic * (1.0 - 1e-3):
             out.append(
                 f"Model variants, {c}: no reading reproduces Table 1 better than the basic one "
-                f"(rms relative deviation {basic.rms[c]:.2%})."
+                f"(rms relative deviation {basic:.2%})."
             )
         else:
             out.append(
                 f"Model variants, {c}: best '{best.name}' (rms relative deviation "
-                f"{best.rms[c]:.2%}; basic reading {basic.rms[c]:.2%})."
+                f"{best_rms:.2%}; basic reading {basic:.2%})."
             )
     out.extend(f"Variant '{v.name}': {v.note}" for v in variants if v.note and not v.computable)
     return out

@@ -11,6 +11,7 @@ max ``w``, min ``v``, max ``theta`` at midspan (:data:`ftvib.table1.COLUMNS`).
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -18,8 +19,11 @@ from ftvib.audit.cases import LoadCases, TableModel
 from ftvib.audit.context import PositionModel
 from ftvib.model import Beam
 
+if TYPE_CHECKING:
+    from ftvib.series import ModalSeries
+
 #: ``select(series) -> series`` with some modes removed (see :mod:`ftvib.audit.variants`).
-Selection = Callable[[object], object]
+Selection = Callable[["ModalSeries"], "ModalSeries"]
 
 
 def table_extremes(

@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -34,6 +35,9 @@ from ftvib.audit.printed import COLUMNS, PrintedTable
 from ftvib.errors import InputError
 from ftvib.model import Beam
 from ftvib.units import KP
+
+if TYPE_CHECKING:
+    from ftvib.series import ModalSeries
 
 
 @dataclass(frozen=True)
@@ -96,9 +100,9 @@ def _theta_about_m(b: Beam) -> Beam:
     return b.with_(ThetaM=about_s)
 
 
-def _keep(series: object, keep_w: np.ndarray | None, keep_c: np.ndarray | None) -> object:
+def _keep(series: ModalSeries, keep_w: np.ndarray | None, keep_c: np.ndarray | None) -> ModalSeries:
     """A copy of a :class:`ftvib.series.ModalSeries` with only some modes kept."""
-    changes = {}
+    changes: dict[str, Any] = {}
     if keep_w is not None:
         for name in ("k_w", "omega_w", "a_w", "n_w"):
             changes[name] = getattr(series, name)[keep_w]
@@ -108,7 +112,7 @@ def _keep(series: object, keep_w: np.ndarray | None, keep_c: np.ndarray | None) 
     return replace(series, **changes)
 
 
-def _lateral_flags(series: object) -> np.ndarray:
+def _lateral_flags(series: ModalSeries) -> np.ndarray:
     """Lateral-dominant flag of each coupled mode kept in ``series``."""
     from ftvib.modes import coupled_modes
 
@@ -116,11 +120,11 @@ def _lateral_flags(series: object) -> np.ndarray:
     return modes.lateral[series.n_c - 1, series.branch_c]
 
 
-def _select_model(select: Callable[[object], object], **kw: float) -> Callable[[], TableModel]:
+def _select_model(select: Callable[[ModalSeries], ModalSeries]) -> Callable[[], TableModel]:
     def make() -> TableModel:
         from ftvib.audit.tablemodel import response_model
 
-        return response_model(select=select, **kw)
+        return response_model(select=select)
 
     return make
 
@@ -233,7 +237,7 @@ def best_variants(results: list[VariantResult]) -> dict[str, VariantResult]:
     """Column -> the computable reading with the smallest deviation."""
     out = {}
     for c in COLUMNS:
-        ok = [r for r in results if r.rms.get(c) is not None]
+        ok = [(rms, r) for r in results if (rms := r.rms.get(c)) is not None]
         if ok:
-            out[c] = min(ok, key=lambda r: r.rms[c])
+            out[c] = min(ok, key=lambda pair: pair[0])[1]
     return out
