@@ -4,8 +4,10 @@ A quoted text that the extraction of the paper splits (a figure caption inserted
 break) has ``[...]`` at the break.
 
 Scopes (:data:`RESPONSE_SCOPES`): the paper's load cases (Table 1: ``P_z`` = 1500 kp at
-20..40 m/s and 50000 kp at 10..25 m/s, ``e`` = 1 and 2 m), and the same loads on a 1 m/s
-speed grid over the same speed ranges.  The evidence also says what the printed table
+20..40 m/s and 50000 kp at 10..25 m/s, ``e`` = 1 and 2 m), the same loads on a 1 m/s
+speed grid over the same speed ranges, and the paper's load cases on the *reconciled* beam
+(the inputs step 3 changed to reproduce Table 1, e.g. a misprinted ``Jy``), so that a
+verdict is also tested against the uncertainty of the printed inputs.  The evidence also says what the printed table
 itself shows, where it bears on the statement.
 """
 
@@ -19,6 +21,7 @@ import numpy as np
 from ftvib.audit.cases import LoadCases, cases_of
 from ftvib.audit.context import Claim, ClaimContext, Outcome
 from ftvib.audit.printed import COLUMNS, PrintedTable
+from ftvib.model import Beam
 from ftvib.units import KP
 
 #: A relative change of at least this is "considerable" (also used for the frequencies).
@@ -38,11 +41,19 @@ class ResponseScope:
         Identification.
     speed_step : float or None
         None: the paper's speeds; else a grid of this step (m/s) over each load's range.
+    reconciled : bool
+        Use the beam with the inputs step 3 changed to reach agreement with Table 1
+        (:attr:`ftvib.audit.context.ClaimContext.reconciled`) instead of the basic one.
     """
 
     name: str
     description: str
     speed_step: float | None
+    reconciled: bool = False
+
+    def beam(self, ctx: ClaimContext) -> Beam | None:
+        """The beam of this scope: the basic one, or the reconciled one (None if none)."""
+        return ctx.reconciled if self.reconciled else ctx.beam
 
     def cases(self, table: PrintedTable) -> LoadCases:
         """The load cases of this scope."""
@@ -63,6 +74,12 @@ class ResponseScope:
 RESPONSE_SCOPES: tuple[ResponseScope, ...] = (
     ResponseScope("paper cases", "the 18 load cases of Table 1", None),
     ResponseScope("speed grid", "the same loads every 1 m/s over the same speed ranges", 1.0),
+    ResponseScope(
+        "reconciled beam",
+        "the 18 load cases, beam with the inputs changed to reproduce Table 1 (step 3)",
+        None,
+        reconciled=True,
+    ),
 )
 
 
@@ -88,11 +105,18 @@ def _no_model() -> Outcome:
     return Outcome(None, "no forced-response computation available")
 
 
+def _no_beam() -> Outcome:
+    return Outcome(None, "no reconciled beam (step 3 changed no input)")
+
+
 def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None:
         return _no_model()
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    base, double = ctx.model(ctx.beam, cases), ctx.model(ctx.beam, cases.scaled(P=2.0))
+    base, double = ctx.model(beam, cases), ctx.model(beam, cases.scaled(P=2.0))
     dev = {
         c: _ratio(np.max(np.abs(double[c] - 2.0 * base[c])), np.max(np.abs(2.0 * base[c])))
         for c in COLUMNS
@@ -108,8 +132,11 @@ def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 def _e_coupled_only(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None:
         return _no_model()
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    base, double = ctx.model(ctx.beam, cases), ctx.model(ctx.beam, cases.scaled(e=2.0))
+    base, double = ctx.model(beam, cases), ctx.model(beam, cases.scaled(e=2.0))
     rel = {c: _ratio(np.max(np.abs(double[c] - base[c])), np.max(np.abs(base[c]))) for c in COLUMNS}
     holds = rel["w"] < LINEAR_TOL and rel["v"] > CONSIDERABLE and rel["theta"] > CONSIDERABLE
     text = "doubling e changes " + ", ".join(f"{c} by {r:.3g} (relative)" for c, r in rel.items())
@@ -136,8 +163,11 @@ def _printed_decreases(table: PrintedTable) -> list[str]:
 def _speed_increases(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None:
         return _no_model()
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    out = ctx.model(ctx.beam, cases)
+    out = ctx.model(beam, cases)
     falls = []
     for (P, e), _ in _groups(cases).items():
         idx = np.flatnonzero((cases.P == P) & (cases.e == e))
@@ -163,8 +193,11 @@ def _speed_increases(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 def _positions_differ(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None or ctx.positions is None:
         return Outcome(None, "no computation of the load position at the extremes available")
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    pos = ctx.positions(ctx.beam, cases)
+    pos = ctx.positions(beam, cases)
     parts, same = [], 0
     for (P, e), _ in _groups(cases).items():
         idx = np.flatnonzero((cases.P == P) & (cases.e == e))
@@ -180,8 +213,11 @@ def _positions_differ(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None:
         return _no_model()
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    out = ctx.model(ctx.beam, cases)
+    out = ctx.model(beam, cases)
     heavy, large = float(np.max(cases.P)), float(np.max(cases.e))
     speeds = cases.speed[cases.P == heavy]
     parts, holds = [], True
@@ -210,8 +246,11 @@ def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 def _speed_considerable(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     if ctx.model is None:
         return _no_model()
+    beam = scope.beam(ctx)
+    if beam is None:
+        return _no_beam()
     cases = scope.cases(ctx.table)
-    out = ctx.model(ctx.beam, cases)
+    out = ctx.model(beam, cases)
     parts, holds = [], True
     for (P, e), _ in _groups(cases).items():
         idx = cases.P == P

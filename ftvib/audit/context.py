@@ -50,6 +50,8 @@ class ClaimContext:
         None if no response computation is available (those claims cannot be checked).
     positions : callable or None
         Load position at each extreme (:data:`PositionModel`), or None.
+    reconciled : Beam or None
+        The beam with the inputs step 3 changed to reproduce Table 1 (None if none changed).
     """
 
     beam: Beam
@@ -57,6 +59,7 @@ class ClaimContext:
     table: PrintedTable
     model: TableModel | None = None
     positions: PositionModel | None = None
+    reconciled: Beam | None = None
 
 
 @dataclass(frozen=True)

@@ -267,7 +267,8 @@ def run_audit(
     reconciliation = reconcile(verdicts, beam_model, beam, fit_table)
     seconds["fits"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    ctx = ClaimContext(beam, FrequencyStudy(beam), table, model, positions)
+    adjusted = reconciliation.beam if reconciliation.adjustments else None
+    ctx = ClaimContext(beam, FrequencyStudy(beam), table, model, positions, adjusted)
     claims = check_claims(ctx)
     seconds["claims"] = time.perf_counter() - t0
     t0 = time.perf_counter()
