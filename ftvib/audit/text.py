@@ -79,7 +79,22 @@ def _fits(report: AuditReport) -> str:
         f"    {'column':<6} {'input':<7} {'printed':>11} {'fitted':>11} {'+-':>9} "
         f"{'ratio':>7} {'rms before':>10} {'rms after':>10}  explains"
     )
-    lines = [head]
+    blamed = [v for v in report.consistency.violations if v.decided]
+    lines = [
+        _wrap(
+            "Each column against each input it depends on, one at a time (others at their "
+            "defaults); relative least squares"
+            + (
+                f", without the {len(blamed)} entr{'y' if len(blamed) == 1 else 'ies'} "
+                "step 1 blames"
+                if blamed
+                else ""
+            )
+            + ". Values in the paper's units; +- is the worst-case effect of the rounding of "
+            "the printed digits."
+        ),
+        head,
+    ]
     for f in report.fits:
         lines.append(
             f"    {f.column:<6} {f.parameter:<7} {_fmt(f.printed):>11} {_fmt(f.fitted):>11} "

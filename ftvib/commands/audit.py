@@ -23,7 +23,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "audit",
         help="audit the paper: Table 1 consistency, dependencies, fits, claims, model variants",
-        description=__doc__.splitlines()[0],
+        description="Reproducibility audit of the paper's printed inputs, Table 1 and claims: "
+        "(1) Table 1 against itself, (2) the inputs each column depends on, (3) single-input "
+        "fits of each column (values in the paper's units), (4) verdicts on the statements of "
+        "Sec. 3.1, 3.2 and the Conclusions, (5) Table 1 under other readings of the text. "
+        "Takes about 15 s.",
     )
     add_config_argument(p)
     add_json_argument(p)
