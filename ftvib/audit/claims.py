@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from ftvib.audit.claims_response import RESPONSE_CLAIMS, RESPONSE_SCOPES
 from ftvib.audit.context import Claim, ClaimContext, Outcome
 from ftvib.audit.freqstudy import CM_FLOOR, RANGE_SETS, RangeSet
+from ftvib.audit.quoted import MAX_FACTOR, match_first
 from ftvib.model import BEAM_FIELDS
 from ftvib.parametric import to_unit
 
@@ -141,6 +142,27 @@ def _cm_amounts(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     return Outcome(holds and abs(c[2]) < min(abs(c[0]), abs(c[1])), _changes(ctx, "CM", rs))
 
 
+def _range_free(
+    ctx: ClaimContext, parameter: str, quotes: tuple[float, float, float], hold: str = "CM"
+) -> tuple[bool, str]:
+    """Quoted changes of omega_sigma_1..3 checked at the one range that gives the first."""
+    first = max(range(3), key=lambda i: quotes[i])  # match the largest quoted change
+    found = match_first(ctx.beam, parameter, first, quotes[first], hold)
+    if found.factor is None:
+        return False, (
+            f"no increase of {parameter} up to {MAX_FACTOR:g}x its basic value changes "
+            f"omega_sigma_{first + 1} by {quotes[first]:.1%} (hold {hold})"
+        )
+    ok = all(_about(c, q) for c, q in zip(found.changes, quotes, strict=True))
+    parts = ", ".join(f"omega_sigma_{i + 1} {_pct(c)}" for i, c in enumerate(found.changes))
+    return ok, (
+        f"range-free check: {parameter} x{found.factor:.4g} (hold {hold}) reproduces the quoted "
+        f"omega_sigma_{first + 1} change and gives {parts}; the quoted "
+        + "/".join(f"{q:.1%}" for q in quotes)
+        + (" are then all reproduced" if ok else " are then not all reproduced")
+    )
+
+
 def _m_decrease(ctx: ClaimContext, rs: RangeSet) -> Outcome:
     c = ctx.study.variation("m", rs).change
     holds = _direction(ctx, "m", rs, (0, 1, 2), -1) and all(_within(x, 0.01, 0.05) for x in c)
@@ -247,6 +269,20 @@ FREQUENCY_CLAIMS: tuple[Claim, ...] = (
     ),
 )  # fmt: skip
 
+#: Claims quoting amounts: key -> (parameter, warping constant held in the range-free check,
+#: quoted |changes| of omega_sigma_1..3, whether the verdict stands whatever the range).
+#: All are also checked range-free (:mod:`ftvib.audit.quoted`).  A verdict stands when the
+#: paper prints the range (m) or when it follows from a law for every range (Jz with CM
+#: held, as the paper says it is: Rayleigh's principle forbids the quoted decrease; the
+#: CS-held check is then evidence of what the authors may have computed).
+QUOTED_AMOUNTS: dict[str, tuple[str, str, tuple[float, float, float], bool]] = {
+    "Jz-decrease": ("Jz", "CS", (0.095, 0.095, 0.0), True),
+    "Jz-w3": ("Jz", "CS", (0.095, 0.095, 0.0), True),
+    "CM-amounts": ("CM", "CM", (0.06, 0.06, 0.01), False),
+    "m-decrease": ("m", "CM", (0.05, 0.05, 0.01), True),
+    "ThetaM-decrease": ("ThetaM", "CM", (0.02, 0.02, 0.07), False),
+}
+
 #: Every transcribed statement, in the paper's order.
 CLAIMS: tuple[Claim, ...] = FREQUENCY_CLAIMS + RESPONSE_CLAIMS
 
@@ -279,6 +315,20 @@ def check_claim(claim: Claim, ctx: ClaimContext) -> ClaimResult:
             )
             tail = f" Not robust: {other}."
     evidence = f"{scopes[0].name} ({scopes[0].description}): {first.evidence}.{tail}"
+    if claim.key in QUOTED_AMOUNTS:
+        parameter, hold, quotes, verdict_stands = QUOTED_AMOUNTS[claim.key]
+        ok, text = _range_free(ctx, parameter, quotes, hold)
+        evidence += " " + text + "."
+        if not verdict_stands and verdict == FAILS and ok:
+            # The amounts depend on a range the paper does not print, and one range does
+            # reproduce them all: a verdict against the paper would not be robust.
+            verdict, robust = UNCHECKED, None
+            evidence += (
+                " The paper does not print the range; the quoted amounts are consistent with "
+                "the equations for the range found, so no verdict against them is robust."
+            )
+        elif not verdict_stands and verdict == FAILS:
+            evidence += " No single range reproduces the quoted amounts together."
     return ClaimResult(claim, verdict, evidence, robust, outcomes)
 
 
