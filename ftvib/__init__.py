@@ -47,8 +47,22 @@ def _add_checkout_stages() -> None:
 
 _add_checkout_stages()
 
-from ftvib.model import Beam, MovingLoad, paper_beam  # noqa: E402
-
 __version__ = "0.1.0"
+
+_LAZY = {"Beam", "MovingLoad", "paper_beam"}
+
+
+def __getattr__(name: str) -> object:
+    """``ftvib.Beam``, ``ftvib.MovingLoad``, ``ftvib.paper_beam``, imported on first use.
+
+    Lazy so that importing an earlier stage (``ftvib.derivation``, ``ftvib.codegen``) does
+    not load the solver stage (and pint) through this package's ``__init__``.
+    """
+    if name in _LAZY:
+        from ftvib import model
+
+        return getattr(model, name)
+    raise AttributeError(f"module 'ftvib' has no attribute {name!r}")
+
 
 __all__ = ["Beam", "MovingLoad", "paper_beam", "__version__"]
