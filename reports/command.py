@@ -1,18 +1,124 @@
-"""``ftvib report``: not implemented yet (the reports stage registers it)."""
+"""``ftvib report``: the paper-style report (HTML, LaTeX and PDF) for a beam.
+
+No equation of the paper is implemented here.  The command reads the input
+(``--config``, default the paper's bridge), builds the report context
+(:func:`ftvib.reports.content.build_context`) and writes it with
+:func:`ftvib.reports.write_report` into ``--out`` (default ``report/``), atomically.
+Progress goes to stderr, one line per step with the elapsed time.
+
+Formats: ``--format`` takes a comma-separated subset of ``html,tex,pdf``; the default is
+``html,tex`` plus ``pdf`` when latexmk and pdflatex are installed.  An explicit ``pdf``
+without them still writes the other formats asked for, then exits with status 2 and one
+line naming what is missing.
+"""
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
+import time
+from collections.abc import Callable
+
+#: Default output directory.
+DEFAULT_OUT = "report"
+#: Programs the PDF needs.
+LATEX_PROGRAMS = ("latexmk", "pdflatex")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``report`` parser."""
-    p = sub.add_parser("report", help="(not implemented yet)")
+    from ftvib.commands._common import add_config_argument
+
+    p = sub.add_parser(
+        "report",
+        help="write the paper-style report (HTML, LaTeX, PDF) to report/",
+        description="Write the paper-style report for a beam: report.html (self-contained), "
+        "report.tex with its figure PDFs, and report.pdf.",
+    )
+    add_config_argument(p)
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        default=DEFAULT_OUT,
+        help=f"report directory (default: {DEFAULT_OUT}/); replaced as a whole when complete",
+    )
+    p.add_argument(
+        "--format",
+        metavar="LIST",
+        default=None,
+        help="comma-separated formats from html, tex, pdf (default: html,tex, plus pdf "
+        "when latexmk and pdflatex are installed)",
+    )
     p.set_defaults(func=run)
 
 
+def missing_latex() -> list[str]:
+    """The programs of :data:`LATEX_PROGRAMS` that are not on ``PATH``."""
+    return [p for p in LATEX_PROGRAMS if shutil.which(p) is None]
+
+
+def parse_formats(text: str | None) -> tuple[list[str], bool]:
+    """``(formats, explicit)`` from ``--format`` (validated by the writer)."""
+    if text is None:
+        fmts = ["html", "tex"] + ([] if missing_latex() else ["pdf"])
+        return fmts, False
+    fmts = []
+    for part in text.split(","):
+        name = part.strip().lower()
+        if name and name not in fmts:
+            fmts.append(name)
+    return fmts, True
+
+
+class Progress:
+    """Writes ``ftvib report: [  12.3 s] <step>`` lines to a stream."""
+
+    def __init__(self, stream=None) -> None:  # type: ignore[no-untyped-def]
+        self.stream = stream if stream is not None else sys.stderr
+        self.t0 = time.perf_counter()
+
+    def __call__(self, message: str) -> None:
+        elapsed = time.perf_counter() - self.t0
+        self.stream.write(f"ftvib report: [{elapsed:6.1f} s] {message}\n")
+        self.stream.flush()
+
+
+def build_report(
+    config_path: str | None,
+    out: str,
+    formats: list[str],
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """Build the report of the input ``config_path`` into ``out``; return ``{format: path}``."""
+    from ftvib.config import load_config
+    from ftvib.reports.content import build_context
+    from ftvib.reports.output import check_formats, write_report
+
+    say = progress or (lambda _m: None)
+    check_formats(formats)  # fail on a bad --format before the computation
+    config = load_config(config_path)
+    built = build_context(config, say, formats=formats)
+    for module in built.missing:
+        say(f"warning: {module} is missing; its section says so")
+    return write_report(out, built.context, formats, progress=say)
+
+
 def run(args: argparse.Namespace) -> int:
-    """Say that the command does not exist yet."""
-    sys.stderr.write("ftvib: error: report: not implemented yet\n")
-    return 2
+    """Write the report; return the exit status."""
+    from ftvib.errors import InputError
+
+    formats, explicit = parse_formats(args.format)
+    progress = Progress()
+    lacking = missing_latex() if "pdf" in formats else []
+    if lacking and explicit:
+        formats = [f for f in formats if f != "pdf"]
+    if formats:
+        paths = build_report(args.config, args.out, formats, progress)
+        progress(f"done: {', '.join(str(p) for p in paths.values())}")
+    if lacking and explicit:
+        raise InputError(
+            "--format", f"pdf needs {' and '.join(lacking)}, which {'is' if len(lacking) == 1 else 'are'} not installed"
+            + (f" (wrote {', '.join(formats)})" if formats else "")
+        )
+    return 0

@@ -51,6 +51,9 @@ from ftvib.reports.texttools import slugify
 #: Audit statuses with their own badge colour; any other string gets the neutral badge.
 STATUS_CLASSES: dict[str, str] = {
     "verified": "ok",
+    "identical": "ok",
+    "equivalent": "ok",
+    "supported": "ok",
     "confirmed": "ok",
     "reproduced": "ok",
     "corrected": "warn",
@@ -58,8 +61,13 @@ STATUS_CLASSES: dict[str, str] = {
     "differs": "bad",
     "discrepancy": "bad",
     "wrong": "bad",
+    "not supported": "bad",
+    "partly supported": "warn",
     "unverified": "none",
     "not checked": "none",
+    "not audited": "none",
+    "not printed": "none",
+    "derived": "none",
 }
 
 _SECTION_ID = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")

@@ -1,0 +1,70 @@
+"""Report appendix "Reproducibility": versions, the input file with its hash, the command.
+
+No equation of the paper is implemented here.
+"""
+
+from __future__ import annotations
+
+import platform
+import shlex
+from importlib import metadata
+from typing import Any
+
+from ftvib.config import DEFAULT_NAME
+from ftvib.reports.content.base import ReportData
+
+#: Distributions whose versions the appendix lists, in this order.
+DISTRIBUTIONS = (
+    "ftvib",
+    "sympy",
+    "numpy",
+    "mpmath",
+    "scipy",
+    "matplotlib",
+    "jinja2",
+    "latex2mathml",
+    "pint",
+)
+
+
+def versions() -> dict[str, str]:
+    """``{name: version}`` of Python and :data:`DISTRIBUTIONS` (``"not installed"`` if absent)."""
+    out = {"Python": platform.python_version()}
+    for dist in DISTRIBUTIONS:
+        try:
+            out[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            out[dist] = "not installed"
+    return out
+
+
+def rebuild_command(data: ReportData, formats: list[str] | None = None) -> str:
+    """The command that rebuilds this report (``--out`` left at its default)."""
+    parts = ["ftvib", "report"]
+    if data.config.source_name != DEFAULT_NAME:
+        parts += ["--config", data.config.source_name]
+    if formats:
+        parts += ["--format", ",".join(formats)]
+    return " ".join(shlex.quote(p) for p in parts)
+
+
+def build(data: ReportData, formats: list[str] | None = None) -> dict[str, Any]:
+    """The context's ``appendix`` dict."""
+    from ftvib.derivation.results import cache_key
+
+    name = data.config.source_name
+    return {
+        "versions": versions(),
+        "command": rebuild_command(data, formats),
+        "input_name": "ftvib/data/paper_bridge.toml (embedded default)"
+        if name == DEFAULT_NAME
+        else name,
+        "input_text": data.config.source_text,
+        "input_sha256": data.config.sha256,
+        "notes": [
+            "The report is deterministic: the same input and versions give byte-identical "
+            "HTML and LaTeX (no dates; figures without metadata; fixed number formatting).",
+            f"Derivation cache key (SHA-256 of the derivation's sources, SymPy's and "
+            f"ftvib's versions): {cache_key()}.",
+        ],
+    }

@@ -1,0 +1,230 @@
+"""Shared pieces of the report's content builders: sections, the computed data, formatting.
+
+No equation of the paper is implemented here.  Each content module (``inputs``,
+``derivation``, ``free``, ...) exposes ``build(data) -> Section``; :class:`ReportData` holds
+the input and computes what several sections need once (lazily, with a progress line per
+step).  A section whose solver module is not part of this build says so
+(:func:`unavailable`) instead of failing the report.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from types import ModuleType
+from typing import Any
+
+from ftvib.config import Config
+from ftvib.model import Beam
+from ftvib.reports.figures import Figure
+
+#: Significant digits of computed values in tables.
+DIGITS = 4
+
+
+@dataclass
+class Section:
+    """One numbered section of the report and the figures its blocks name."""
+
+    id: str
+    title: str
+    blocks: list[dict[str, Any]] = field(default_factory=list)
+    figures: list[Figure] = field(default_factory=list)
+    #: Parts that could not be computed in this build (module names), for the summary.
+    missing: list[str] = field(default_factory=list)
+
+    def add(self, kind: str, **fields: Any) -> None:
+        """Append a block ``{"kind": kind, **fields}``."""
+        self.blocks.append({"kind": kind, **fields})
+
+    def para(self, text: str) -> None:
+        """Append a paragraph (text with ``$...$`` inline math)."""
+        self.add("paragraph", text=text)
+
+    def sub(self, text: str) -> None:
+        """Append a numbered subheading (plain text)."""
+        self.add("subheading", text=text)
+
+    def figure(self, fig: Figure, caption: str | None = None) -> None:
+        """Register ``fig`` and place it here."""
+        self.figures.append(fig)
+        self.add("figure", name=fig.name, caption=caption)
+
+    def as_context(self) -> dict[str, Any]:
+        """The section as the dict :func:`ftvib.reports.normalize_context` expects."""
+        return {"id": self.id, "title": self.title, "blocks": list(self.blocks)}
+
+
+def optional_module(name: str) -> ModuleType | None:
+    """Import ``name``; ``None`` only if that module itself is not in this build."""
+    try:
+        return importlib.import_module(name)
+    except ModuleNotFoundError as exc:
+        if exc.name is not None and (name == exc.name or name.startswith(exc.name + ".")):
+            return None
+        raise
+
+
+def unavailable(section: Section, what: str, module: str) -> None:
+    """Say in ``section`` that ``what`` is not available (``module`` is missing)."""
+    section.missing.append(module)
+    section.para(f"{what}: not available in this build (the module {module} is missing).")
+
+
+class ReportData:
+    """The input and every result that more than one section needs, computed once.
+
+    Parameters
+    ----------
+    config
+        The validated input file.
+    progress
+        Called with one line per computing step (the command adds elapsed times).
+    """
+
+    def __init__(self, config: Config, progress: Callable[[str], None] | None = None) -> None:
+        self.config = config
+        self.beam: Beam = config.beam
+        self._say = progress or (lambda _msg: None)
+        self._memo: dict[str, Any] = {}
+        self.timings: dict[str, float] = {}
+
+    def step(self, name: str, compute: Callable[[], Any]) -> Any:
+        """Return ``compute()`` memoised under ``name``, announcing it on first use."""
+        if name not in self._memo:
+            self._say(name)
+            t0 = time.perf_counter()
+            self._memo[name] = compute()
+            self.timings[name] = time.perf_counter() - t0
+        return self._memo[name]
+
+    @property
+    def derived(self) -> Any:
+        """The derivation's results (:func:`ftvib.derivation.results.load`)."""
+
+        def load() -> Any:
+            from ftvib.derivation.results import load
+
+            return load()
+
+        return self.step("loading the derivation", load)
+
+    def audit_entry(self, label: str) -> dict[str, str] | None:
+        """The derivation's audit entry of the paper's equation ``label``, if audited."""
+        for entry in self.derived.audit:
+            if entry["label"] == label:
+                return entry
+        return None
+
+
+# -- formatting ------------------------------------------------------------------------------
+
+
+def sci(x: float, digits: int = DIGITS) -> str:
+    """``x`` with ``digits`` significant digits as inline text: ``$2.1 \\times 10^{10}$``.
+
+    Trailing zeros are dropped (the value is shown as short as its digits allow).
+    """
+    if x == 0:
+        return "0"
+    s = f"{x:.{digits}g}"
+    if "e" in s:
+        mant, exp = s.split("e")
+        mant = mant.rstrip("0").rstrip(".") if "." in mant else mant
+        exp_i = int(exp)
+        if mant in ("1", "-1"):
+            return f"${'-' if mant == '-1' else ''}10^{{{exp_i}}}$"
+        return f"${mant} \\times 10^{{{exp_i}}}$"
+    if "." in s:
+        s = s.rstrip("0").rstrip(".")
+    return s if not s.startswith("-") else f"${s}$"
+
+
+def unit_text(unit: str) -> str:
+    """A pint-style unit string as report text: ``"kp*s^2/m^2"`` -> ``"kp s$^2$/m$^2$"``."""
+    out = unit.replace("**", "^").replace("*", " ")
+    pieces = []
+    i = 0
+    while i < len(out):
+        if out[i] == "^":
+            j = i + 1
+            while j < len(out) and (out[j].isdigit() or out[j] == "-"):
+                j += 1
+            pieces.append(f"$^{{{out[i + 1 : j]}}}$")
+            i = j
+        else:
+            pieces.append(out[i])
+            i += 1
+    return "".join(pieces)
+
+
+def rel_dev(computed: float, reference: float | None) -> float | None:
+    """``(computed - reference) / |reference|``, or ``None`` without a reference."""
+    if reference is None or reference == 0 or not math.isfinite(reference):
+        return None
+    return (computed - reference) / abs(reference)
+
+
+def percent(x: float | None, digits: int = 1) -> str | None:
+    """A relative deviation as signed percent text, ``"+12.3 %"`` (``None`` stays ``None``)."""
+    if x is None:
+        return None
+    s = f"{100.0 * x:+.{digits}f}"
+    return ("$-$" + s[1:] if s.startswith("-") else s) + " %"
+
+
+def agreeing_digits(a: Any, b: Any) -> int:
+    """Number of significant decimal digits on which ``a`` and ``b`` agree (0 to 50)."""
+    import mpmath
+
+    a, b = mpmath.mpf(a), mpmath.mpf(b)
+    if a == b:
+        return 50
+    scale = max(abs(a), abs(b))
+    if scale == 0:
+        return 50
+    rel = abs(a - b) / scale
+    return max(0, min(50, int(mpmath.floor(-mpmath.log10(rel)))))
+
+
+_GREEK = {
+    "alpha", "beta", "gamma", "delta", "epsilon", "theta", "vartheta", "rho", "sigma",
+    "omega", "Omega", "Phi", "Psi", "Theta", "tau", "pi",
+}  # fmt: skip
+_TOKEN = re.compile(r"(?<![\w$\\])([A-Za-z]+(?:_[A-Za-z0-9]+)*(?:\^[0-9]+)?)(-bar)?(?![\w$])")
+
+
+def _token_latex(token: str, bar: bool) -> str | None:
+    base, _, power = token.partition("^")
+    head, *subs = base.split("_")
+    if not (subs or power or bar or head in _GREEK):
+        return None
+    names = [("vartheta" if p == "theta" else p) for p in [head, *subs]]
+    parts = [("\\" + p if p in _GREEK or p == "vartheta" else p) for p in names]
+    out = parts[0]
+    if bar:
+        out = f"\\bar{{{out}}}"
+    if len(parts) > 1:
+        out += "_{" + " ".join(parts[1:]) + "}"
+    if power:
+        out += f"^{{{power}}}"
+    return "$" + out + "$"
+
+
+def note_text(note: str) -> str:
+    """Plain ASCII maths of a solver's note (``z_M^2``, ``omega_sigma_n``) as inline math.
+
+    Tokens with an underscore, a power, a ``-bar`` suffix or a Greek letter's name become
+    ``$...$`` (``theta`` is the paper's ``\\vartheta``); everything else is kept, with any
+    ``$`` protected.
+    """
+
+    def repl(m: re.Match[str]) -> str:
+        latex = _token_latex(m.group(1), bool(m.group(2)))
+        return latex if latex is not None else m.group(0)
+
+    return _TOKEN.sub(repl, note.replace("$", r"\$"))
