@@ -28,7 +28,9 @@ Blocks (``kind`` first; "text" fields allow ``$...$`` inline math, "plain" field
 * ``{"kind": "table", "caption", "columns", "rows", "notes", "digits", "align"}``: cells are
   ``int``/``float`` (formatted with ``digits`` significant digits, default 4), ``str`` (text)
   or ``None`` (empty); ``align`` is optional, one of ``"l"``, ``"c"``, ``"r"`` per column
-  (default: ``"r"`` for all-numeric columns); ``notes`` a str or a list of str
+  (default: ``"r"`` for all-numeric columns) or ``"pNN"``, a left-aligned column whose text
+  wraps at ``0.NN`` of the line width; ``notes`` a str or a list of str; ``size`` optional,
+  ``"normal"`` (default), ``"small"`` or ``"footnotesize"``
 * ``{"kind": "figure", "name", "caption"}``: ``name`` of a :class:`~ftvib.reports.figures.Figure`
   in ``figures``; ``caption`` overrides the figure's own
 * ``{"kind": "list", "items", "ordered"}``: items are text
@@ -71,6 +73,15 @@ STATUS_CLASSES: dict[str, str] = {
 }
 
 _SECTION_ID = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
+_ALIGN = re.compile(r"^(?:[lcr]|p[0-9]{2})$")
+_TABLE_SIZES = ("normal", "small", "footnotesize")
+
+
+def _tex_column(align: str) -> str:
+    """The tabular column spec of one ``align`` entry (``"p30"``: wrapped, 0.30 linewidth)."""
+    if align.startswith("p"):
+        return r">{\raggedright\arraybackslash}p{0." + align[1:] + r"\linewidth}"
+    return align
 
 
 class ContextError(ValueError):
@@ -167,8 +178,13 @@ def _block(
                 for j in range(len(cols))
             ]
         align = list(align)
-        if len(align) != len(cols) or any(a not in ("l", "c", "r") for a in align):
-            raise ContextError(f"{where}.align: one of 'l', 'c', 'r' per column")
+        if len(align) != len(cols) or not all(
+            isinstance(a, str) and _ALIGN.match(a) for a in align
+        ):
+            raise ContextError(f"{where}.align: one of 'l', 'c', 'r', 'pNN' per column")
+        size = b.get("size", "normal")
+        if size not in _TABLE_SIZES:
+            raise ContextError(f"{where}.size: one of {', '.join(_TABLE_SIZES)}")
         notes = b.get("notes") or []
         notes = [notes] if isinstance(notes, str) else list(notes)
         digits = b.get("digits", 4)
@@ -181,6 +197,9 @@ def _block(
             "columns": cols,
             "rows": cells,
             "align": align,
+            "html_align": [a[0] for a in align],
+            "tex_spec": "".join(_tex_column(a) for a in align),
+            "size": size,
             "notes": [_text(n, f"{where}.notes") for n in notes],
             "digits": digits,
             "number": num.tables,

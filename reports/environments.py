@@ -15,6 +15,7 @@ only: ``tex`` (escape), ``texmath`` (math source), ``texcode`` (verbatim lines).
 
 from __future__ import annotations
 
+import re
 from importlib import resources
 from typing import Any
 
@@ -83,6 +84,16 @@ def tex_inline(text: str) -> TexSafe:
     )
 
 
+_TEX_SPEC = re.compile(r"^(?:[lcr]|>\{\\raggedright\\arraybackslash\}p\{0\.[0-9]{2}\\linewidth\})+$")
+
+
+def tex_colspec(spec: str) -> TexSafe:
+    """A tabular column specification made by :mod:`ftvib.reports.context` (checked)."""
+    if not _TEX_SPEC.match(spec):
+        raise ValueError(f"not a column specification of the report: {spec!r}")
+    return TexSafe(spec)
+
+
 def tex_num(x: float | int, digits: int = 4) -> TexSafe:
     """Format a number for LaTeX (valid in text and in math mode)."""
     return TexSafe(format_number(x, digits, "tex"))
@@ -148,6 +159,7 @@ def tex_environment() -> jinja2.Environment:
     )
     env.filters.update(
         tex=tex_filter,
+        colspec=tex_colspec,
         inline=tex_inline,
         num=tex_num,
         texmath=tex_mathsrc,

@@ -1,0 +1,194 @@
+"""Report section "Independent check": modal closed form against finite elements (Eq. 16).
+
+No equation of the paper is implemented here.  The closed form (:mod:`ftvib.response`,
+:mod:`ftvib.table1`: modal superposition with Duhamel's integral, Eqs. 17-19) and the
+finite-element model (:mod:`ftvib.fem`: Hermite-cubic thin-walled beam elements integrated
+by Newmark's average-acceleration method) share only the beam and load data.  Their
+extremes are compared for all 18 load cases of Table 1, and the time histories of one case
+are overlaid.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ftvib.fem import fem_extremes, fem_response
+from ftvib.model import MovingLoad
+from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
+from ftvib.reports.content.forced import SCALE, SYMBOL, table1_rows
+from ftvib.reports.figures import Figure, line_figure
+from ftvib.units import KP
+
+#: Finite-element resolution (the defaults of :func:`ftvib.fem.fem_response`).
+N_ELEMENTS = 40
+STEPS_PER_PASS = 2000
+#: The case whose histories are overlaid: the paper's worst (heavy load, large e, 25 m/s).
+HISTORY_CASE = (50000.0, 2.0, 25.0)
+#: Samples of the closed-form history during the passage.
+HISTORY_TIMES = 1001
+
+#: Relative difference below which the check passes.  The FE validation tests observe
+#: at most 1.1e-4 at this resolution for the paper's beam; 1e-3 leaves a margin.
+AGREEMENT = 1e-3
+
+
+def _fe_extremes(data: ReportData, rows: list[Any]) -> list[dict[str, float]]:
+    """FE extremes of the Table 1 cases; one run per speed, scaled by linearity in P, e.
+
+    ``w`` is proportional to ``P`` and independent of ``e``; ``v`` and ``theta`` are
+    proportional to ``e P`` (Eq. 16 is linear, and the torque is the only load on the
+    coupled block), so one run with ``P = 1 kp``, ``e = 1 m`` per speed gives every case.
+    """
+
+    def compute() -> dict[float, dict[str, float]]:
+        out = {}
+        for c in sorted({r.speed for r in rows}):
+            load = MovingLoad(P=1.0 * KP, e=1.0, speed=c)
+            out[c] = fem_extremes(data.beam, load, N_ELEMENTS, STEPS_PER_PASS)
+        return out
+
+    unit = data.step(
+        f"finite elements: {len({r.speed for r in rows})} speeds ({N_ELEMENTS} elements, "
+        f"{STEPS_PER_PASS} steps per passage)",
+        compute,
+    )
+    res = []
+    for r in rows:
+        u = unit[r.speed]
+        res.append(
+            {
+                "w": u["max_w"] * r.P_kp,
+                "v": u["min_v"] * r.P_kp * r.e,
+                "theta": u["max_theta"] * r.P_kp * r.e,
+            }
+        )
+    return res
+
+
+def _history_figure(data: ReportData) -> Figure | None:
+    resp = optional_module("ftvib.response")
+    if resp is None:
+        return None
+    P_kp, e, c = HISTORY_CASE
+    load = MovingLoad(P=P_kp * KP, e=e, speed=c)
+    cf = data.step(
+        "closed-form time history",
+        lambda: resp.moving_load_response(data.beam, load, n_times=HISTORY_TIMES),
+    )
+    fe = data.step(
+        "finite-element time history",
+        lambda: fem_response(
+            data.beam, load, n_elements=N_ELEMENTS, steps_per_pass=STEPS_PER_PASS
+        ),
+    )
+
+    def make() -> Any:
+        series = []
+        span = data.beam.span
+        for p, q in enumerate(("w", "v", "theta")):
+            scale = SCALE[q][0]
+            series.append(
+                {
+                    "x": (np.asarray(cf.x_load) / span).tolist(),
+                    "y": (np.asarray(getattr(cf, q)) * scale).tolist(),
+                    "panel": p,
+                    "style": "solid",
+                    "label": "closed form" if p == 0 else None,
+                }
+            )
+            step = max(1, len(fe.t) // 40)
+            series.append(
+                {
+                    "x": (np.asarray(fe.x_load[::step]) / span).tolist(),
+                    "y": (np.asarray(getattr(fe, q)[::step]) * scale).tolist(),
+                    "panel": p,
+                    "style": "points",
+                    "label": "finite elements" if p == 0 else None,
+                }
+            )
+        return line_figure(
+            series,
+            xlabel="load position $c t / \\ell$ (-)",
+            ylabel=[f"${SYMBOL[q]}(\\ell/2)$ ({SCALE[q][1]})" for q in ("w", "v", "theta")],
+            panels=3,
+            ncols=1,
+            width="column",
+            panel_height_cm=3.6,
+            xlim=(0.0, 1.0),
+            legend="inside",
+        )
+
+    return Figure(
+        "check-histories",
+        f"Midspan response to $P_z$ = {P_kp:g} kp, $e$ = {e:.2f} m, $c$ = {c:g} m/s during "
+        "the passage: modal closed form (solid line) and finite elements "
+        f"({N_ELEMENTS} elements, Newmark, {STEPS_PER_PASS} steps; every "
+        f"{max(1, STEPS_PER_PASS // 40)}th step marked).",
+        make,
+    )
+
+
+def build(data: ReportData) -> Section:
+    """The independent-check section."""
+    sec = Section("check", "Independent check: closed form against finite elements")
+    sec.para(
+        "A second method solves Eq. (16) without modes, sine series or Duhamel's integral: "
+        f"{N_ELEMENTS} Hermite-cubic thin-walled beam elements for $w$, $v$ and $\\vartheta$ "
+        "(warping included, consistent mass, fork supports), integrated in time by "
+        "Newmark's average-acceleration method with the moving force and torque "
+        "distributed by the element's shape functions.  The only shared inputs are the "
+        "beam and load data."
+    )
+    rows = table1_rows(data)
+    if rows is None:
+        from ftvib.reports.content.base import unavailable
+
+        unavailable(sec, "The closed-form side of the comparison", "ftvib.table1")
+        return sec
+    fe = _fe_extremes(data, rows)
+    cells = []
+    worst = 0.0
+    for r, f in zip(rows, fe, strict=True):
+        row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
+        for q in ("w", "v", "theta"):
+            cf = r.computed[q]
+            dev = (f[q] - cf) / abs(cf) if cf else None
+            worst = max(worst, abs(dev or 0.0))
+            row += [cf * SCALE[q][0], f[q] * SCALE[q][0], percent(dev, 3)]
+        cells.append(row)
+    cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
+    for q, head in (("w", "max $w$"), ("v", "min $v$"), ("theta", "max $\\vartheta$")):
+        cols += [f"{head} ({SCALE[q][1]})", "FE", "diff."]
+    sec.add(
+        "table",
+        caption="Extremes of the midspan response during the passage for the 18 load cases "
+        "of Table 1: modal closed form and finite elements (FE), with the relative "
+        "difference (FE $-$ closed form)/|closed form|.",
+        columns=cols,
+        rows=cells,
+        digits=4,
+        size="footnotesize",
+        notes=[
+            "FE: one run per speed with $P_z$ = 1 kp, $e$ = 1 m, scaled to each case by "
+            "linearity ($w \\propto P_z$; $v, \\vartheta \\propto e P_z$)."
+        ],
+    )
+    if worst < AGREEMENT:
+        sec.para(
+            f"The two methods agree to {sci(100 * worst, 2)} % or better in every extreme "
+            "of every case: the closed form (and the derivation it is generated from) is "
+            "confirmed independently, so differences from the printed Table 1 are not "
+            "errors of the solution method."
+        )
+    else:
+        sec.para(
+            f"The two methods differ by up to {sci(100 * worst, 2)} %, more than the "
+            f"{sci(100 * AGREEMENT, 2)} % expected of the FE resolution: the check FAILS "
+            "for this input and the closed-form results above are in doubt."
+        )
+    fig = _history_figure(data)
+    if fig is not None:
+        sec.figure(fig)
+    return sec
