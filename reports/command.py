@@ -91,9 +91,10 @@ def build_report(
     progress: Callable[[str], None] | None = None,
 ) -> dict:
     """Build the report of the input ``config_path`` into ``out``; return ``{format: path}``."""
-    from ftvib.config import load_config
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, write_report
+
+    from ftvib.config import load_config
 
     say = progress or (lambda _m: None)
     check_formats(formats)  # fail on a bad --format before the computation
@@ -118,7 +119,8 @@ def run(args: argparse.Namespace) -> int:
         progress(f"done: {', '.join(str(p) for p in paths.values())}")
     if lacking and explicit:
         raise InputError(
-            "--format", f"pdf needs {' and '.join(lacking)}, which {'is' if len(lacking) == 1 else 'are'} not installed"
-            + (f" (wrote {', '.join(formats)})" if formats else "")
+            "--format",
+            f"pdf needs {' and '.join(lacking)}, which {'is' if len(lacking) == 1 else 'are'} not installed"
+            + (f" (wrote {', '.join(formats)})" if formats else ""),
         )
     return 0

@@ -84,7 +84,9 @@ def tex_inline(text: str) -> TexSafe:
     )
 
 
-_TEX_SPEC = re.compile(r"^(?:[lcr]|>\{\\raggedright\\arraybackslash\}p\{0\.[0-9]{2}\\linewidth\})+$")
+_TEX_SPEC = re.compile(
+    r"^(?:[lcr]|>\{\\raggedright\\arraybackslash\}p\{0\.[0-9]{2}\\linewidth\})+$"
+)
 
 
 def tex_colspec(spec: str) -> TexSafe:

@@ -125,11 +125,15 @@ class Figure:
     source
         A :class:`matplotlib.figure.Figure`, or a callable with no arguments returning one.
         A callable is called inside :func:`paper_style`, only when the report is rendered.
+    key
+        Optional cache key of the rendered files (see :mod:`ftvib.reports.figcache`): a
+        figure with a key is rendered only if the cache does not hold it.
     """
 
     name: str
     caption: str
     source: MplFigure | Callable[[], MplFigure]
+    key: str | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not _NAME.match(self.name):

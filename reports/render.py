@@ -36,15 +36,26 @@ def render_figures(
     progress: Callable[[str], None] | None = None,
 ) -> RenderedFigures:
     """Build each figure of a normalized context once and save it as SVG and/or PDF."""
+    from ftvib.reports import figcache
+
     out = RenderedFigures()
+    renderers = {"svg": figure_svg, "pdf": figure_pdf}
     for name, fig_record in model["figures"].items():
-        if progress:
-            progress(f"figure {name}")
-        fig = fig_record.build()
-        if svg:
-            out.svg[f"{name}.svg"] = figure_svg(fig)
-        if pdf:
-            out.pdf[f"{name}.pdf"] = figure_pdf(fig)
+        wanted = [f for f, on in (("svg", svg), ("pdf", pdf)) if on]
+        key = fig_record.key
+        done = {f: figcache.load(key, f) for f in wanted} if key else {}
+        todo = [f for f in wanted if done.get(f) is None]
+        if todo:
+            if progress:
+                progress(f"figure {name}")
+            fig = fig_record.build()
+            for f in todo:
+                done[f] = renderers[f](fig)
+                if key:
+                    figcache.store(key, f, done[f])
+        for f in wanted:
+            target = out.svg if f == "svg" else out.pdf
+            target[f"{name}.{f}"] = done[f]  # type: ignore[assignment]
     return out
 
 

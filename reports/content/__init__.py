@@ -20,9 +20,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from ftvib.config import Config
 from ftvib.reports.content import appendix
 from ftvib.reports.content.base import ReportData, Section
+
+from ftvib.config import Config
 
 #: Builders of the numbered sections, in report order (module path, attribute).
 SECTION_BUILDERS: tuple[str, ...] = (
@@ -49,10 +50,7 @@ class BuiltReport:
 def _builder(name: str) -> Callable[[ReportData], Section]:
     import importlib
 
-    try:
-        module = importlib.import_module(f"ftvib.reports.content.{name}")
-    except ModuleNotFoundError:  # TEMPORARY
-        return lambda data: Section(name, name.title(), [{"kind": "paragraph", "text": "TODO"}])
+    module = importlib.import_module(f"ftvib.reports.content.{name}")
     return module.build  # type: ignore[no-any-return]
 
 
@@ -82,7 +80,7 @@ def build_context(
         "title": config.title,
         "authors_note": (
             "Computed by ftvib from the derivation of Michaltsos, Sarantithou & "
-            "Sophianopoulos, J. Sound Vib. 280 (2005) 479-494 (\"the paper\"), and checked "
+            'Sophianopoulos, J. Sound Vib. 280 (2005) 479-494 ("the paper"), and checked '
             "against it."
         ),
         "abstract": _abstract(data, sections),

@@ -10,8 +10,9 @@ import shlex
 from importlib import metadata
 from typing import Any
 
-from ftvib.config import DEFAULT_NAME
 from ftvib.reports.content.base import ReportData
+
+from ftvib.config import DEFAULT_NAME
 
 #: Distributions whose versions the appendix lists, in this order.
 DISTRIBUTIONS = (
@@ -53,8 +54,10 @@ def build(data: ReportData, formats: list[str] | None = None) -> dict[str, Any]:
     from ftvib.derivation.results import cache_key
 
     name = data.config.source_name
+    table = versions()
+    table["derivation (cache key)"] = cache_key()
     return {
-        "versions": versions(),
+        "versions": table,
         "command": rebuild_command(data, formats),
         "input_name": "ftvib/data/paper_bridge.toml (embedded default)"
         if name == DEFAULT_NAME
@@ -64,7 +67,7 @@ def build(data: ReportData, formats: list[str] | None = None) -> dict[str, Any]:
         "notes": [
             "The report is deterministic: the same input and versions give byte-identical "
             "HTML and LaTeX (no dates; figures without metadata; fixed number formatting).",
-            f"Derivation cache key (SHA-256 of the derivation's sources, SymPy's and "
-            f"ftvib's versions): {cache_key()}.",
+            "The derivation's cache key is the SHA-256 of the derivation's source files and "
+            "of the SymPy and ftvib versions: the same key means the same equations.",
         ],
     }

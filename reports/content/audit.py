@@ -1,13 +1,236 @@
-"""Report section "Audit": the paper's printed equations, Table 1 and claims (placeholder)."""
+"""Report section "Audit of the paper": printed equations, Table 1, claims (issue 6).
+
+No equation of the paper is implemented here.  The equation audit is the derivation's
+(:mod:`ftvib.derivation.audit`: each printed equation against the derived one by symbolic
+identity); the numbers and statements come from :func:`ftvib.audit.run_audit`: the internal
+consistency of the printed Table 1, the inputs each column depends on, single-input fits
+(which one input, changed by how much, would reproduce a printed column), other readings
+of the text, and the statements of Secs. 3.1-3.2 with verdicts and evidence.
+"""
 
 from __future__ import annotations
 
-from ftvib.reports.content.base import ReportData, Section, optional_module, unavailable
+from typing import Any
+
+from ftvib.reports.content.base import (
+    ReportData,
+    Section,
+    mixed_text,
+    note_text,
+    optional_module,
+    percent,
+    sci,
+    unavailable,
+)
+from ftvib.reports.content.inputs import symbol_latex
+
+#: The Table 1 columns and how the report names them.
+COLUMN_NAMES = {"w": "max $w$", "v": "min $v$", "theta": "max $\\vartheta$"}
+
+
+def audit_report(data: ReportData) -> Any | None:
+    """:func:`ftvib.audit.run_audit` for the input (memoised), or None if not in this build."""
+    mod = optional_module("ftvib.audit")
+    if mod is None or optional_module("ftvib.response") is None:
+        return None
+    return data.step(
+        "audit: Table 1 consistency, fits, claims, variants", lambda: mod.run_audit(data.config)
+    )
+
+
+def _equations(sec: Section, data: ReportData) -> None:
+    sec.sub("Printed equations")
+    rows = [
+        [f"({a['label']})", a["title"], a["status"], note_text(a["note"])]
+        for a in data.derived.audit
+    ]
+    sec.add(
+        "table",
+        caption="The paper's printed equations against the derivation (symbolic identity, "
+        "$\\mathrm{simplify}(a - b) = 0$).",
+        columns=["Eq.", "what", "status", "note"],
+        rows=rows,
+        align=["l", "p28", "l", "p46"],
+        size="small",
+    )
+    differs = [a["label"] for a in data.derived.audit if a["status"] == "differs"]
+    if differs:
+        sec.para(
+            "Equations that differ from the derivation as printed: "
+            + ", ".join(f"({d})" for d in differs)
+            + "; the notes say what differs.  The computation uses the derived forms."
+        )
+    else:
+        sec.para("Every audited equation of the paper agrees with the derivation.")
+
+
+def _param(name: str) -> str:
+    try:
+        return symbol_latex(name)
+    except KeyError:
+        return name
+
+
+def _consistency(sec: Section, rep: Any) -> None:
+    c = rep.consistency
+    sec.sub("Table 1: internal consistency")
+    sec.para(
+        "Eq. (16) is linear: every printed column must be proportional to $P_z$; $v$ and "
+        "$\\vartheta$ to $e$; $w$ must not depend on $e$.  In interval arithmetic on the "
+        f"printed digits, {len(c.relations) - c.n_failed} of {len(c.relations)} such "
+        "relations between entries of Table 1 hold."
+    )
+    if c.violations:
+        rows = []
+        for v in c.violations:
+            case = rep.table.row(v.row)
+            rows.append(
+                [
+                    f"{case['P']:g} kp, {case['e']:g} m, {case['speed']:g} m/s",
+                    COLUMN_NAMES.get(v.column, v.column),
+                    v.printed,
+                    v.implied,
+                    "yes" if v.decided else "no",
+                    note_text(v.note),
+                ]
+            )
+        sec.add(
+            "table",
+            caption="Printed entries of Table 1 that break the linearity of Eq. (16), with "
+            "the value the other entries imply.",
+            columns=["case", "column", "printed", "implied", "blamed", "note"],
+            rows=rows,
+            align=["l", "l", "r", "r", "l", "p40"],
+            digits=4,
+            size="small",
+        )
+
+
+def _fits(sec: Section, rep: Any) -> None:
+    sec.sub("Table 1: which single input would explain it")
+    deps = rep.dependencies
+    sec.para(
+        "From the free symbols of the derived expressions, "
+        + "; ".join(
+            f"{COLUMN_NAMES[c]} depends on " + ", ".join(_param(p) for p in deps.symbolic[c])
+            for c in COLUMN_NAMES
+            if c in deps.symbolic
+        )
+        + (
+            " (confirmed by perturbing each input)."
+            if deps.agree
+            else "."
+            if deps.agree is None
+            else " (the perturbation check DISAGREES)."
+        )
+        + "  Each printed column is fitted by least squares varying one of these inputs "
+        "at a time, the others at their values in the input table; nothing in the rest of "
+        "the report uses a fitted value."
+    )
+    rows = []
+    for f in rep.fits:
+        rows.append(
+            [
+                COLUMN_NAMES.get(f.column, f.column),
+                _param(f.parameter) + (" (assumed)" if f.assumed else ""),
+                f"{sci(f.printed, 4)}",
+                f"{sci(f.fitted, 4)}",
+                percent(f.ratio - 1.0, 1),
+                percent(f.rms_before, 1),
+                percent(f.rms_after, 2),
+                "yes" if f.explains else ("at bound" if f.at_bound else "no"),
+            ]
+        )
+    sec.add(
+        "table",
+        caption="Single-input least-squares fits of the printed Table 1 columns: the input "
+        "varied, its value used here and the value that fits best (the paper's units), the "
+        "change needed, and the rms relative residual before and after.",
+        columns=[
+            "column",
+            "input",
+            "used",
+            "fitted",
+            "change",
+            "rms before",
+            "rms after",
+            "explains",
+        ],
+        rows=rows,
+        align=["l", "l", "r", "r", "r", "r", "r", "l"],
+        size="small",
+        notes=[
+            "explains: the fit leaves residuals at the level the rounding of the printed digits alone would leave."
+        ],
+    )
+    sec.add("list", items=[note_text(v.text) for v in rep.fit_verdicts])
+
+
+def _variants(sec: Section, rep: Any) -> None:
+    if not rep.variants:
+        return
+    sec.sub("Table 1 under other readings of the text")
+    rows = []
+    for v in rep.variants:
+        rows.append(
+            [
+                note_text(v.name),
+                note_text(v.description) + ("" if v.computable else f" ({note_text(v.note)})"),
+                *[
+                    percent(v.rms.get(c), 1) if v.rms.get(c) is not None else None
+                    for c in COLUMN_NAMES
+                ],
+            ]
+        )
+    sec.add(
+        "table",
+        caption="Rms relative deviation of the recomputed Table 1 from the printed one under "
+        "several readings of the paper (the first is the reading used in this report).",
+        columns=["reading", "description", *COLUMN_NAMES.values()],
+        rows=rows,
+        align=["l", "p40", "r", "r", "r"],
+        size="small",
+    )
+
+
+def claims_table(sec: Section, claims: list[Any], caption: str) -> None:
+    """Append a table of claim results (statement, verdict, evidence)."""
+    rows = [
+        [
+            r.claim.section,
+            mixed_text(r.claim.text),
+            r.verdict,
+            note_text(r.evidence),
+        ]
+        for r in claims
+    ]
+    sec.add(
+        "table",
+        caption=caption,
+        columns=["Sec.", "the paper says", "verdict", "evidence (this computation)"],
+        rows=rows,
+        align=["l", "p32", "l", "p44"],
+        size="footnotesize",
+    )
 
 
 def build(data: ReportData) -> Section:
     """The audit section."""
     sec = Section("audit", "Audit of the paper")
-    if optional_module("ftvib.audit") is None:
-        unavailable(sec, "The audit of Table 1 and of the paper's claims", "ftvib.audit")
+    _equations(sec, data)
+    rep = audit_report(data)
+    if rep is None:
+        module = "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.response"
+        unavailable(sec, "The audit of Table 1 and of the paper's statements", module)
+        return sec
+    _consistency(sec, rep)
+    _fits(sec, rep)
+    _variants(sec, rep)
+    sec.sub("The statements of Secs. 3.1 and 3.2")
+    claims = [r for r in rep.claims if r.claim.section != "4"]
+    claims_table(
+        sec,
+        claims,
+        "The paper's statements on its results, each checked against this computation.",
+    )
     return sec

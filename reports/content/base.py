@@ -10,17 +10,18 @@ step).  A section whose solver module is not part of this build says so
 from __future__ import annotations
 
 import importlib
-import re
 import math
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from types import ModuleType
 from typing import Any
 
+from ftvib.reports.figures import Figure
+
 from ftvib.config import Config
 from ftvib.model import Beam
-from ftvib.reports.figures import Figure
 
 #: Significant digits of computed values in tables.
 DIGITS = 4
@@ -125,23 +126,26 @@ class ReportData:
 
 
 def sci(x: float, digits: int = DIGITS) -> str:
-    """``x`` with ``digits`` significant digits as inline text: ``$2.1 \\times 10^{10}$``.
+    """``x`` with up to ``digits`` significant digits as text: ``$2.1 \\times 10^{10}$``.
 
-    Trailing zeros are dropped (the value is shown as short as its digits allow).
+    Scientific notation below 1e-3 and from 1e5 (in magnitude); trailing zeros dropped.
     """
     if x == 0:
         return "0"
-    s = f"{x:.{digits}g}"
-    if "e" in s:
-        mant, exp = s.split("e")
-        mant = mant.rstrip("0").rstrip(".") if "." in mant else mant
-        exp_i = int(exp)
-        if mant in ("1", "-1"):
-            return f"${'-' if mant == '-1' else ''}10^{{{exp_i}}}$"
-        return f"${mant} \\times 10^{{{exp_i}}}$"
-    if "." in s:
-        s = s.rstrip("0").rstrip(".")
-    return s if not s.startswith("-") else f"${s}$"
+    if not math.isfinite(x):
+        return "NaN" if math.isnan(x) else ("$-\\infty$" if x < 0 else "$\\infty$")
+    mant, exp_s = f"{x:.{digits - 1}e}".split("e")
+    exp = int(exp_s)
+    if -3 <= exp < 5:
+        text = f"{x:.{max(0, digits - 1 - exp)}f}"
+        if "." in text:
+            text = text.rstrip("0").rstrip(".")
+        return f"${text}$" if text.startswith("-") else text
+    if "." in mant:
+        mant = mant.rstrip("0").rstrip(".")
+    if mant in ("1", "-1"):
+        return f"${'-' if mant == '-1' else ''}10^{{{exp}}}$"
+    return f"${mant} \\times 10^{{{exp}}}$"
 
 
 def unit_text(unit: str) -> str:
@@ -228,3 +232,13 @@ def note_text(note: str) -> str:
         return latex if latex is not None else m.group(0)
 
     return _TOKEN.sub(repl, note.replace("$", r"\$"))
+
+
+def mixed_text(text: str) -> str:
+    """Like :func:`note_text`, but keep ``$...$`` math that ``text`` already has."""
+    from ftvib.reports.texttools import split_inline
+
+    out = []
+    for kind, value in split_inline(text):
+        out.append("$" + value + "$" if kind == "math" else note_text(value))
+    return "".join(out)

@@ -13,12 +13,13 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
+from ftvib.reports.content.forced import SCALE, SYMBOL, table1_rows
+from ftvib.reports.figcache import spec_figure
+from ftvib.reports.figures import Figure
 
 from ftvib.fem import fem_extremes, fem_response
 from ftvib.model import MovingLoad
-from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
-from ftvib.reports.content.forced import SCALE, SYMBOL, table1_rows
-from ftvib.reports.figures import Figure, line_figure
 from ftvib.units import KP
 
 #: Finite-element resolution (the defaults of :func:`ftvib.fem.fem_response`).
@@ -79,54 +80,50 @@ def _history_figure(data: ReportData) -> Figure | None:
     )
     fe = data.step(
         "finite-element time history",
-        lambda: fem_response(
-            data.beam, load, n_elements=N_ELEMENTS, steps_per_pass=STEPS_PER_PASS
-        ),
+        lambda: fem_response(data.beam, load, n_elements=N_ELEMENTS, steps_per_pass=STEPS_PER_PASS),
     )
 
-    def make() -> Any:
-        series = []
-        span = data.beam.span
-        for p, q in enumerate(("w", "v", "theta")):
-            scale = SCALE[q][0]
-            series.append(
-                {
-                    "x": (np.asarray(cf.x_load) / span).tolist(),
-                    "y": (np.asarray(getattr(cf, q)) * scale).tolist(),
-                    "panel": p,
-                    "style": "solid",
-                    "label": "closed form" if p == 0 else None,
-                }
-            )
-            step = max(1, len(fe.t) // 40)
-            series.append(
-                {
-                    "x": (np.asarray(fe.x_load[::step]) / span).tolist(),
-                    "y": (np.asarray(getattr(fe, q)[::step]) * scale).tolist(),
-                    "panel": p,
-                    "style": "points",
-                    "label": "finite elements" if p == 0 else None,
-                }
-            )
-        return line_figure(
-            series,
-            xlabel="load position $c t / \\ell$ (-)",
-            ylabel=[f"${SYMBOL[q]}(\\ell/2)$ ({SCALE[q][1]})" for q in ("w", "v", "theta")],
-            panels=3,
-            ncols=1,
-            width="column",
-            panel_height_cm=3.6,
-            xlim=(0.0, 1.0),
-            legend="inside",
+    series = []
+    span = data.beam.span
+    step = max(1, len(fe.t) // 40)
+    for p, q in enumerate(("w", "v", "theta")):
+        scale = SCALE[q][0]
+        series.append(
+            {
+                "x": (np.asarray(cf.x_load) / span).tolist(),
+                "y": (np.asarray(getattr(cf, q)) * scale).tolist(),
+                "panel": p,
+                "style": "solid",
+                "label": "closed form" if p == 0 else None,
+            }
         )
-
-    return Figure(
+        series.append(
+            {
+                "x": (np.asarray(fe.x_load[::step]) / span).tolist(),
+                "y": (np.asarray(getattr(fe, q)[::step]) * scale).tolist(),
+                "panel": p,
+                "style": "points",
+                "label": "finite elements" if p == 0 else None,
+            }
+        )
+    spec = {
+        "series": series,
+        "xlabel": "load position $c t / \\ell$ (-)",
+        "ylabel": [f"${SYMBOL[q]}(\\ell/2)$ ({SCALE[q][1]})" for q in ("w", "v", "theta")],
+        "panels": 3,
+        "ncols": 1,
+        "width": "column",
+        "panel_height_cm": 3.6,
+        "xlim": (0.0, 1.0),
+        "legend": "inside",
+    }
+    return spec_figure(
         "check-histories",
         f"Midspan response to $P_z$ = {P_kp:g} kp, $e$ = {e:.2f} m, $c$ = {c:g} m/s during "
         "the passage: modal closed form (solid line) and finite elements "
         f"({N_ELEMENTS} elements, Newmark, {STEPS_PER_PASS} steps; every "
-        f"{max(1, STEPS_PER_PASS // 40)}th step marked).",
-        make,
+        f"{step}th step marked).",
+        spec,
     )
 
 

@@ -15,7 +15,7 @@ import re
 from typing import Any
 
 import sympy as sp
-from ftvib.derivation import symbols as S
+from ftvib.derivation import symbols as dsym
 from ftvib.reports.content.base import ReportData, Section, note_text
 from ftvib.reports.content.mathfmt import equation_latex, paper_latex
 
@@ -74,7 +74,7 @@ def _coefficient_names(data: ReportData) -> list[str]:
 
 def _collect_modal(eq: sp.Equality, amp: Any) -> sp.Equality:
     """Eq. (18) written as ``amp'' + (stiffness) amp = load``, coefficients simplified."""
-    acc = sp.Derivative(amp, (S.t, 2))
+    acc = sp.Derivative(amp, (dsym.t, 2))
     lhs = sp.expand(eq.lhs)
     parts = sp.collect(lhs, [acc, amp], evaluate=False)
     if set(parts) - {acc, amp}:
@@ -95,7 +95,7 @@ def _energy(sec: Section, data: ReportData) -> None:
         "force $P$ at $x = c t$ with eccentricity $e$ are"
     )
     for sym, name in (("U", r"\mathcal{U}"), ("T", r"\mathcal{T}"), ("W", r"\mathcal{W}")):
-        expr = sp.Eq(sp.Symbol(name), sp.Integral(d[sym], (S.x, 0, S.l)))
+        expr = sp.Eq(sp.Symbol(name), sp.Integral(d[sym], (dsym.x, 0, dsym.l)))
         equation(sec, data, expr, None, status=NOT_PRINTED, note="the derivation's starting point")
     sec.para(
         "Hamilton's principle, $\\delta \\int (\\mathcal{T} - \\mathcal{U} + \\mathcal{W})\\,dt "
@@ -123,8 +123,10 @@ def _elimination(sec: Section, data: ReportData) -> None:
         "$\\vartheta = \\bar{\\vartheta}(x) \\sin \\omega t$ (Eq. 6), Eq. (5c) solved for "
         "$\\bar{v}$ gives"
     )
-    equation(sec, data, sp.Eq(S.vb, d["v8"]), "8", audit="8")
-    sec.para("and Eq. (5b) with (8) inserted is an equation of eighth order in $\\bar{\\vartheta}$:")
+    equation(sec, data, sp.Eq(dsym.vb, d["v8"]), "8", audit="8")
+    sec.para(
+        "and Eq. (5b) with (8) inserted is an equation of eighth order in $\\bar{\\vartheta}$:"
+    )
     equation(sec, data, sp.Eq(d["eq9"], 0), "9", audit="9")
     names = _coefficient_names(data)
     coeffs = [sp.Eq(sp.Symbol("\\" + nm), c) for nm, c in zip(names, d["coeffs10"], strict=True)]
@@ -147,7 +149,7 @@ def _boundary(sec: Section, data: ReportData) -> None:
     )
     equation(sec, data, [_cleared(q) for q in d["bc12"]], "12", audit="12")
     ops = list(d["bc_operators"])
-    rho_sym = S.rho
+    rho_sym = dsym.rho
     B = [sp.Function(f"B_{i + 1}") for i in range(4)]
     sec.para(
         "The general solution of Eq. (9) is $\\bar{\\vartheta} = \\sum_{j=1}^{8} k_j "
@@ -165,7 +167,7 @@ def _boundary(sec: Section, data: ReportData) -> None:
     )
     matrix = d["bc_matrix"]
     _check_structure(matrix, ops)
-    cols = [S.rhos[0], S.rhos[1], sp.Symbol(r"\cdots"), S.rhos[7]]
+    cols = [dsym.rhos[0], dsym.rhos[1], sp.Symbol(r"\cdots"), dsym.rhos[7]]
     rows = []
     for end in (False, True):
         for i in range(4):
@@ -175,10 +177,10 @@ def _boundary(sec: Section, data: ReportData) -> None:
                     row.append(r)
                 else:
                     entry = B[i](r)
-                    row.append(entry * sp.exp(r * S.l) if end else entry)
+                    row.append(entry * sp.exp(r * dsym.l) if end else entry)
             rows.append(row)
     M = sp.Matrix(rows)
-    k_vec = sp.Matrix([S.ks[0], S.ks[1], sp.Symbol(r"\vdots"), S.ks[7]])
+    k_vec = sp.Matrix([dsym.ks[0], dsym.ks[1], sp.Symbol(r"\vdots"), dsym.ks[7]])
     sec.para(
         "The eight conditions are the homogeneous system $\\mathbf{M}(\\omega)\\,\\mathbf{k} = "
         "\\mathbf{0}$ for $k_1, \\dots, k_8$, with the $8 \\times 8$ matrix (column $j$ "
@@ -196,10 +198,10 @@ def _boundary(sec: Section, data: ReportData) -> None:
 
 def _check_structure(matrix: Any, ops: list[Any]) -> None:
     """Fail loudly if the derived 8x8 matrix is not ``B_i(rho_j) [e^{rho_j l}]``."""
-    for j, r in enumerate(S.rhos):
+    for j, r in enumerate(dsym.rhos):
         for i, op in enumerate(ops):
-            top = op.subs(S.rho, r)
-            bottom = top * sp.exp(r * S.l)
+            top = op.subs(dsym.rho, r)
+            bottom = top * sp.exp(r * dsym.l)
             if sp.simplify(matrix[i, j] - top) != 0 or sp.simplify(matrix[i + 4, j] - bottom) != 0:
                 raise AssertionError(f"bc_matrix[{i}, {j}] does not have the B_i structure")
 
@@ -266,8 +268,8 @@ def _forced(sec: Section, data: ReportData) -> None:
         "(while the load is on the span, $0 \\le c t \\le \\ell$):"
     )
     e18a, e18b = d["modal18"]
-    equation(sec, data, [e18a, _collect_modal(e18b, S.Phi_n)], "18", audit="18")
-    Om_n, om = sp.Symbol("Omega_n"), S.omega
+    equation(sec, data, [e18a, _collect_modal(e18b, dsym.Phi_n)], "18", audit="18")
+    Om_n, om = sp.Symbol("Omega_n"), dsym.omega
     I_fun = sp.Function("I")
     sec.para(
         "With $\\Omega_n = k c = n \\pi c / \\ell$, Duhamel's integral "
@@ -279,9 +281,9 @@ def _forced(sec: Section, data: ReportData) -> None:
         sec,
         data,
         [
-            sp.Eq(S.T_n, d["amp_vertical"] * I_fun(Om_n, om, S.t)),
-            sp.Eq(S.Phi_n, d["amp_coupled"] * I_fun(Om_n, om, S.t)),
-            sp.Eq(I_fun(S.Omega, om, S.t), d["duhamel"]),
+            sp.Eq(dsym.T_n, d["amp_vertical"] * I_fun(Om_n, om, dsym.t)),
+            sp.Eq(dsym.Phi_n, d["amp_coupled"] * I_fun(Om_n, om, dsym.t)),
+            sp.Eq(I_fun(dsym.Omega, om, dsym.t), d["duhamel"]),
         ],
         "19",
         audit="19",
@@ -290,7 +292,7 @@ def _forced(sec: Section, data: ReportData) -> None:
     equation(
         sec,
         data,
-        sp.Eq(I_fun(om, om, S.t), d["duhamel_resonant"]),
+        sp.Eq(I_fun(om, om, dsym.t), d["duhamel_resonant"]),
         None,
         status="derived",
         note="SymPy's limit of Eq. (19) as $\\Omega \\to \\omega$",
@@ -302,7 +304,7 @@ def _forced(sec: Section, data: ReportData) -> None:
     equation(
         sec,
         data,
-        sp.Eq(I_fun(S.Omega, om, S.t), d["duhamel_stable"]),
+        sp.Eq(I_fun(dsym.Omega, om, dsym.t), d["duhamel_stable"]),
         None,
         status="derived",
         note="$\\mathrm{sinc}\\,u = \\sin u / u$; identical to Eq. (19) for $\\Omega \\ne \\omega$",
@@ -314,7 +316,7 @@ def _forced(sec: Section, data: ReportData) -> None:
     equation(
         sec,
         data,
-        sp.Eq(I_fun(S.Omega, om, S.t), d["duhamel_free"]),
+        sp.Eq(I_fun(dsym.Omega, om, dsym.t), d["duhamel_free"]),
         None,
         status="derived",
         note="$t > t_e$",

@@ -14,8 +14,6 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-
-from ftvib.model import ASSUMED_FIELDS, paper_beam
 from ftvib.reports.content.base import (
     ReportData,
     Section,
@@ -24,7 +22,10 @@ from ftvib.reports.content.base import (
     sci,
     unavailable,
 )
-from ftvib.reports.figures import Figure, line_figure
+from ftvib.reports.figcache import spec_figure
+from ftvib.reports.figures import Figure
+
+from ftvib.model import ASSUMED_FIELDS, paper_beam
 from ftvib.units import KP
 
 #: Points along the abscissa of an influence line.
@@ -125,36 +126,32 @@ def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
 
 def _influence_figure(number: int, case: Any, lines: dict[str, Any], styles: dict) -> Figure:
     responses = list(case.responses)
-
-    def make() -> Any:
-        x = np.asarray(lines["x"]) / 1.0
-        series = []
-        for k, (curve, res) in enumerate(zip(case.curves, lines["cases"], strict=True)):
-            label = _curve_label(case, curve)
-            for p, q in enumerate(responses):
-                scale = SCALE[q][0]
-                series.append(
-                    {
-                        "x": x.tolist(),
-                        "y": (np.asarray(res[q]) * scale).tolist(),
-                        "panel": p,
-                        "label": label if p == 0 else None,
-                        "style": {"linestyle": styles[curve.style], "color": "black"},
-                    }
-                )
-            del k
-        return line_figure(
-            series,
-            xlabel="load position $x$ (m)",
-            ylabel=[f"${SYMBOL[q]}(\\ell/2)$ ({SCALE[q][1]})" for q in responses],
-            panels=len(responses),
-            ncols=1,
-            width="column",
-            panel_height_cm=3.6,
-            xlim=(0.0, float(x[-1])),
-            legend="outside" if len(case.curves) > 2 else "inside",
-        )
-
+    x = [float(v) for v in lines["x"]]
+    series = []
+    for curve, res in zip(case.curves, lines["cases"], strict=True):
+        label = _curve_label(case, curve)
+        for p, q in enumerate(responses):
+            scale = SCALE[q][0]
+            series.append(
+                {
+                    "x": x,
+                    "y": (np.asarray(res[q]) * scale).tolist(),
+                    "panel": p,
+                    "label": label if p == 0 else None,
+                    "style": {"linestyle": styles[curve.style], "color": "black"},
+                }
+            )
+    spec = {
+        "series": series,
+        "xlabel": "load position $x$ (m)",
+        "ylabel": [f"${SYMBOL[q]}(\\ell/2)$ ({SCALE[q][1]})" for q in responses],
+        "panels": len(responses),
+        "ncols": 1,
+        "width": "column",
+        "panel_height_cm": 3.6,
+        "xlim": (0.0, x[-1]),
+        "legend": "outside" if len(case.curves) > 2 else "inside",
+    }
     caption = (
         f"As the paper's Fig. {number}: {case.caption}"
         + _style_text(case)
@@ -162,7 +159,7 @@ def _influence_figure(number: int, case: Any, lines: dict[str, Any], styles: dic
         "load has left the span before the end of the axis and its curve continues in "
         "free vibration."
     )
-    return Figure(f"fig{number}-influence", caption, make)
+    return spec_figure(f"fig{number}-influence", caption, spec)
 
 
 def _curve_label(case: Any, curve: Any) -> str:
@@ -222,36 +219,34 @@ def _sweep(sec: Section, data: ReportData) -> None:
         lambda: mod.speed_sweep(data.beam, P_kp * KP, e, speeds),
     )
 
-    def make() -> Any:
-        series = []
-        for q, style in (("w", "solid"), ("v", "dashed"), ("theta", "dotted")):
-            amp = sw.amplification.get(q)
-            if amp is None:
-                continue
-            series.append(
-                {
-                    "x": sw.speeds.tolist(),
-                    "y": np.asarray(amp).tolist(),
-                    "style": style,
-                    "label": f"${SYMBOL[q]}$",
-                }
-            )
-        return line_figure(
-            series,
-            xlabel="load speed $c$ (m/s)",
-            ylabel="dynamic amplification (-)",
-            width="column",
-            panel_height_cm=5.5,
-            legend="inside",
+    series = []
+    for q, style in (("w", "solid"), ("v", "dashed"), ("theta", "dotted")):
+        amp = sw.amplification.get(q)
+        if amp is None:
+            continue
+        series.append(
+            {
+                "x": np.asarray(sw.speeds).tolist(),
+                "y": np.asarray(amp).tolist(),
+                "style": style,
+                "label": f"${SYMBOL[q]}$",
+            }
         )
-
-    fig = Figure(
+    spec = {
+        "series": series,
+        "xlabel": "load speed $c$ (m/s)",
+        "ylabel": "dynamic amplification (-)",
+        "width": "column",
+        "panel_height_cm": 5.5,
+        "legend": "inside",
+    }
+    fig = spec_figure(
         "speed-sweep",
         f"Dynamic amplification at midspan against the load speed ($P_z$ = {P_kp:g} kp, "
         f"$e$ = {e:.2f} m; by linearity it does not depend on them): the extreme during the "
         "passage divided by the static extreme (load at midspan); solid $w$, dashed $v$, "
         "dotted $\\vartheta$.",
-        make,
+        spec,
     )
     sec.sub("Speed sweep")
     sec.para(

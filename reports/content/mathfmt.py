@@ -19,7 +19,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import sympy as sp
-from ftvib.derivation import symbols as S
+from ftvib.derivation import symbols as dsym
 from sympy.core.function import AppliedUndef
 from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter
@@ -29,7 +29,7 @@ LINE_WIDTH = 56.0
 
 _PRIMES = {1: "'", 2: "''", 3: "'''", 4: "''''"}
 _DOTS = {1: r"\dot", 2: r"\ddot", 3: r"\dddot"}
-_SPACE_ARGS = {(S.x, S.t), (S.x,), (S.t,)}
+_SPACE_ARGS = {(dsym.x, dsym.t), (dsym.x,), (dsym.t,)}
 
 
 class PaperLatexPrinter(LatexPrinter):
@@ -57,7 +57,7 @@ class PaperLatexPrinter(LatexPrinter):
         return r"\left(" + ", ".join(self._print(a) for a in args) + r"\right)"
 
     def _print_Symbol(self, expr: sp.Symbol, style: str = "plain") -> str:  # noqa: D102
-        if expr == S.l:
+        if expr == dsym.l:
             return r"\ell"
         return super()._print_Symbol(expr, style=style)
 
@@ -75,8 +75,8 @@ class PaperLatexPrinter(LatexPrinter):
             return None
         head, sub = self._head(type(f).__name__)
         args = tuple(f.args)
-        space = [a for a in args if a != S.t]
-        n_t = counts.pop(S.t, 0)
+        space = [a for a in args if a != dsym.t]
+        n_t = counts.pop(dsym.t, 0)
         n_x = 0
         for var in list(counts):
             if var in space or (len(args) == 1 and var == args[0]):
@@ -89,7 +89,7 @@ class PaperLatexPrinter(LatexPrinter):
             base += _PRIMES[n_x] if n_x in _PRIMES else f"^{{({n_x})}}"
         if at:
             return base + at
-        point = args if len(args) == 1 and args[0] not in (S.x, S.t) else None
+        point = args if len(args) == 1 and args[0] not in (dsym.x, dsym.t) else None
         return base + (self._args(point) if point else self._args(args))
 
     def _print_Derivative(self, expr: sp.Derivative) -> str:  # noqa: D102
@@ -110,12 +110,12 @@ class PaperLatexPrinter(LatexPrinter):
     def _print_DiracDelta(self, expr: Any, exp: str | None = None) -> str:  # noqa: D102
         arg = expr.args[0]
         inner = self._print(arg)
-        if arg.is_Add and arg.coeff(S.x) == 1:
-            rest = arg - S.x
+        if arg.is_Add and arg.coeff(dsym.x) == 1:
+            rest = arg - dsym.x
             if rest.could_extract_minus_sign():
-                inner = self._print(S.x) + " - " + self._print(-rest)
+                inner = self._print(dsym.x) + " - " + self._print(-rest)
             else:
-                inner = self._print(S.x) + " + " + self._print(rest)
+                inner = self._print(dsym.x) + " + " + self._print(rest)
         out = r"\delta\left(" + inner + r"\right)"
         return f"{out}^{{{exp}}}" if exp else out
 

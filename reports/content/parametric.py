@@ -11,10 +11,18 @@ from __future__ import annotations
 
 from typing import Any
 
-from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
+from ftvib.reports.content.base import (
+    ReportData,
+    Section,
+    optional_module,
+    percent,
+    sci,
+    unavailable,
+    unit_text,
+)
 from ftvib.reports.content.inputs import symbol_latex
-from ftvib.reports.content.base import unit_text
-from ftvib.reports.figures import Figure, line_figure
+from ftvib.reports.figcache import spec_figure
+from ftvib.reports.figures import Figure
 
 #: Points per sweep.
 STEPS = 61
@@ -46,45 +54,52 @@ def _mathtext_unit(unit: str) -> str:
 def figure3(study: dict[str, Any]) -> Figure:
     """The five-panel Fig. 3 from a :func:`ftvib.parametric.fig3_study` result."""
     params = list(study)
-
-    def make() -> Any:
-        series = []
-        for p, name in enumerate(params):
-            sw = study[name]
-            for i in range(sw.omega.shape[1]):
-                series.append(
-                    {
-                        "x": [float(v) for v in sw.values],
-                        "y": [float(w) for w in sw.omega[:, i]],
-                        "panel": p,
-                        "style": _LINE_STYLES[i % 3],
-                        "label": f"$\\omega_{{\\sigma {i + 1}}}$" if p == 0 else None,
-                    }
-                )
-            basic = float(sw.basic_si) * float(sw.values[0]) / float(sw.values_si[0])
-            top = float(sw.omega.max()) * 1.08
+    series: list[dict[str, Any]] = []
+    for p, name in enumerate(params):
+        sw = study[name]
+        for i in range(sw.omega.shape[1]):
             series.append(
-                {"x": [basic, basic], "y": [0.0, top], "panel": p, "style": {"linestyle": (0, (1, 3)), "linewidth": 0.5, "color": "0.5"}}
+                {
+                    "x": [float(v) for v in sw.values],
+                    "y": [float(w) for w in sw.omega[:, i]],
+                    "panel": p,
+                    "style": _LINE_STYLES[i % 3],
+                    "label": f"$\\omega_{{\\sigma {i + 1}}}$" if p == 0 else None,
+                }
             )
-        return line_figure(
-            series,
-            xlabel=[_panel_xlabel(n, study[n].unit) for n in params],
-            ylabel="$\\omega_{\\sigma i}$ (rad/s)",
-            panels=len(params),
-            ncols=2,
-            width="full",
-            panel_height_cm=4.6,
-            ylim=[(0.0, float(study[n].omega.max()) * 1.08) for n in params],
-            legend="inside",
+        basic = float(sw.basic_si) * float(sw.values[0]) / float(sw.values_si[0])
+        series.append(
+            {
+                "x": [basic],
+                "y": [0.0],
+                "panel": p,
+                "style": {
+                    "linestyle": "none",
+                    "marker": "^",
+                    "markersize": 4.0,
+                    "markerfacecolor": "black",
+                    "clip_on": False,
+                },
+            }
         )
-
-    return Figure(
+    spec = {
+        "series": series,
+        "xlabel": [_panel_xlabel(n, study[n].unit) for n in params],
+        "ylabel": "$\\omega_{\\sigma i}$ (rad/s)",
+        "panels": len(params),
+        "ncols": 2,
+        "width": "full",
+        "panel_height_cm": 4.6,
+        "ylim": [(0.0, float(study[n].omega.max()) * 1.08) for n in params],
+        "legend": "inside",
+    }
+    return spec_figure(
         "fig3-parametric",
         "Variation of the first three coupled flexural-torsional circular frequencies "
         "$\\omega_{\\sigma i}$, $i = 1, 2, 3$ (solid, dashed, dotted) with (a) $J_z$, "
         "(b) $J_d$, (c) $C_M$, (d) $m$, (e) $\\Theta_M$, the others at their basic values "
-        "(thin dotted vertical line: the basic value).  As the paper's Fig. 3.",
-        make,
+        "(triangle on the axis: the basic value).  As the paper's Fig. 3.",
+        spec,
     )
 
 
@@ -93,10 +108,7 @@ def build(data: ReportData) -> Section:
     sec = Section("parametric", "Free vibration: parametric study")
     par = optional_module("ftvib.parametric")
     if par is None:
-        unavailable_text = "The parametric study (Fig. 3)"
-        from ftvib.reports.content.base import unavailable
-
-        unavailable(sec, unavailable_text, "ftvib.parametric")
+        unavailable(sec, "The parametric study (Fig. 3)", "ftvib.parametric")
         return sec
     study = data.step(
         f"parametric study, Fig. 3 ({STEPS} points per parameter)",
@@ -119,7 +131,8 @@ def build(data: ReportData) -> Section:
         rows.append(
             [
                 symbol_latex(name),
-                f"{sci(lo, 4)} to {sci(hi, 4)} {unit_text(sw.unit)}",
+                f"{sci(lo, 4)} to {sci(hi, 4)}",
+                unit_text(sw.unit),
                 *[percent(float(c)) for c in change],
                 PAPER_SAYS.get(name, ""),
             ]
@@ -131,13 +144,14 @@ def build(data: ReportData) -> Section:
         columns=[
             "parameter",
             "range",
+            "unit",
             "$\\Delta\\omega_{\\sigma 1}$",
             "$\\Delta\\omega_{\\sigma 2}$",
             "$\\Delta\\omega_{\\sigma 3}$",
             "the paper says",
         ],
         rows=rows,
-        align=["l", "p18", "r", "r", "r", "p36"],
+        align=["l", "l", "l", "r", "r", "r", "p34"],
         notes=[
             "The paper's ranges for $J_z$, $J_d$, $C_M$ and $\\Theta_M$ are not in its "
             "text, so its percentages are comparable in direction, not in size, except "

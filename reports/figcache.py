@@ -1,0 +1,97 @@
+"""An on-disk cache of rendered report figures, keyed by what the figure shows.
+
+No equation of the paper is implemented here.  Rendering a figure (SVG for the HTML, PDF
+for LaTeX) costs far more than computing its data, and the result depends only on the data,
+the plotting code and the matplotlib version.  :func:`spec_key` hashes exactly these: the
+canonical JSON of the figure's *spec* (the arguments of :func:`~ftvib.reports.figures.line_figure`,
+floats written exactly), the source of :mod:`ftvib.reports.figures`, the print style and the
+matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` (see
+:func:`ftvib.derivation.store.cache_root`), are written atomically, and carry a SHA-256
+sidecar that is checked on every read (a damaged file is rendered again).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable, Mapping
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+from ftvib.derivation.store import atomic_write_bytes, cache_root
+from ftvib.reports import figures
+
+
+def _canonical(obj: Any) -> Any:
+    """JSON-ready form of a spec: arrays and tuples as lists, floats exact."""
+    if isinstance(obj, Mapping):
+        return {str(k): _canonical(v) for k, v in sorted(obj.items(), key=lambda kv: str(kv[0]))}
+    if hasattr(obj, "tolist"):
+        return _canonical(obj.tolist())
+    if isinstance(obj, list | tuple):
+        return [_canonical(v) for v in obj]
+    if isinstance(obj, bool | int | str) or obj is None:
+        return obj
+    if isinstance(obj, float):
+        return repr(obj)  # exact, and JSON-safe for NaN and infinities
+    raise TypeError(f"figure spec holds a {type(obj).__name__}, which has no canonical form")
+
+
+def _environment() -> str:
+    try:
+        version = metadata.version("ftvib")
+    except metadata.PackageNotFoundError:  # pragma: no cover - source checkout
+        version = "unknown"
+    source = Path(figures.__file__).read_bytes()
+    return json.dumps(
+        {
+            "matplotlib": matplotlib.__version__,
+            "ftvib": version,
+            "figures.py": hashlib.sha256(source).hexdigest(),
+            "rc": {k: repr(v) for k, v in sorted(figures.PAPER_RC.items())},
+        },
+        sort_keys=True,
+    )
+
+
+def spec_key(spec: Mapping[str, Any]) -> str:
+    """SHA-256 hex key of a figure spec in the current plotting environment."""
+    text = json.dumps(_canonical(spec), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256((_environment() + "\n" + text).encode("utf-8")).hexdigest()
+
+
+def _path(key: str, fmt: str) -> Path:
+    return cache_root() / "figures" / key[:2] / f"{key}.{fmt}"
+
+
+def load(key: str, fmt: str) -> bytes | None:
+    """The cached ``fmt`` (``"svg"`` or ``"pdf"``) rendering of ``key``, or None."""
+    path = _path(key, fmt)
+    side = path.with_name(path.name + ".sha256")
+    try:
+        data = path.read_bytes()
+        digest = side.read_text(encoding="ascii").strip()
+    except OSError:
+        return None
+    return data if hashlib.sha256(data).hexdigest() == digest else None
+
+
+def store(key: str, fmt: str, data: bytes) -> None:
+    """Cache ``data``; a cache that cannot be written is skipped silently (it is only a cache)."""
+    path = _path(key, fmt)
+    try:
+        atomic_write_bytes(path, data)
+        atomic_write_bytes(
+            path.with_name(path.name + ".sha256"), hashlib.sha256(data).hexdigest().encode()
+        )
+    except OSError:
+        pass
+
+
+def spec_figure(name: str, caption: str, spec: Mapping[str, Any]) -> figures.Figure:
+    """A :class:`~ftvib.reports.figures.Figure` drawn by ``line_figure(**spec)``, cached."""
+    frozen = dict(spec)
+    make: Callable[[], Any] = lambda: figures.line_figure(**frozen)  # noqa: E731
+    return figures.Figure(name, caption, make, key=spec_key(frozen))
