@@ -7,13 +7,15 @@ canonical JSON of the figure's *spec* (the arguments of :func:`~ftvib.reports.fi
 floats written exactly), the source of :mod:`ftvib.reports.figures`, the print style and the
 matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` (see
 :func:`ftvib.derivation.store.cache_root`), are written atomically, and carry a SHA-256
-sidecar that is checked on every read (a damaged file is rendered again).
+sidecar that is checked on every read (a damaged file is rendered again).  Set the
+environment variable ``FTVIB_FIGURE_CACHE=off`` to render every figure afresh.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
 from collections.abc import Callable, Mapping
 from importlib import metadata
 from pathlib import Path
@@ -66,8 +68,15 @@ def _path(key: str, fmt: str) -> Path:
     return cache_root() / "figures" / key[:2] / f"{key}.{fmt}"
 
 
+def enabled() -> bool:
+    """Whether the figure cache is used (``FTVIB_FIGURE_CACHE`` is not ``off``)."""
+    return os.environ.get("FTVIB_FIGURE_CACHE", "").strip().lower() not in ("off", "0", "no")
+
+
 def load(key: str, fmt: str) -> bytes | None:
     """The cached ``fmt`` (``"svg"`` or ``"pdf"``) rendering of ``key``, or None."""
+    if not enabled():
+        return None
     path = _path(key, fmt)
     side = path.with_name(path.name + ".sha256")
     try:
@@ -80,6 +89,8 @@ def load(key: str, fmt: str) -> bytes | None:
 
 def store(key: str, fmt: str, data: bytes) -> None:
     """Cache ``data``; a cache that cannot be written is skipped silently (it is only a cache)."""
+    if not enabled():
+        return
     path = _path(key, fmt)
     try:
         atomic_write_bytes(path, data)

@@ -105,21 +105,29 @@ def _energy(sec: Section, data: ReportData) -> None:
 
 def _motion(sec: Section, data: ReportData) -> None:
     d = data.derived.expr
-    sec.sub("Equations of motion")
-    sec.para(
-        "Under the eccentric moving load (the paper's speed $v$ is written $c$ here, "
-        "$v$ being the lateral deflection):"
-    )
-    equation(sec, data, list(d["eom16"]), "16", audit="16")
-    sec.para("Without the load, the free vibration:")
+    sec.sub("Equations of free vibration")
+    sec.para("Without the load ($\\mathcal{W} = 0$) the Euler-Lagrange equations are")
     equation(sec, data, list(d["eom5"]), "5", audit="5")
+    sec.para(
+        "The vertical motion (5a) is uncoupled.  With $w = \\sin(n \\pi x/\\ell) "
+        "\\cos \\omega t$, which satisfies the fork conditions, its frequencies are"
+    )
+    omega_kn = sp.Symbol("omega_kn")
+    equation(
+        sec,
+        data,
+        sp.Eq(omega_kn**2, d["omega_k2"]),
+        "7",
+        audit="7",
+        note="Eq. (5a) with $w = \\sin(n \\pi x/\\ell) \\cos \\omega t$",
+    )
 
 
 def _elimination(sec: Section, data: ReportData) -> None:
     d = data.derived.expr
     sec.sub("Elimination and the eighth-order equation")
     sec.para(
-        "With $w = \\bar{w}(x) \\sin \\omega t$, $v = \\bar{v}(x) \\sin \\omega t$, "
+        "For the coupled motion, with $v = \\bar{v}(x) \\sin \\omega t$, "
         "$\\vartheta = \\bar{\\vartheta}(x) \\sin \\omega t$ (Eq. 6), Eq. (5c) solved for "
         "$\\bar{v}$ gives"
     )
@@ -211,20 +219,11 @@ def _modes(sec: Section, data: ReportData) -> None:
     sec.sub("Natural modes of the simply supported beam")
     sec.para(
         "Every even derivative of $\\sin(n \\pi x / \\ell)$ vanishes at both ends, so "
-        "$X_n = \\Psi_n = \\sin k x$, $k = n\\pi/\\ell$, satisfy Eq. (12) for every $n$.  "
-        "The vertical frequencies follow from Eq. (5a):"
-    )
-    omega_kn = sp.Symbol("omega_kn")
-    equation(
-        sec,
-        data,
-        sp.Eq(omega_kn**2, d["omega_k2"]),
-        "7",
-        audit="7",
-        note="Eq. (5a) with $w = \\sin(n \\pi x/\\ell) \\cos \\omega t$",
+        "$\\Psi_n = \\sin(k x)$, $k = n\\pi/\\ell$, satisfies Eq. (12) for every $n$ and "
+        "$\\det \\mathbf{M}(\\omega) = 0$ reduces to a problem in $n$ alone."
     )
     sec.para(
-        "For the coupled motion, $v = a \\sin k x$ and $\\vartheta = b \\sin k x$ in the "
+        "With $v = a \\sin(k x)$ and $\\vartheta = b \\sin(k x)$ in the "
         "energies give the stiffness and mass matrices of mode $n$ in $(a, b)$:"
     )
     Kn, Mn = sp.Symbol(r"\mathbf{K}_n"), sp.Symbol(r"\mathbf{M}_n")
@@ -262,6 +261,11 @@ def _modes(sec: Section, data: ReportData) -> None:
 def _forced(sec: Section, data: ReportData) -> None:
     d = data.derived.expr
     sec.sub("Forced vibration: modal equations and Duhamel's integral")
+    sec.para(
+        "Under the eccentric moving load (the paper's speed $v$ is written $c$ here, $v$ "
+        "being the lateral deflection) the equations of motion are"
+    )
+    equation(sec, data, list(d["eom16"]), "16", audit="16")
     sec.para(
         "With the expansion (17), $w = \\sum X_n T_n$, $\\vartheta = \\sum \\Psi_n \\Phi_n$, "
         "$v = \\sum Z_n \\Phi_n$, the Galerkin projection of Eq. (16) on mode $n$ gives "

@@ -12,7 +12,6 @@ Outside CI a missing program skips these tests; in CI (``CI`` set) it fails them
 
 from __future__ import annotations
 
-import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -21,20 +20,7 @@ import pytest
 from ftvib.reports import ReportBuildError, render_html, to_mathml, write_report
 from ftvib.reports.environments import read_css
 from ftvib.reports.sample import HOSTILE, hostile_context, minimal_context, sample_context
-from PIL import Image
-
-
-def require(what: str, *programs: str) -> list[str]:
-    """Return the paths of ``programs``; skip if missing, or fail in CI."""
-    paths = [shutil.which(p) for p in programs]
-    missing = [p for p, path in zip(programs, paths, strict=True) if path is None]
-    if missing:
-        msg = f"{what} needs {', '.join(missing)}"
-        if os.environ.get("CI"):
-            pytest.fail(f"{msg}, which CI installs: missing in CI is an error")
-        pytest.skip(msg)
-    return [p for p in paths if p is not None]
-
+from report_tools import chromium, dark_fraction, ink_box, require, screenshot
 
 # -- LaTeX -------------------------------------------------------------------------------------
 
@@ -96,46 +82,6 @@ def test_latex_failure_keeps_old_report_and_names_log(tmp_path: Path) -> None:
 
 
 # -- Chromium ----------------------------------------------------------------------------------
-
-CHROMIUM_FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-)
-
-
-def chromium(tmp_path: Path, page: Path, *args: str) -> subprocess.CompletedProcess[str]:
-    (browser,) = require("the browser test", "chromium-headless-shell")
-    profile = tmp_path / "profile"
-    profile.mkdir(exist_ok=True)
-    return subprocess.run(
-        [browser, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", *args, page.as_uri()],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        check=True,
-        stdin=subprocess.DEVNULL,
-    )
-
-
-def screenshot(tmp_path: Path, page: Path, name: str, size: str = "1200,1600") -> Image.Image:
-    png = tmp_path / f"{name}.png"
-    chromium(tmp_path, page, f"--screenshot={png}", f"--window-size={size}")
-    return Image.open(png).convert("L")
-
-
-def ink_box(img: Image.Image, threshold: int = 128) -> tuple[int, int, int, int] | None:
-    """Bounding box of the dark pixels (text and lines), or None for a blank image."""
-    return img.point(lambda v: 255 if v < threshold else 0).getbbox()
-
-
-def dark_fraction(img: Image.Image, threshold: int = 128) -> float:
-    hist = img.histogram()
-    return sum(hist[:threshold]) / (img.width * img.height)
 
 
 @pytest.mark.browser

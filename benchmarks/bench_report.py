@@ -1,0 +1,102 @@
+"""Timing of `ftvib report` for the paper's bridge: cold cache, warm cache, and a baseline.
+
+* cold: ``ftvib report`` in a fresh process with an empty ``FTVIB_CACHE_DIR`` (the
+  derivation, the kernels and every figure are computed and cached);
+* warm: the same command again with that cache (nothing symbolic, figures from the cache);
+* baseline: :func:`ftvib.reports.write_report` of the renderer's sample context
+  (:func:`ftvib.reports.sample.sample_context`, two figures) in a fresh process, the cost of
+  rendering alone, so the ratios say how much the real report adds.
+
+All runs write the same formats (html, tex, plus pdf when latexmk and pdflatex are
+installed).  The issue's targets: cold under 60 s, warm under 15 s on a 2-core machine.
+Writes ``benchmarks/results/report.json`` with the wall times, the ratios and the per-step
+elapsed times of the cold and warm runs (from the command's progress lines).  Run with
+``python benchmarks/bench_report.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from ftvib.reports import latex_available
+
+RESULTS = Path(__file__).parent / "results" / "report.json"
+
+_BASELINE = """
+import sys
+from ftvib.reports import write_report
+from ftvib.reports.sample import sample_context
+write_report(sys.argv[1], sample_context(), sys.argv[2].split(","))
+"""
+
+_STEP = re.compile(r"^ftvib report: \[\s*([0-9.]+) s\] (.*)$")
+
+
+def _run(args: list[str], env: dict[str, str]) -> tuple[float, str]:
+    t0 = time.perf_counter()
+    proc = subprocess.run(args, env=env, capture_output=True, text=True, check=True)
+    return time.perf_counter() - t0, proc.stderr
+
+
+def _steps(stderr: str) -> list[dict[str, object]]:
+    out = []
+    for line in stderr.splitlines():
+        m = _STEP.match(line)
+        if m:
+            out.append({"elapsed_s": float(m.group(1)), "step": m.group(2)})
+    return out
+
+
+def main() -> dict:
+    """Run cold, warm and baseline; write and return the results."""
+    formats = ["html", "tex"] + (["pdf"] if latex_available() else [])
+    with tempfile.TemporaryDirectory(prefix="ftvib-bench-") as tmp:
+        env = {**os.environ, "FTVIB_CACHE_DIR": str(Path(tmp) / "cache")}
+        env.pop("FTVIB_FIGURE_CACHE", None)
+        cmd = [sys.executable, "-m", "ftvib", "report", "--format", ",".join(formats)]
+        cold, cold_err = _run([*cmd, "--out", str(Path(tmp) / "cold")], env)
+        warm, warm_err = _run([*cmd, "--out", str(Path(tmp) / "warm")], env)
+        base_env = {**env, "FTVIB_CACHE_DIR": str(Path(tmp) / "cache-baseline")}
+        baseline, _ = _run(
+            [sys.executable, "-c", _BASELINE, str(Path(tmp) / "sample"), ",".join(formats)],
+            base_env,
+        )
+        same = all(
+            (Path(tmp) / "cold" / f).read_bytes() == (Path(tmp) / "warm" / f).read_bytes()
+            for f in ("report.html", "report.tex")
+        )
+    result = {
+        "case": "ftvib report (the paper's bridge, default input)",
+        "formats": formats,
+        "cold_s": cold,
+        "warm_s": warm,
+        "baseline_sample_s": baseline,
+        "cold_over_baseline": cold / baseline,
+        "warm_over_baseline": warm / baseline,
+        "targets_s": {"cold": 60.0, "warm": 15.0},
+        "cold_and_warm_byte_identical": same,
+        "cold_steps": _steps(cold_err),
+        "warm_steps": _steps(warm_err),
+        "python": platform.python_version(),
+        "machine": platform.machine(),
+        "cpu_count": os.cpu_count(),
+    }
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    return result
+
+
+if __name__ == "__main__":
+    r = main()
+    print(
+        f"cold {r['cold_s']:.1f} s, warm {r['warm_s']:.1f} s, baseline {r['baseline_sample_s']:.1f} s "
+        f"(formats {','.join(r['formats'])}); wrote {RESULTS}"
+    )
