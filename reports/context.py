@@ -8,6 +8,7 @@ No equation of the paper is implemented here.  A *context* is a plain dict::
         "abstract": str | None,             # text with $...$ inline math
         "sections": [{"id": str, "title": str, "blocks": [block, ...]}, ...],
         "figures": [Figure, ...] | {name: Figure},
+        "figure_start": int,                # optional number of the first figure (default 1)
         "appendix": {                       # optional reproducibility appendix
             "versions": {name: version},
             "command": str,
@@ -290,6 +291,10 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
         raise ContextError("the report context is a dict")
     figs = _figures(context.get("figures"))
     num = _Numbering()
+    start = context.get("figure_start", 1)
+    if not isinstance(start, int) or isinstance(start, bool) or start < 1:
+        raise ContextError("figure_start: a positive integer")
+    num.figures = start - 1
     sections: list[dict[str, Any]] = []
     raw_sections = context.get("sections") or []
     for s_no, sec in enumerate(raw_sections, start=1):
@@ -324,6 +329,7 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
         "authors_note": _opt_text(context.get("authors_note"), "authors_note"),
         "abstract": _opt_text(context.get("abstract"), "abstract"),
         "sections": sections,
+        "figure_start": start,
         "figures": {k: v for k, v in figs.items() if k in used},
         "appendix": _appendix(context.get("appendix")),
     }

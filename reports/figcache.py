@@ -7,8 +7,10 @@ canonical JSON of the figure's *spec* (the arguments of :func:`~ftvib.reports.fi
 floats written exactly), the source of :mod:`ftvib.reports.figures`, the print style and the
 matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` (see
 :func:`ftvib.derivation.store.cache_root`), are written atomically, and carry a SHA-256
-sidecar that is checked on every read (a damaged file is rendered again).  Set the
-environment variable ``FTVIB_FIGURE_CACHE=off`` to render every figure afresh.
+sidecar that is checked on every read (a damaged file is rendered again).  Renderings are
+also kept in memory for the rest of the process.  Set the environment variable
+``FTVIB_REPORT_CACHE=off`` to render every figure afresh (the memory copy is still used
+within one run).
 """
 
 from __future__ import annotations
@@ -68,13 +70,21 @@ def _path(key: str, fmt: str) -> Path:
     return cache_root() / "figures" / key[:2] / f"{key}.{fmt}"
 
 
+#: Environment variable that turns the on-disk report caches off (``off``, ``0``, ``no``).
+CACHE_ENV = "FTVIB_REPORT_CACHE"
+
+_MEMORY: dict[tuple[str, str], bytes] = {}
+
+
 def enabled() -> bool:
-    """Whether the figure cache is used (``FTVIB_FIGURE_CACHE`` is not ``off``)."""
-    return os.environ.get("FTVIB_FIGURE_CACHE", "").strip().lower() not in ("off", "0", "no")
+    """Whether the on-disk report caches are used (``FTVIB_REPORT_CACHE`` is not ``off``)."""
+    return os.environ.get(CACHE_ENV, "").strip().lower() not in ("off", "0", "no")
 
 
 def load(key: str, fmt: str) -> bytes | None:
     """The cached ``fmt`` (``"svg"`` or ``"pdf"``) rendering of ``key``, or None."""
+    if (key, fmt) in _MEMORY:
+        return _MEMORY[(key, fmt)]
     if not enabled():
         return None
     path = _path(key, fmt)
@@ -84,11 +94,15 @@ def load(key: str, fmt: str) -> bytes | None:
         digest = side.read_text(encoding="ascii").strip()
     except OSError:
         return None
-    return data if hashlib.sha256(data).hexdigest() == digest else None
+    if hashlib.sha256(data).hexdigest() != digest:
+        return None
+    _MEMORY[(key, fmt)] = data
+    return data
 
 
 def store(key: str, fmt: str, data: bytes) -> None:
     """Cache ``data``; a cache that cannot be written is skipped silently (it is only a cache)."""
+    _MEMORY[(key, fmt)] = data
     if not enabled():
         return
     path = _path(key, fmt)
@@ -105,4 +119,20 @@ def spec_figure(name: str, caption: str, spec: Mapping[str, Any]) -> figures.Fig
     """A :class:`~ftvib.reports.figures.Figure` drawn by ``line_figure(**spec)``, cached."""
     frozen = dict(spec)
     make: Callable[[], Any] = lambda: figures.line_figure(**frozen)  # noqa: E731
-    return figures.Figure(name, caption, make, key=spec_key(frozen))
+    return figures.Figure(name, caption, make, key=spec_key(frozen), spec=frozen)
+
+
+def prerender(figs: list[figures.Figure], formats: list[str], progress: Any = None) -> None:
+    """Render the keyed figures of ``figs`` in ``formats`` (``"svg"``, ``"pdf"``) into the cache."""
+    renderers = {"svg": figures.figure_svg, "pdf": figures.figure_pdf}
+    for fig in figs:
+        if fig.key is None:
+            continue
+        todo = [f for f in formats if load(fig.key, f) is None]
+        if not todo:
+            continue
+        if progress:
+            progress(f"figure {fig.name}")
+        drawn = fig.build()
+        for f in todo:
+            store(fig.key, f, renderers[f](drawn))

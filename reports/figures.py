@@ -128,12 +128,16 @@ class Figure:
     key
         Optional cache key of the rendered files (see :mod:`ftvib.reports.figcache`): a
         figure with a key is rendered only if the cache does not hold it.
+    spec
+        Optional keyword arguments of :func:`line_figure` that ``source`` draws (kept so
+        the figure can be stored and rebuilt; see :func:`ftvib.reports.figcache.spec_figure`).
     """
 
     name: str
     caption: str
     source: MplFigure | Callable[[], MplFigure]
     key: str | None = None
+    spec: Mapping[str, Any] | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not _NAME.match(self.name):

@@ -16,16 +16,18 @@ the derivation's SymPy objects.  Sections, in the order of the paper:
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from ftvib.reports.content import appendix
+from ftvib.reports import figcache
+from ftvib.reports.content import appendix, store, worker
 from ftvib.reports.content.base import ReportData, Section
 
 from ftvib.config import Config
 
-#: Builders of the numbered sections, in report order (module path, attribute).
+#: The numbered sections in report order (modules of this package with ``build(data)``).
 SECTION_BUILDERS: tuple[str, ...] = (
     "inputs",
     "derivation",
@@ -36,6 +38,12 @@ SECTION_BUILDERS: tuple[str, ...] = (
     "audit",
     "conclusions",
 )
+#: Number of the report's first figure: the paper's Fig. 3, so Figs. 3-12 keep its numbers.
+FIGURE_START = 3
+#: Sections built in a second process while the first builds the others and draws figures.
+WORKER_SECTIONS: tuple[str, ...] = ("audit", "conclusions")
+#: The section after which the worker starts (the kernels it needs exist by then).
+WORKER_AFTER = "forced"
 
 
 @dataclass
@@ -47,11 +55,15 @@ class BuiltReport:
     data: ReportData
 
 
-def _builder(name: str) -> Callable[[ReportData], Section]:
-    import importlib
-
+def build_section(name: str, data: ReportData) -> Section:
+    """Build section ``name`` (a module of this package) for ``data``."""
     module = importlib.import_module(f"ftvib.reports.content.{name}")
-    return module.build  # type: ignore[no-any-return]
+    return module.build(data)  # type: ignore[no-any-return]
+
+
+def _figure_formats(formats: list[str] | None) -> list[str]:
+    fmts = formats or []
+    return (["svg"] if "html" in fmts else []) + (["pdf"] if {"tex", "pdf"} & set(fmts) else [])
 
 
 def build_context(
@@ -61,6 +73,11 @@ def build_context(
 ) -> BuiltReport:
     """Compute everything and return the report context for ``config``.
 
+    Sections come from the section cache (:mod:`~ftvib.reports.content.store`) when the
+    code and the input are unchanged; otherwise they are built, the audit sections in a
+    second process (:mod:`~ftvib.reports.content.worker`) while this one builds the others
+    and draws their figures.
+
     Parameters
     ----------
     config
@@ -68,12 +85,49 @@ def build_context(
     progress
         Called with one line per step.
     formats
-        The formats asked for, named in the appendix's rebuild command.
+        The formats asked for (their figures are drawn while the worker runs; the
+        appendix names them in the rebuild command).
     """
-    data = ReportData(config, progress)
-    sections: list[Section] = []
+    say = progress or (lambda _msg: None)
+    data = ReportData(config, say)
+    built: dict[str, Section] = {}
     for name in SECTION_BUILDERS:
-        sections.append(_builder(name)(data))
+        cached = store.load_section(config, name)
+        if cached is not None:
+            built[name] = cached
+    if built:
+        say(f"sections from the cache: {', '.join(n for n in SECTION_BUILDERS if n in built)}")
+    todo = [n for n in SECTION_BUILDERS if n not in built]
+    in_worker = [n for n in WORKER_SECTIONS if n in todo]
+    job = None
+    for name in todo:
+        if name in in_worker:
+            continue
+        built[name] = build_section(name, data)
+        store.store_section(config, name, built[name])
+        if name == WORKER_AFTER and in_worker:
+            say(f"starting a second process for: {', '.join(in_worker)}")
+            job = worker.start(config, in_worker)
+    if in_worker and job is None and WORKER_AFTER not in todo:
+        job = worker.start(config, in_worker)
+    if job is not None:
+        figcache.prerender(
+            [f for n in SECTION_BUILDERS if n in built for f in built[n].figures],
+            _figure_formats(formats),
+            say,
+        )
+        say(f"waiting for the second process ({', '.join(in_worker)})")
+        results = job.join()
+        if results is None:
+            say("the second process failed; building its sections here")
+        else:
+            for name, sec in zip(in_worker, results, strict=True):
+                built[name] = sec
+    for name in in_worker:
+        if name not in built:
+            built[name] = build_section(name, data)
+        store.store_section(config, name, built[name])
+    sections = [built[n] for n in SECTION_BUILDERS]
     figures = [f for s in sections for f in s.figures]
     missing = sorted({m for s in sections for m in s.missing})
     context = {
@@ -83,22 +137,23 @@ def build_context(
             'Sophianopoulos, J. Sound Vib. 280 (2005) 479-494 ("the paper"), and checked '
             "against it."
         ),
-        "abstract": _abstract(data, sections),
+        "abstract": _abstract(sections),
         "sections": [s.as_context() for s in sections],
         "figures": figures,
+        # The first figure is the paper's Fig. 3 (Figs. 1-2 are its sketches of the beam).
+        "figure_start": FIGURE_START,
         "appendix": appendix.build(data, formats),
     }
     return BuiltReport(context=context, missing=missing, data=data)
 
 
-def _abstract(data: ReportData, sections: list[Section]) -> str:
-    summary = data.summary() if hasattr(data, "summary") else []
+def _abstract(sections: list[Section]) -> str:
     text = (
-        "This report re-derives the flexural-torsional vibration of a simply supported "
-        "thin-walled beam with a monosymmetric open section under an eccentric moving load "
-        "symbolically, computes its natural frequencies (closed form and 8 x 8 determinant), "
-        "the parametric study of the paper's Fig. 3, the moving-load response of Table 1 and "
-        "Figs. 4-12, checks the closed form against a finite-element time integration, and "
-        "audits the paper's printed equations, numbers and conclusions."
+        "This report re-derives symbolically the flexural-torsional vibration of a simply "
+        "supported thin-walled beam with a monosymmetric open section under an eccentric "
+        "moving load, computes its natural frequencies (closed form and $8 \\times 8$ "
+        "determinant), the parametric study of the paper's Fig. 3, the moving-load response "
+        "of Table 1 and Figs. 4-12, checks the closed form against a finite-element time "
+        "integration, and audits the paper's printed equations, numbers and conclusions."
     )
-    return " ".join([text, *summary])
+    return " ".join([text, *(line for s in sections for line in s.summary)])

@@ -37,6 +37,8 @@ class Section:
     figures: list[Figure] = field(default_factory=list)
     #: Parts that could not be computed in this build (module names), for the summary.
     missing: list[str] = field(default_factory=list)
+    #: Findings for the abstract (text with inline math), one sentence each.
+    summary: list[str] = field(default_factory=list)
 
     def add(self, kind: str, **fields: Any) -> None:
         """Append a block ``{"kind": kind, **fields}``."""

@@ -149,20 +149,23 @@ def build(data: ReportData) -> Section:
     worst = 0.0
     for r, f in zip(rows, fe, strict=True):
         row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
+        largest = 0.0
         for q in ("w", "v", "theta"):
             cf = r.computed[q]
-            dev = (f[q] - cf) / abs(cf) if cf else None
-            worst = max(worst, abs(dev or 0.0))
-            row += [cf * SCALE[q][0], f[q] * SCALE[q][0], percent(dev, 3)]
+            largest = max(largest, abs(f[q] - cf) / abs(cf) if cf else 0.0)
+            row += [cf * SCALE[q][0], f[q] * SCALE[q][0]]
+        worst = max(worst, largest)
+        row.append(percent(largest, 3))
         cells.append(row)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
     for q, head in (("w", "max $w$"), ("v", "min $v$"), ("theta", "max $\\vartheta$")):
-        cols += [f"{head} ({SCALE[q][1]})", "FE", "diff."]
+        cols += [f"{head} ({SCALE[q][1]})", "FE"]
+    cols.append("largest diff.")
     sec.add(
         "table",
         caption="Extremes of the midspan response during the passage for the 18 load cases "
-        "of Table 1: modal closed form and finite elements (FE), with the relative "
-        "difference (FE $-$ closed form)/|closed form|.",
+        "of Table 1: modal closed form and finite elements (FE), and the largest relative "
+        "difference |FE $-$ closed form|/|closed form| of the three.",
         columns=cols,
         rows=cells,
         digits=4,
@@ -171,6 +174,10 @@ def build(data: ReportData) -> Section:
             "FE: one run per speed with $P_z$ = 1 kp, $e$ = 1 m, scaled to each case by "
             "linearity ($w \\propto P_z$; $v, \\vartheta \\propto e P_z$)."
         ],
+    )
+    sec.summary.append(
+        "A finite-element time integration reproduces the closed-form extremes of all 18 "
+        f"load cases to {sci(100 * worst, 2)} %."
     )
     if worst < AGREEMENT:
         sec.para(

@@ -76,6 +76,11 @@ def build(data: ReportData) -> Section:
         if parts:
             claims_table(sec, parts, f"The parts of Conclusion ({number}) and their verdicts.")
         sec.para(f"Verdict: {word.upper()}.")
+    sec.summary.append(
+        "The paper's conclusions: "
+        + "; ".join(f"{row[0]} {row[2].lower()}" for row in summary)
+        + "."
+    )
     sec.add(
         "table",
         caption="The paper's conclusions and whether this computation supports them.",

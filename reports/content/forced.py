@@ -117,6 +117,13 @@ def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
         for q, d in devs.items()
         if d
     ]
+    sec.summary.append(
+        "Recomputed with the printed data"
+        + (" and the assumed E and G" if not changed else "")
+        + ", Table 1 deviates from the printed values by "
+        + "; ".join(parts)
+        + " (absolute relative deviations)."
+    )
     sec.para(
         "Absolute deviations from the printed Table 1: " + "; ".join(parts) + ".  The "
         "audit section discusses them (internal consistency of the printed numbers, and "

@@ -152,6 +152,10 @@ def _coupled(sec: Section, data: ReportData, res: dict[str, Any], freq: Any) -> 
         ],
     )
     if dets is not None:
+        sec.summary.append(
+            f"The roots of the $8 \\times 8$ determinant reproduce the closed-form coupled "
+            f"frequencies to {worst if worst < 50 else DIGITS} significant digits."
+        )
         sec.para(
             "The determinant does not assume the mode shape; that its roots are the "
             f"closed-form frequencies to {worst if worst < 50 else DIGITS} or more digits "

@@ -1,0 +1,169 @@
+"""Computed report sections on disk: serialisation and a cache keyed by code and input.
+
+No equation of the paper is implemented here.  A :class:`~ftvib.reports.content.base.Section`
+is plain data (blocks of strings and numbers, figures as ``line_figure`` specs), so it is
+stored as JSON, with tuples tagged so that they come back as tuples (matplotlib dash
+patterns and axis limits need them).  The cache key (:func:`section_key`) is a SHA-256 of
+every source and data file of the installed ftvib stages (so any change of code, template
+or data invalidates it), the versions of Python and the numerical libraries, the input
+file's text and name, and the section's name; the same key therefore means the same
+section, byte for byte.  Files live in ``<cache>/report/`` with a SHA-256 sidecar checked on
+reading; ``FTVIB_REPORT_CACHE=off`` turns the cache off.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import platform
+from functools import lru_cache
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from ftvib.derivation.store import atomic_write_bytes, cache_root
+from ftvib.reports.content.base import Section
+from ftvib.reports.figcache import enabled, spec_figure
+
+from ftvib.config import Config
+
+#: Distributions whose versions enter the key.
+KEY_DISTRIBUTIONS = ("numpy", "sympy", "mpmath", "matplotlib", "pint", "jinja2", "latex2mathml")
+#: File suffixes of the package that enter the key.
+KEY_SUFFIXES = (".py", ".j2", ".css", ".toml", ".csv")
+
+
+def _encode(obj: Any) -> Any:
+    if isinstance(obj, tuple):
+        return {"__tuple__": [_encode(v) for v in obj]}
+    if isinstance(obj, list):
+        return [_encode(v) for v in obj]
+    if isinstance(obj, dict):
+        if "__tuple__" in obj:
+            raise ValueError("a section may not hold the key '__tuple__'")
+        return {str(k): _encode(v) for k, v in obj.items()}
+    if hasattr(obj, "tolist"):
+        return _encode(obj.tolist())
+    if obj is None or isinstance(obj, bool | int | float | str):
+        return obj
+    raise TypeError(f"a section holds a {type(obj).__name__}, which is not plain data")
+
+
+def _decode(obj: Any) -> Any:
+    if isinstance(obj, list):
+        return [_decode(v) for v in obj]
+    if isinstance(obj, dict):
+        if set(obj) == {"__tuple__"}:
+            return tuple(_decode(v) for v in obj["__tuple__"])
+        return {k: _decode(v) for k, v in obj.items()}
+    return obj
+
+
+def section_to_json(sec: Section) -> str:
+    """JSON text of a section (its figures by spec)."""
+    figs = []
+    for f in sec.figures:
+        if f.spec is None:
+            raise ValueError(f"figure {f.name!r} has no spec and cannot be stored")
+        figs.append({"name": f.name, "caption": f.caption, "spec": f.spec})
+    doc = {
+        "id": sec.id,
+        "title": sec.title,
+        "blocks": sec.blocks,
+        "figures": figs,
+        "missing": sec.missing,
+        "summary": sec.summary,
+    }
+    return json.dumps(_encode(doc), sort_keys=True, separators=(",", ":"))
+
+
+def section_from_json(text: str) -> Section:
+    """The section stored by :func:`section_to_json`."""
+    doc = _decode(json.loads(text))
+    figs = [spec_figure(f["name"], f["caption"], f["spec"]) for f in doc["figures"]]
+    return Section(
+        id=doc["id"],
+        title=doc["title"],
+        blocks=doc["blocks"],
+        figures=figs,
+        missing=doc["missing"],
+        summary=doc["summary"],
+    )
+
+
+def _stage_dirs() -> list[Path]:
+    import ftvib.codegen
+    import ftvib.derivation
+    import ftvib.reports
+    import ftvib.templates
+
+    import ftvib
+
+    mods = (ftvib, ftvib.derivation, ftvib.codegen, ftvib.reports, ftvib.templates)
+    return sorted({Path(m.__file__).resolve().parent for m in mods})  # type: ignore[arg-type]
+
+
+@lru_cache(maxsize=1)
+def code_hash() -> str:
+    """SHA-256 of the stages' source and data files and of the library versions."""
+    h = hashlib.sha256()
+    for root in _stage_dirs():
+        for path in sorted(root.rglob("*")):
+            if path.suffix in KEY_SUFFIXES and "__pycache__" not in path.parts:
+                h.update(str(path.relative_to(root.parent)).encode())
+                h.update(b"\0")
+                h.update(path.read_bytes())
+    versions = {"python": platform.python_version()}
+    for dist in ("ftvib", *KEY_DISTRIBUTIONS):
+        try:
+            versions[dist] = metadata.version(dist)
+        except metadata.PackageNotFoundError:
+            versions[dist] = "-"
+    h.update(json.dumps(versions, sort_keys=True).encode())
+    return h.hexdigest()
+
+
+def section_key(config: Config, name: str) -> str:
+    """The cache key of section ``name`` of the report of ``config``."""
+    doc = {
+        "code": code_hash(),
+        "input": config.source_text,
+        "input_name": config.source_name,
+        "section": name,
+    }
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
+
+
+def _path(key: str) -> Path:
+    return cache_root() / "report" / key[:2] / f"{key}.json"
+
+
+def load_section(config: Config, name: str) -> Section | None:
+    """The cached section, or None (missing, damaged, or the cache is off)."""
+    if not enabled():
+        return None
+    path = _path(section_key(config, name))
+    try:
+        data = path.read_bytes()
+        digest = path.with_suffix(".sha256").read_text(encoding="ascii").strip()
+    except OSError:
+        return None
+    if hashlib.sha256(data).hexdigest() != digest:
+        return None
+    try:
+        return section_from_json(data.decode("utf-8"))
+    except (ValueError, KeyError, TypeError):
+        return None
+
+
+def store_section(config: Config, name: str, sec: Section) -> None:
+    """Cache a computed section (skipped silently if the cache is off or not writable)."""
+    if not enabled():
+        return
+    data = section_to_json(sec).encode("utf-8")
+    path = _path(section_key(config, name))
+    try:
+        atomic_write_bytes(path, data)
+        atomic_write_bytes(path.with_suffix(".sha256"), hashlib.sha256(data).hexdigest().encode())
+    except OSError:
+        pass
