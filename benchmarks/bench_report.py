@@ -60,7 +60,7 @@ def main() -> dict:
     formats = ["html", "tex"] + (["pdf"] if latex_available() else [])
     with tempfile.TemporaryDirectory(prefix="ftvib-bench-") as tmp:
         env = {**os.environ, "FTVIB_CACHE_DIR": str(Path(tmp) / "cache")}
-        env.pop("FTVIB_FIGURE_CACHE", None)
+        env.pop("FTVIB_REPORT_CACHE", None)
         cmd = [sys.executable, "-m", "ftvib", "report", "--format", ",".join(formats)]
         cold, cold_err = _run([*cmd, "--out", str(Path(tmp) / "cold")], env)
         warm, warm_err = _run([*cmd, "--out", str(Path(tmp) / "warm")], env)

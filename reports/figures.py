@@ -50,7 +50,9 @@ PAPER_RC: dict[str, Any] = {
     "axes.titlelocation": "left",
     "axes.prop_cycle": cycler(marker=["None", "o", "s", "^"]) * cycler(linestyle=list(LINESTYLES))
     + cycler(color=["black"] * 16),
-    "axes.formatter.use_mathtext": True,
+    # Plain tick labels: mathtext would parse every tick label (about 40 % of the rendering
+    # time); figures choose units that need no offset text (e.g. "J_d (10^-5 m^4)").
+    "axes.formatter.use_mathtext": False,
     "axes.formatter.limits": (-3, 4),
     "axes.unicode_minus": True,
     "lines.linewidth": 0.9,
@@ -192,9 +194,10 @@ def _series_style(index: int, style: Any, npoints: int) -> dict[str, Any]:
         ls = _STYLE_ALIASES.get(style, style)
         if ls not in LINESTYLES:
             raise ValueError(f"unknown series style {style!r}; use one of {LINESTYLES}, 'points'")
-        return {"color": "black", "linestyle": ls}
+        return {"color": "black", "linestyle": ls, "marker": "None"}
     if isinstance(style, Mapping):
-        return {"color": "black", **style}
+        # No marker unless asked for: the axes' property cycle would add one per series.
+        return {"color": "black", "marker": "None", **style}
     raise TypeError(f"series style must be None, a str or a dict, not {type(style).__name__}")
 
 

@@ -85,8 +85,7 @@ def build_context(
     progress
         Called with one line per step.
     formats
-        The formats asked for (their figures are drawn while the worker runs; the
-        appendix names them in the rebuild command).
+        The formats asked for (their figures are drawn while the worker runs).
     """
     say = progress or (lambda _msg: None)
     data = ReportData(config, say)
@@ -142,7 +141,7 @@ def build_context(
         "figures": figures,
         # The first figure is the paper's Fig. 3 (Figs. 1-2 are its sketches of the beam).
         "figure_start": FIGURE_START,
-        "appendix": appendix.build(data, formats),
+        "appendix": appendix.build(data),
     }
     return BuiltReport(context=context, missing=missing, data=data)
 

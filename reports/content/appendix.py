@@ -39,17 +39,19 @@ def versions() -> dict[str, str]:
     return out
 
 
-def rebuild_command(data: ReportData, formats: list[str] | None = None) -> str:
-    """The command that rebuilds this report (``--out`` left at its default)."""
+def rebuild_command(data: ReportData) -> str:
+    """The command that rebuilds this report (default ``--out`` and formats).
+
+    The formats are left out on purpose: the report's text is the same whichever formats
+    are written, so the HTML and LaTeX do not depend on ``--format``.
+    """
     parts = ["ftvib", "report"]
     if data.config.source_name != DEFAULT_NAME:
         parts += ["--config", data.config.source_name]
-    if formats:
-        parts += ["--format", ",".join(formats)]
     return " ".join(shlex.quote(p) for p in parts)
 
 
-def build(data: ReportData, formats: list[str] | None = None) -> dict[str, Any]:
+def build(data: ReportData) -> dict[str, Any]:
     """The context's ``appendix`` dict."""
     from ftvib.derivation.results import cache_key
 
@@ -58,7 +60,7 @@ def build(data: ReportData, formats: list[str] | None = None) -> dict[str, Any]:
     table["derivation (cache key)"] = cache_key()
     return {
         "versions": table,
-        "command": rebuild_command(data, formats),
+        "command": rebuild_command(data),
         "input_name": "ftvib/data/paper_bridge.toml (embedded default)"
         if name == DEFAULT_NAME
         else name,

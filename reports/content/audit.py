@@ -64,7 +64,13 @@ def _equations(sec: Section, data: ReportData) -> None:
         sec.para("Every audited equation of the paper agrees with the derivation.")
 
 
+#: The load inputs' symbols (the beam's come from :func:`symbol_latex`).
+LOAD_SYMBOLS = {"P": "$P_z$", "e": "$e$", "speed": "$c$"}
+
+
 def _param(name: str) -> str:
+    if name in LOAD_SYMBOLS:
+        return LOAD_SYMBOLS[name]
     try:
         return symbol_latex(name)
     except KeyError:
@@ -133,8 +139,8 @@ def _fits(sec: Section, rep: Any) -> None:
             [
                 COLUMN_NAMES.get(f.column, f.column),
                 _param(f.parameter) + (" (assumed)" if f.assumed else ""),
-                f"{sci(f.printed, 4)}",
-                f"{sci(f.fitted, 4)}",
+                f"{sci(f.printed, 5)}",
+                f"{sci(f.fitted, 5)}",
                 percent(f.ratio - 1.0, 1),
                 percent(f.rms_before, 1),
                 percent(f.rms_after, 2),

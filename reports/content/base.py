@@ -176,11 +176,12 @@ def rel_dev(computed: float, reference: float | None) -> float | None:
 
 
 def percent(x: float | None, digits: int = 1) -> str | None:
-    """A relative deviation as signed percent text, ``"+12.3 %"`` (``None`` stays ``None``)."""
+    """A relative deviation as signed percent text, ``"+12.3 %"`` with a no-break space
+    (``None`` stays ``None``)."""
     if x is None:
         return None
     s = f"{100.0 * x:+.{digits}f}"
-    return ("$-$" + s[1:] if s.startswith("-") else s) + " %"
+    return ("$-$" + s[1:] if s.startswith("-") else s) + "\u00a0%"
 
 
 def agreeing_digits(a: Any, b: Any) -> int:

@@ -42,8 +42,19 @@ PAPER_SAYS = {
 _LINE_STYLES = ("solid", "dashed", "dotted")
 
 
-def _panel_xlabel(parameter: str, unit: str) -> str:
-    return f"{symbol_latex(parameter)} ({_mathtext_unit(unit)})"
+def _panel_xlabel(parameter: str, unit: str, power: int = 0) -> str:
+    scale = f"$10^{{{power}}}$ " if power else ""
+    return f"{symbol_latex(parameter)} ({scale}{_mathtext_unit(unit)})"
+
+
+def axis_power(values: Any) -> int:
+    """Power of ten to factor out of axis values outside [1e-2, 1e4) (0 inside)."""
+    import math
+
+    top = max(abs(float(v)) for v in values)
+    if top == 0 or 1e-2 <= top < 1e4:
+        return 0
+    return int(math.floor(math.log10(top)))
 
 
 def _mathtext_unit(unit: str) -> str:
@@ -55,19 +66,21 @@ def figure3(study: dict[str, Any]) -> Figure:
     """The five-panel Fig. 3 from a :func:`ftvib.parametric.fig3_study` result."""
     params = list(study)
     series: list[dict[str, Any]] = []
+    powers = {name: axis_power(study[name].values) for name in params}
     for p, name in enumerate(params):
         sw = study[name]
+        factor = 10.0 ** -powers[name]
         for i in range(sw.omega.shape[1]):
             series.append(
                 {
-                    "x": [float(v) for v in sw.values],
+                    "x": [float(v) * factor for v in sw.values],
                     "y": [float(w) for w in sw.omega[:, i]],
                     "panel": p,
                     "style": _LINE_STYLES[i % 3],
                     "label": f"$\\omega_{{\\sigma {i + 1}}}$" if p == 0 else None,
                 }
             )
-        basic = float(sw.basic_si) * float(sw.values[0]) / float(sw.values_si[0])
+        basic = float(sw.basic_si) * float(sw.values[0]) / float(sw.values_si[0]) * factor
         series.append(
             {
                 "x": [basic],
@@ -84,7 +97,7 @@ def figure3(study: dict[str, Any]) -> Figure:
         )
     spec = {
         "series": series,
-        "xlabel": [_panel_xlabel(n, study[n].unit) for n in params],
+        "xlabel": [_panel_xlabel(n, study[n].unit, powers[n]) for n in params],
         "ylabel": "$\\omega_{\\sigma i}$ (rad/s)",
         "panels": len(params),
         "ncols": 2,

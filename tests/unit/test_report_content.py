@@ -101,8 +101,8 @@ def test_sci(x: float, digits: int, text: str) -> None:
 
 
 def test_percent() -> None:
-    assert percent(0.1234) == "+12.3 %"
-    assert percent(-0.5, 0) == "$-$50 %"
+    assert percent(0.1234) == "+12.3\u00a0%"
+    assert percent(-0.5, 0) == "$-$50\u00a0%"
     assert percent(None) is None
 
 

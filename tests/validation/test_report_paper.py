@@ -17,6 +17,7 @@ import os
 import re
 import subprocess
 import sys
+from html import unescape
 from pathlib import Path
 
 import pytest
@@ -137,7 +138,7 @@ def test_table1_has_the_18_load_cases(html: str) -> None:
     assert len(rows) == 18
     first = re.findall(r"<td[^>]*>(.*?)</td>", rows[0])
     assert first[:3] == ["1500", "1", "20"]
-    assert "No input was changed" in table
+    assert "No input was changed" in unescape(table)
 
 
 def test_papers_figures_are_present(html: str, tex: str, report_dir: Path) -> None:
@@ -146,14 +147,17 @@ def test_papers_figures_are_present(html: str, tex: str, report_dir: Path) -> No
         assert f"\\includegraphics{{{name}.pdf}}" in tex, name
         assert (report_dir / f"{name}.pdf").stat().st_size > 5_000
     assert html.count('src="data:image/svg+xml;base64,') >= len(PAPER_FIGURES) + 2
+    text = unescape(html)
     for n in range(4, 13):
-        assert f"As the paper's Fig. {n}:" in html
+        assert f"Fig. {n}.</span> As the paper's Fig. {n}:" in text
 
 
+@pytest.mark.slow
 def test_rebuild_is_byte_identical(report_dir: Path, tmp_path: Path) -> None:
-    """Same input -> same bytes: another process, another hash seed, figures re-rendered."""
+    """Same input -> same bytes: another process, another hash seed, another set of formats,
+    everything recomputed and re-rendered (the report caches off)."""
     out = tmp_path / "again"
-    env = {**os.environ, "PYTHONHASHSEED": "12345", "FTVIB_FIGURE_CACHE": "off"}
+    env = {**os.environ, "PYTHONHASHSEED": "12345", "FTVIB_REPORT_CACHE": "off"}
     subprocess.run(
         [sys.executable, "-m", "ftvib", "report", "--out", str(out), "--format", "html,tex"],
         env=env,
