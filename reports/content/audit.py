@@ -21,6 +21,7 @@ from ftvib.reports.content.base import (
     percent,
     sci,
     unavailable,
+    unit_text,
 )
 from ftvib.reports.content.inputs import symbol_latex
 
@@ -110,6 +111,8 @@ def _consistency(sec: Section, rep: Any) -> None:
             digits=4,
             size="small",
         )
+    for m in getattr(c, "missing", []):
+        sec.para(note_text(m.note))
 
 
 def _fits(sec: Section, rep: Any) -> None:
@@ -172,6 +175,100 @@ def _fits(sec: Section, rep: Any) -> None:
     sec.add("list", items=[note_text(v.text) for v in rep.fit_verdicts])
 
 
+def _reconciliation(sec: Section, data: ReportData, rep: Any) -> None:
+    rec = getattr(rep, "reconciliation", None)
+    if rec is None:
+        return
+    sec.sub("Table 1: the inputs that would reach agreement")
+    if not rec.adjustments:
+        sec.para(
+            "No column of Table 1 singles out one input that explains it: no input is "
+            "changed, and Table 1 stays as computed with the defaults (Sec. 5)."
+        )
+        return
+    rows = [
+        [
+            _param(a.parameter),
+            sci(a.printed, 5),
+            sci(a.adjusted, 5),
+            unit_text(a.unit),
+            percent(a.adjusted / a.printed - 1.0, 1),
+            "one-digit misprint" if a.reason == "misprint" else "least-squares fit",
+            COLUMN_NAMES.get(a.column, a.column),
+        ]
+        for a in rec.adjustments
+    ]
+    sec.para(
+        "The forced-vibration section computes Table 1 with the inputs as given (no change).  "
+        "Where the fits single out one input for a column (and it leaves the other columns "
+        "as they are), the audit changes it, to the one-digit misprint of the printed "
+        "numeral that explains the column if there is one, else to the fitted value, and "
+        "recomputes the table with all changes together:"
+    )
+    sec.add(
+        "table",
+        caption="Inputs changed to reach agreement with the printed Table 1, and by how much.",
+        columns=["input", "printed or assumed", "changed to", "unit", "change", "how", "for"],
+        rows=rows,
+        align=["l", "r", "r", "l", "r", "l", "l"],
+        size="small",
+        notes=(
+            [f"Two columns ask for different values of: {', '.join(rec.conflicts)}; not changed."]
+            if rec.conflicts
+            else []
+        ),
+    )
+    sec.add(
+        "table",
+        caption="Rms relative deviation of each Table 1 column from the printed values, with "
+        "the defaults and with the changed inputs.",
+        columns=["column", "defaults", "changed inputs"],
+        rows=[
+            [COLUMN_NAMES[c], percent(rec.rms_before[c], 2), percent(rec.rms_after[c], 2)]
+            for c in COLUMN_NAMES
+            if c in rec.rms_before
+        ],
+        align=["l", "r", "r"],
+        size="small",
+    )
+    _reconciled_table1(sec, data, rec.beam)
+
+
+def _reconciled_table1(sec: Section, data: ReportData, beam: Any) -> None:
+    mod = optional_module("ftvib.table1")
+    if mod is None:
+        return
+    from ftvib.reports.content.forced import SCALE
+
+    rows = data.step("Table 1 with the reconciled inputs", lambda: mod.compute_table1(beam))
+    cells = []
+    for r in rows:
+        row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
+        for q in ("w", "v", "theta"):
+            scale = SCALE[q][0]
+            paper = r.paper[q]
+            row += [
+                r.computed[q] * scale,
+                None if paper is None else paper * scale,
+                percent(r.deviation[q], 0),
+            ]
+        cells.append(row)
+    cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
+    for q in ("w", "v", "theta"):
+        cols += [f"{COLUMN_NAMES[q]} ({SCALE[q][1]})", "paper", "dev."]
+    sec.add(
+        "table",
+        caption="Table 1 recomputed with the changed inputs of the table above, beside the "
+        "printed values (compare the table of the forced-vibration section, computed with "
+        "the inputs as given).",
+        columns=cols,
+        rows=cells,
+        digits=3,
+        size="footnotesize",
+        align=["r"] * len(cols),
+    )
+
+
 def _variants(sec: Section, rep: Any) -> None:
     if not rep.variants:
         return
@@ -231,6 +328,7 @@ def build(data: ReportData) -> Section:
         return sec
     _consistency(sec, rep)
     _fits(sec, rep)
+    _reconciliation(sec, data, rep)
     _variants(sec, rep)
     sec.sub("The statements of Secs. 3.1 and 3.2")
     claims = [r for r in rep.claims if r.claim.section != "4"]

@@ -101,6 +101,7 @@ def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
         rows=cells,
         digits=3,
         size="footnotesize",
+        align=["r"] * len(cols),
         notes=[
             inputs_note,
             "The paper prints $v$ as a negative extreme (min $v$); $\\vartheta$ for "
