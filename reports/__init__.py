@@ -10,29 +10,55 @@ The last stage of the pipeline (see :mod:`ftvib`); nothing here computes physics
 * :mod:`ftvib.reports.render`: context -> HTML / LaTeX strings.
 * :mod:`ftvib.reports.output`: :func:`write_report` (atomic directory, latexmk).
 * :mod:`ftvib.reports.sample`: :func:`sample_context`.
+* :mod:`ftvib.reports.figcache`: rendered figures cached by content.
+* :mod:`ftvib.reports.content`: the paper's report (one builder per section).
+* :mod:`ftvib.reports.command`: ``ftvib report``.
 """
 
-from ftvib.reports.context import STATUS_CLASSES, ContextError, normalize_context
-from ftvib.reports.figures import (
-    WIDTHS_CM,
-    Figure,
-    figsize,
-    figure_pdf,
-    figure_svg,
-    line_figure,
-    paper_style,
-)
-from ftvib.reports.mathml import MathConversionError, to_mathml
-from ftvib.reports.output import (
-    FORMATS,
-    MARKER,
-    ReportBuildError,
-    check_formats,
-    latex_available,
-    write_report,
-)
-from ftvib.reports.render import render_html, render_tex
-from ftvib.reports.texttools import escape_dollars, format_number, split_inline, tex_escape
+from __future__ import annotations
+
+
+from importlib import import_module
+from typing import Any
+
+#: Public name -> the submodule that defines it.  Imported on first use (PEP 562), so that
+#: ``import ftvib.reports.command`` (which every ``ftvib`` command line does, to register
+#: ``report``) does not load matplotlib, Jinja and the MathML converter.
+_EXPORTS = {
+    "STATUS_CLASSES": "context",
+    "ContextError": "context",
+    "normalize_context": "context",
+    "WIDTHS_CM": "figures",
+    "Figure": "figures",
+    "figsize": "figures",
+    "figure_pdf": "figures",
+    "figure_svg": "figures",
+    "line_figure": "figures",
+    "paper_style": "figures",
+    "MathConversionError": "mathml",
+    "to_mathml": "mathml",
+    "FORMATS": "output",
+    "MARKER": "output",
+    "ReportBuildError": "output",
+    "check_formats": "output",
+    "latex_available": "output",
+    "write_report": "output",
+    "render_html": "render",
+    "render_tex": "render",
+    "escape_dollars": "texttools",
+    "format_number": "texttools",
+    "split_inline": "texttools",
+    "tex_escape": "texttools",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        value = getattr(import_module(f"ftvib.reports.{_EXPORTS[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'ftvib.reports' has no attribute {name!r}")
+
 
 __all__ = [
     "FORMATS",
