@@ -17,7 +17,6 @@ The last stage of the pipeline (see :mod:`ftvib`); nothing here computes physics
 
 from __future__ import annotations
 
-
 from importlib import import_module
 from typing import Any
 
