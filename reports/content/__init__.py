@@ -42,8 +42,8 @@ SECTION_BUILDERS: tuple[str, ...] = (
 FIGURE_START = 3
 #: Sections built in a second process while the first builds the others and draws figures.
 WORKER_SECTIONS: tuple[str, ...] = ("audit", "conclusions")
-#: The section after which the worker starts (the kernels it needs exist by then).
-WORKER_AFTER = "forced"
+#: The section after which the worker starts (the derivation it needs is cached by then).
+WORKER_AFTER = "derivation"
 
 
 @dataclass
@@ -98,17 +98,23 @@ def build_context(
         say(f"sections from the cache: {', '.join(n for n in SECTION_BUILDERS if n in built)}")
     todo = [n for n in SECTION_BUILDERS if n not in built]
     in_worker = [n for n in WORKER_SECTIONS if n in todo]
-    job = None
+    job: worker.Worker | None = None
+
+    def start_worker() -> None:
+        nonlocal job
+        if in_worker and job is None:
+            say(f"starting a second process for: {', '.join(in_worker)}")
+            job = worker.start(config, in_worker)
+
+    if WORKER_AFTER not in todo:
+        start_worker()
     for name in todo:
         if name in in_worker:
             continue
         built[name] = build_section(name, data)
         store.store_section(config, name, built[name])
-        if name == WORKER_AFTER and in_worker:
-            say(f"starting a second process for: {', '.join(in_worker)}")
-            job = worker.start(config, in_worker)
-    if in_worker and job is None and WORKER_AFTER not in todo:
-        job = worker.start(config, in_worker)
+        if name == WORKER_AFTER:
+            start_worker()
     if job is not None:
         figcache.prerender(
             [f for n in SECTION_BUILDERS if n in built for f in built[n].figures],
