@@ -151,21 +151,12 @@ def sci(x: float, digits: int = DIGITS) -> str:
 
 
 def unit_text(unit: str) -> str:
-    """A pint-style unit string as report text: ``"kp*s^2/m^2"`` -> ``"kp s$^2$/m$^2$"``."""
-    out = unit.replace("**", "^").replace("*", " ")
-    pieces = []
-    i = 0
-    while i < len(out):
-        if out[i] == "^":
-            j = i + 1
-            while j < len(out) and (out[j].isdigit() or out[j] == "-"):
-                j += 1
-            pieces.append(f"$^{{{out[i + 1 : j]}}}$")
-            i = j
-        else:
-            pieces.append(out[i])
-            i += 1
-    return "".join(pieces)
+    """A pint-style unit as one piece of inline math: ``"kp*s^2/m^2"`` ->
+    ``"$\\mathrm{kp\\,s^{2}/m^{2}}$"`` (upright, never broken across lines; also valid
+    matplotlib mathtext)."""
+    out = unit.replace("**", "^").replace(" ", "").replace("*", "\\,")
+    out = re.sub(r"\^(-?[0-9]+)", r"^{\1}", out)
+    return "$\\mathrm{" + out + "}$"
 
 
 def rel_dev(computed: float, reference: float | None) -> float | None:

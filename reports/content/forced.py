@@ -69,7 +69,7 @@ def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
             row += [
                 r.computed[q] * scale,
                 None if paper is None else paper * scale,
-                percent(r.deviation[q], 0),
+                percent(r.deviation[q], 1),
             ]
         cells.append(row)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]

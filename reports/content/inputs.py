@@ -81,8 +81,8 @@ def build(data: ReportData) -> Section:
             [
                 symbol_latex(name),
                 SHORT_NAMES.get(name, name),
-                sci(in_unit(value, kind, unit), 6) + " " + unit_text(unit),
-                sci(value, 6) + " " + unit_text(SI_UNITS[kind]),
+                sci(in_unit(value, kind, unit), 6) + "\u00a0" + unit_text(unit),
+                sci(value, 6) + "\u00a0" + unit_text(SI_UNITS[kind]),
                 status,
             ]
         )

@@ -58,8 +58,8 @@ def axis_power(values: Any) -> int:
 
 
 def _mathtext_unit(unit: str) -> str:
-    """A pint unit as matplotlib mathtext: ``kp*s^2/m^2`` -> ``kp s$^2$/m$^2$``."""
-    return unit_text(unit).replace("{", "").replace("}", "")
+    """A pint unit as matplotlib mathtext (:func:`unit_text` is valid mathtext)."""
+    return unit_text(unit)
 
 
 def figure3(study: dict[str, Any]) -> Figure:

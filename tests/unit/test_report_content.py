@@ -229,3 +229,13 @@ def test_progress_lines_have_elapsed_times(tmp_path: Path, capsys, fake_content)
     assert all(ln.startswith("ftvib report: [") and " s] " in ln for ln in lines)
     assert any("computing (fake)" in ln for ln in lines)
     assert lines[-1].split("] ", 1)[1].startswith("done: ")
+
+
+def test_units_are_one_upright_math_piece() -> None:
+    from ftvib.reports import to_mathml
+    from ftvib.reports.content.base import unit_text
+
+    assert unit_text("kp*s^2/m^2") == r"$\mathrm{kp\,s^{2}/m^{2}}$"
+    assert unit_text("m**6") == r"$\mathrm{m^{6}}$"
+    mathml = to_mathml(unit_text("kp*s^2/m^2")[1:-1])
+    assert mathml.count('mathvariant="normal"') == 4  # k, p, s, m: none in italics
