@@ -103,6 +103,15 @@ def _unscript_primes(mathml: str) -> str:
     return ET.tostring(root, encoding="unicode")
 
 
+_MATHRM_LETTER = re.compile(r"\\mathrm\{([A-Za-z])\}")
+
+
+def _upright_letters(latex: str) -> str:
+    """``\\mathrm{m}`` as ``\\text{m}``: latex2mathml drops the upright variant of a single
+    letter (it keeps it for longer content such as ``\\mathrm{kg}``)."""
+    return _MATHRM_LETTER.sub(r"\\text{\1}", latex)
+
+
 def _check_braces(latex: str) -> None:
     depth = 0
     i = 0
@@ -146,7 +155,9 @@ def to_mathml(latex: str, display: bool = False) -> str:
     src = tex_math(latex)
     _check_braces(src)
     try:
-        out = convert(_rewrite_aligned(src), display="block" if display else "inline")
+        out = convert(
+            _upright_letters(_rewrite_aligned(src)), display="block" if display else "inline"
+        )
     except Exception as exc:  # latex2mathml raises bare exceptions of several kinds
         raise MathConversionError(f"cannot convert math {latex!r}: {exc}") from exc
     unknown = re.search(r">(\\[A-Za-z]+)<", out)
@@ -154,6 +165,8 @@ def to_mathml(latex: str, display: bool = False) -> str:
         raise MathConversionError(
             f"math {latex!r} uses {unknown.group(1)}, which the MathML converter does not know"
         )
+    # TeX sets the solidus as an ordinary symbol (no space around it), MathML as an operator.
+    out = out.replace("<mo>&#x0002F;</mo>", '<mo lspace="0" rspace="0">&#x0002F;</mo>')
     # latex2mathml leaves a bare '&' in some outputs; a bare ampersand is not valid XML.
     out = re.sub(r"&(?!#x?[0-9A-Fa-f]+;|[A-Za-z]+;)", "&amp;", out)
     if re.search(r"&#x0*(2032|2033|2034|2057);|[\u2032-\u2034\u2057]", out):

@@ -183,7 +183,7 @@ def _reconciliation(sec: Section, data: ReportData, rep: Any) -> None:
     if not rec.adjustments:
         sec.para(
             "No column of Table 1 singles out one input that explains it: no input is "
-            "changed, and Table 1 stays as computed with the defaults (Sec. 5)."
+            "changed, and Table 1 stays as computed with the defaults in the forced-vibration section."
         )
         return
     rows = [
@@ -250,7 +250,7 @@ def _reconciled_table1(sec: Section, data: ReportData, beam: Any) -> None:
             row += [
                 r.computed[q] * scale,
                 None if paper is None else paper * scale,
-                percent(r.deviation[q], 0),
+                percent(r.deviation[q], 1),
             ]
         cells.append(row)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
@@ -302,7 +302,7 @@ def claims_table(sec: Section, claims: list[Any], caption: str) -> None:
         [
             r.claim.section,
             mixed_text(r.claim.text),
-            r.verdict,
+            r.verdict.replace(" ", "\u00a0"),
             note_text(r.evidence),
         ]
         for r in claims

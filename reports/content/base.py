@@ -193,12 +193,23 @@ _GREEK = {
     "alpha", "beta", "gamma", "delta", "epsilon", "theta", "vartheta", "rho", "sigma",
     "omega", "Omega", "Phi", "Psi", "Theta", "tau", "pi",
 }  # fmt: skip
-_TOKEN = re.compile(r"(?<![\w$\\])([A-Za-z]+(?:_[A-Za-z0-9]+)*(?:\^[0-9]+)?)(-bar)?(?![\w$])")
+_UNICODE_GREEK = {
+    "\u0398": "Theta", "\u03d1": "vartheta", "\u03b8": "theta", "\u03c9": "omega",
+    "\u03a9": "Omega", "\u03c1": "rho", "\u03c3": "sigma", "\u03a6": "Phi",
+    "\u03a8": "Psi", "\u03b4": "delta", "\u03b5": "epsilon",
+}  # fmt: skip
+_TOKEN = re.compile(
+    r"(?<![\w$\\])([A-Za-z\u0391-\u03c9\u03d1]+(?:_[A-Za-z0-9]+)*(?:\^[0-9]+)?)(-bar)?(?![\w$])"
+)
 
 
 def _token_latex(token: str, bar: bool) -> str | None:
     base, _, power = token.partition("^")
     head, *subs = base.split("_")
+    if head in _UNICODE_GREEK:
+        head = _UNICODE_GREEK[head]
+    elif not head.isascii():
+        return None
     if not (subs or power or bar or head in _GREEK):
         return None
     names = [("vartheta" if p == "theta" else p) for p in [head, *subs]]

@@ -110,7 +110,7 @@ def _motion(sec: Section, data: ReportData) -> None:
     equation(sec, data, list(d["eom5"]), "5", audit="5")
     sec.para(
         "The vertical motion (5a) is uncoupled.  With $w = \\sin(n \\pi x/\\ell) "
-        "\\cos \\omega t$, which satisfies the fork conditions, its frequencies are"
+        "\\cos(\\omega t)$, which satisfies the fork conditions, its frequencies are"
     )
     omega_kn = sp.Symbol("omega_kn")
     equation(
@@ -119,7 +119,7 @@ def _motion(sec: Section, data: ReportData) -> None:
         sp.Eq(omega_kn**2, d["omega_k2"]),
         "7",
         audit="7",
-        note="Eq. (5a) with $w = \\sin(n \\pi x/\\ell) \\cos \\omega t$",
+        note="Eq. (5a) with $w = \\sin(n \\pi x/\\ell) \\cos(\\omega t)$",
     )
 
 
@@ -127,8 +127,8 @@ def _elimination(sec: Section, data: ReportData) -> None:
     d = data.derived.expr
     sec.sub("Elimination and the eighth-order equation")
     sec.para(
-        "For the coupled motion, with $v = \\bar{v}(x) \\sin \\omega t$, "
-        "$\\vartheta = \\bar{\\vartheta}(x) \\sin \\omega t$ (Eq. 6), Eq. (5c) solved for "
+        "For the coupled motion, with $v = \\bar{v}(x) \\sin(\\omega t)$, "
+        "$\\vartheta = \\bar{\\vartheta}(x) \\sin(\\omega t)$ (Eq. 6), Eq. (5c) solved for "
         "$\\bar{v}$ gives"
     )
     equation(sec, data, sp.Eq(dsym.vb, d["v8"]), "8", audit="8")
@@ -200,7 +200,7 @@ def _boundary(sec: Section, data: ReportData) -> None:
         label="13",
         status="derived",
         note="checked entry by entry against the derived matrix; its determinant vanishes "
-        "at the coupled natural frequencies (Sec. 3)",
+        "at the coupled natural frequencies (see the free-vibration section)",
     )
 
 
@@ -277,7 +277,7 @@ def _forced(sec: Section, data: ReportData) -> None:
     I_fun = sp.Function("I")
     sec.para(
         "With $\\Omega_n = k c = n \\pi c / \\ell$, Duhamel's integral "
-        "$I(\\Omega, \\omega, t) = \\int_0^t \\sin \\Omega \\tau \\, \\sin \\omega (t - \\tau) "
+        "$I(\\Omega, \\omega, t) = \\int_0^t \\sin(\\Omega \\tau) \\sin(\\omega (t - \\tau)) "
         "\\, d\\tau$ solves both, $T_n$ with $\\omega = \\omega_{kn}$ and $\\Phi_n$ with "
         "$\\omega = \\omega_{\\sigma n}$:"
     )
