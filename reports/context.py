@@ -31,7 +31,9 @@ Blocks (``kind`` first; "text" fields allow ``$...$`` inline math, "plain" field
   or ``None`` (empty); ``align`` is optional, one of ``"l"``, ``"c"``, ``"r"`` per column
   (default: ``"r"`` for all-numeric columns) or ``"pNN"``, a left-aligned column whose text
   wraps at ``0.NN`` of the line width; ``notes`` a str or a list of str; ``size`` optional,
-  ``"normal"`` (default), ``"small"`` or ``"footnotesize"``
+  ``"normal"`` (default), ``"small"`` or ``"footnotesize"``; ``long`` optional: whether the
+  table may break across pages (default: more than :data:`LONG_TABLE_ROWS` rows or more than
+  :data:`LONG_TABLE_CHARS` characters of cell text); a short table is kept in one piece
 * ``{"kind": "figure", "name", "caption"}``: ``name`` of a :class:`~ftvib.reports.figures.Figure`
   in ``figures``; ``caption`` overrides the figure's own
 * ``{"kind": "list", "items", "ordered"}``: items are text
@@ -76,6 +78,10 @@ STATUS_CLASSES: dict[str, str] = {
 _SECTION_ID = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
 _ALIGN = re.compile(r"^(?:[lcr]|p[0-9]{2})$")
 _TABLE_SIZES = ("normal", "small", "footnotesize")
+#: A table with more rows than this may break across pages (unless ``long`` says otherwise).
+LONG_TABLE_ROWS = 24
+#: ... and so may one with more characters of cell text than this.
+LONG_TABLE_CHARS = 2500
 
 
 def _tex_column(align: str) -> str:
@@ -186,6 +192,12 @@ def _block(
         size = b.get("size", "normal")
         if size not in _TABLE_SIZES:
             raise ContextError(f"{where}.size: one of {', '.join(_TABLE_SIZES)}")
+        long = b.get("long")
+        if long is None:
+            chars = sum(len(c["value"]) for r in cells for c in r if c["kind"] == "text")
+            long = len(cells) > LONG_TABLE_ROWS or chars > LONG_TABLE_CHARS
+        if not isinstance(long, bool):
+            raise ContextError(f"{where}.long: true or false")
         notes = b.get("notes") or []
         notes = [notes] if isinstance(notes, str) else list(notes)
         digits = b.get("digits", 4)
@@ -201,6 +213,7 @@ def _block(
             "html_align": [a[0] for a in align],
             "tex_spec": "".join(_tex_column(a) for a in align),
             "size": size,
+            "long": long,
             "notes": [_text(n, f"{where}.notes") for n in notes],
             "digits": digits,
             "number": num.tables,

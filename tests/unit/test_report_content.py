@@ -239,3 +239,14 @@ def test_units_are_one_upright_math_piece() -> None:
     assert unit_text("m**6") == r"$\mathrm{m^{6}}$"
     mathml = to_mathml(unit_text("kp*s^2/m^2")[1:-1])
     assert mathml.count('mathvariant="normal"') == 4  # k, p, s, m: none in italics
+
+
+def test_long_tables_may_break_short_ones_do_not() -> None:
+    short = _table_context()
+    tex, _ = render_tex(short)
+    assert r"\captionof{table}" in tex and r"\begin{longtable}" not in tex
+    many = _table_context(rows=[["x", float(i)] for i in range(40)])
+    tex, _ = render_tex(many)
+    assert r"\begin{longtable}" in tex and r"\endhead" in tex
+    forced = _table_context(long=True)
+    assert r"\begin{longtable}" in render_tex(forced)[0]

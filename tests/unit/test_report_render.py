@@ -57,7 +57,8 @@ def test_tex_escapes_user_strings() -> None:
     )
     assert rf"\title{{{escaped}}}" in tex
     assert rf"\section{{{escaped}}}" in tex
-    assert rf"\caption{{{escaped}}}" in tex
+    # A short table is set in place (\captionof), a long one as a longtable (\caption).
+    assert rf"\captionof{{table}}{{{escaped}}}" in tex or rf"\caption{{{escaped}}}" in tex
     assert r"\tag{5a\_\%}" in tex
     assert "<script>" not in tex
     assert r"\ensuremath{-1.500\times 10^{-9}}" in tex
