@@ -250,3 +250,43 @@ def test_long_tables_may_break_short_ones_do_not() -> None:
     assert r"\begin{longtable}" in tex and r"\endhead" in tex
     forced = _table_context(long=True)
     assert r"\begin{longtable}" in render_tex(forced)[0]
+
+
+# -- section store and worker ----------------------------------------------------------------
+
+
+def test_section_json_round_trip_keeps_tuples_and_figures() -> None:
+    from ftvib.reports.content.base import Section
+    from ftvib.reports.content.store import section_from_json, section_to_json
+    from ftvib.reports.figcache import spec_figure
+
+    spec = {
+        "series": [{"x": [0.0, 1.0], "y": [1.0, 2.5], "style": {"linestyle": (0, (4, 3))}}],
+        "xlabel": "x (m)",
+        "ylabel": "y (m)",
+        "xlim": (0.0, 1.0),
+    }
+    sec = Section("s", "S", [{"kind": "paragraph", "text": "a $b$"}], summary=["one."])
+    sec.figure(spec_figure("f1", "caption", spec))
+    back = section_from_json(section_to_json(sec))
+    assert back.blocks == sec.blocks and back.summary == ["one."]
+    (fig,) = back.figures
+    assert fig.spec == spec and fig.key == sec.figures[0].key
+    assert isinstance(fig.spec["xlim"], tuple)
+    assert fig.build() is not None  # the spec still draws (tuples where matplotlib needs them)
+
+
+def test_worker_builds_a_section_like_this_process() -> None:
+    from ftvib.reports.content import build_section, worker
+    from ftvib.reports.content.base import ReportData
+    from ftvib.reports.content.store import section_to_json
+
+    from ftvib.config import load_config
+
+    config = load_config(None)
+    job = worker.start(config, ["inputs"])
+    assert job is not None
+    (remote,) = job.join() or [None]
+    assert remote is not None
+    local = build_section("inputs", ReportData(config))
+    assert section_to_json(remote) == section_to_json(local)
