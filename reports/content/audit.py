@@ -291,7 +291,7 @@ def _variants(sec: Section, rep: Any) -> None:
         "several readings of the paper (the first is the reading used in this report).",
         columns=["reading", "description", *COLUMN_NAMES.values()],
         rows=rows,
-        align=["l", "p40", "r", "r", "r"],
+        align=["p22", "p30", "r", "r", "r"],
         size="small",
     )
 
@@ -312,7 +312,7 @@ def claims_table(sec: Section, claims: list[Any], caption: str) -> None:
         caption=caption,
         columns=["Sec.", "the paper says", "verdict", "evidence (this computation)"],
         rows=rows,
-        align=["l", "p32", "l", "p44"],
+        align=["l", "p30", "l", "p42"],
         size="footnotesize",
     )
 

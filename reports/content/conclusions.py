@@ -86,7 +86,7 @@ def build(data: ReportData) -> Section:
         caption="The paper's conclusions and whether this computation supports them.",
         columns=["", "conclusion", "verdict"],
         rows=summary,
-        align=["l", "p70", "l"],
+        align=["l", "p66", "l"],
         size="small",
     )
     return sec

@@ -141,6 +141,7 @@ def _coupled(sec: Section, data: ReportData, res: dict[str, Any], freq: Any) -> 
         rows=rows,
         align=["r", "r", "l", "r", "r", "r", "r", "r"],
         digits=5,
+        size="small",
         notes=[
             "branch: lateral if the kinetic energy of the mode is mostly in $v$ "
             "($m Z_n^2 > \\Theta_M \\Psi_n^2$), else torsional.  $Z_n / \\Psi_n$ is the "

@@ -164,7 +164,8 @@ def build(data: ReportData) -> Section:
             "the paper says",
         ],
         rows=rows,
-        align=["l", "l", "l", "r", "r", "r", "p34"],
+        align=["l", "l", "l", "r", "r", "r", "p30"],
+        size="small",
         notes=[
             "The paper's ranges for $J_z$, $J_d$, $C_M$ and $\\Theta_M$ are not in its "
             "text, so its percentages are comparable in direction, not in size, except "
