@@ -89,8 +89,13 @@ def build_report(
     out: str,
     formats: list[str],
     progress: Callable[[str], None] | None = None,
+    failures: list[str] | None = None,
 ) -> dict:
-    """Build the report of the input ``config_path`` into ``out``; return ``{format: path}``."""
+    """Build the report of the input ``config_path`` into ``out``; return ``{format: path}``.
+
+    Sections that could not be computed are listed in ``failures`` (if given) and said so
+    in the report.
+    """
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, write_report
 
@@ -102,6 +107,10 @@ def build_report(
     built = build_context(config, say, formats=formats)
     for module in built.missing:
         say(f"warning: {module} is missing; its section says so")
+    for failure in built.failures:
+        say(f"warning: section {failure}")
+    if failures is not None:
+        failures.extend(built.failures)
     return write_report(out, built.context, formats, progress=say)
 
 
@@ -114,8 +123,9 @@ def run(args: argparse.Namespace) -> int:
     lacking = missing_latex() if "pdf" in formats else []
     if lacking and explicit:
         formats = [f for f in formats if f != "pdf"]
+    failures: list[str] = []
     if formats:
-        paths = build_report(args.config, args.out, formats, progress)
+        paths = build_report(args.config, args.out, formats, progress, failures)
         progress(f"done: {', '.join(str(p) for p in paths.values())}")
     if lacking and explicit:
         raise InputError(
@@ -123,4 +133,11 @@ def run(args: argparse.Namespace) -> int:
             f"pdf needs {' and '.join(lacking)}, which {'is' if len(lacking) == 1 else 'are'} not installed"
             + (f" (wrote {', '.join(formats)})" if formats else ""),
         )
+    if failures:
+        names = sorted({f.split(":", 1)[0] for f in failures})
+        sys.stderr.write(
+            f"ftvib: error: report: written, but section(s) {', '.join(names)} failed "
+            "(the report says why)\n"
+        )
+        return 1
     return 0

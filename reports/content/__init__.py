@@ -17,13 +17,16 @@ the derivation's SymPy objects.  Sections, in the order of the paper:
 from __future__ import annotations
 
 import importlib
+import traceback
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from ftvib.reports import figcache
 from ftvib.reports.content import appendix, store, worker
 from ftvib.reports.content.base import ReportData, Section
+from ftvib.reports.texttools import escape_dollars
 
 from ftvib.config import Config
 
@@ -53,12 +56,37 @@ class BuiltReport:
     context: dict[str, Any]
     missing: list[str]
     data: ReportData
+    #: ``"section: error"`` for every section that failed.
+    failures: list[str] = field(default_factory=list)
 
 
 def build_section(name: str, data: ReportData) -> Section:
-    """Build section ``name`` (a module of this package) for ``data``."""
+    """Build section ``name`` (a module of this package) for ``data``.
+
+    An exception in a solver (a bug, or an input it cannot handle) does not stop the
+    report: the section then says what failed and where (:attr:`Section.failures`), and
+    ``ftvib report`` exits with status 1 after writing it.
+    """
     module = importlib.import_module(f"ftvib.reports.content.{name}")
-    return module.build(data)  # type: ignore[no-any-return]
+    try:
+        return module.build(data)  # type: ignore[no-any-return]
+    except Exception as exc:  # noqa: BLE001 - reported in the section and by the command
+        return failed_section(name, getattr(module, "TITLE", name), exc)
+
+
+def failed_section(name: str, title: str, exc: BaseException) -> Section:
+    """A section that says it could not be computed, naming the error and where it arose."""
+    where = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+    origin = f" ({Path(where.filename).name}, line {where.lineno})" if where else ""
+    text = f"{type(exc).__name__}: {exc}{origin}"
+    sec = Section(name, title)
+    sec.failures.append(text)
+    sec.para(
+        "This section could not be computed for this input: "
+        + escape_dollars(text)
+        + ".  The rest of the report is unaffected; please report this error."
+    )
+    return sec
 
 
 def _figure_formats(formats: list[str] | None) -> list[str]:
@@ -149,7 +177,8 @@ def build_context(
         "figure_start": FIGURE_START,
         "appendix": appendix.build(data),
     }
-    return BuiltReport(context=context, missing=missing, data=data)
+    failures = [f"{s.id}: {f}" for s in sections for f in s.failures]
+    return BuiltReport(context=context, missing=missing, data=data, failures=failures)
 
 
 def _abstract(sections: list[Section]) -> str:

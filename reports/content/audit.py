@@ -25,6 +25,9 @@ from ftvib.reports.content.base import (
 )
 from ftvib.reports.content.inputs import symbol_latex
 
+#: The section's title.
+TITLE = "Audit of the paper"
+
 #: The Table 1 columns and how the report names them.
 COLUMN_NAMES = {"w": "max $w$", "v": "min $v$", "theta": "max $\\vartheta$"}
 
@@ -319,7 +322,7 @@ def claims_table(sec: Section, claims: list[Any], caption: str) -> None:
 
 def build(data: ReportData) -> Section:
     """The audit section."""
-    sec = Section("audit", "Audit of the paper")
+    sec = Section("audit", TITLE)
     _equations(sec, data)
     rep = audit_report(data)
     if rep is None:

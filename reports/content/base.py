@@ -39,6 +39,8 @@ class Section:
     missing: list[str] = field(default_factory=list)
     #: Findings for the abstract (text with inline math), one sentence each.
     summary: list[str] = field(default_factory=list)
+    #: Errors that stopped the section (plain text), empty when it was computed.
+    failures: list[str] = field(default_factory=list)
 
     def add(self, kind: str, **fields: Any) -> None:
         """Append a block ``{"kind": kind, **fields}``."""
@@ -94,14 +96,25 @@ class ReportData:
         self.beam: Beam = config.beam
         self._say = progress or (lambda _msg: None)
         self._memo: dict[str, Any] = {}
+        self._failed: dict[str, Exception] = {}
         self.timings: dict[str, float] = {}
 
     def step(self, name: str, compute: Callable[[], Any]) -> Any:
-        """Return ``compute()`` memoised under ``name``, announcing it on first use."""
+        """Return ``compute()`` memoised under ``name``, announcing it on first use.
+
+        An exception is memoised too: a later call raises it again instead of repeating
+        the computation (two sections that need a failing step fail once).
+        """
+        if name in self._failed:
+            raise self._failed[name]
         if name not in self._memo:
             self._say(name)
             t0 = time.perf_counter()
-            self._memo[name] = compute()
+            try:
+                self._memo[name] = compute()
+            except Exception as exc:
+                self._failed[name] = exc
+                raise
             self.timings[name] = time.perf_counter() - t0
         return self._memo[name]
 

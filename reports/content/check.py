@@ -22,6 +22,9 @@ from ftvib.fem import fem_extremes, fem_response
 from ftvib.model import MovingLoad
 from ftvib.units import KP
 
+#: The section's title.
+TITLE = "Independent check: closed form against finite elements"
+
 #: Finite-element resolution (the defaults of :func:`ftvib.fem.fem_response`).
 N_ELEMENTS = 40
 STEPS_PER_PASS = 2000
@@ -129,7 +132,7 @@ def _history_figure(data: ReportData) -> Figure | None:
 
 def build(data: ReportData) -> Section:
     """The independent-check section."""
-    sec = Section("check", "Independent check: closed form against finite elements")
+    sec = Section("check", TITLE)
     sec.para(
         "A second method solves Eq. (16) without modes, sine series or Duhamel's integral: "
         f"{N_ELEMENTS} Hermite-cubic thin-walled beam elements for $w$, $v$ and $\\vartheta$ "

@@ -43,6 +43,9 @@ SUPPORTED, PARTLY, NOT_SUPPORTED, UNCHECKABLE = (
     "cannot be checked",
 )
 
+#: The section's title.
+TITLE = "The paper's conclusions"
+
 
 def verdict(results: list[Any]) -> str:
     """The verdict on a conclusion from the verdicts of its parts."""
@@ -59,7 +62,7 @@ def verdict(results: list[Any]) -> str:
 
 def build(data: ReportData) -> Section:
     """The conclusions section."""
-    sec = Section("conclusions", "The paper's conclusions")
+    sec = Section("conclusions", TITLE)
     rep = audit_report(data)
     if rep is None:
         module = "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.response"

@@ -19,6 +19,8 @@ from ftvib.derivation import symbols as dsym
 from ftvib.reports.content.base import ReportData, Section, note_text
 from ftvib.reports.content.mathfmt import equation_latex, paper_latex
 
+#: The section's title.
+TITLE = "Mathematical formulation"
 #: Status of an equation that the paper does not print (nothing to audit).
 NOT_PRINTED = "not printed"
 #: Status of a printed equation that the derivation's audit does not compare.
@@ -329,7 +331,7 @@ def _forced(sec: Section, data: ReportData) -> None:
 
 def build(data: ReportData) -> Section:
     """The derivation section."""
-    sec = Section("derivation", "Mathematical formulation")
+    sec = Section("derivation", TITLE)
     sec.para(
         "All equations in this section are printed from the SymPy objects of the "
         "derivation (ftvib.derivation), not typed.  The badge under a numbered equation is "

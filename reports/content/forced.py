@@ -28,6 +28,9 @@ from ftvib.reports.figures import Figure
 from ftvib.model import ASSUMED_FIELDS, paper_beam
 from ftvib.units import KP
 
+#: The section's title.
+TITLE = "Forced vibration"
+
 #: Points along the abscissa of an influence line.
 INFLUENCE_POINTS = 401
 #: Speeds of the sweep (m/s) and their number.
@@ -273,7 +276,7 @@ def _sweep(sec: Section, data: ReportData) -> None:
 
 def build(data: ReportData) -> Section:
     """The forced-vibration section."""
-    sec = Section("forced", "Forced vibration")
+    sec = Section("forced", TITLE)
     rows = table1_rows(data)
     sec.sub("Table 1")
     if rows is None:

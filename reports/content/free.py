@@ -22,6 +22,9 @@ from ftvib.reports.content.base import (
     unavailable,
 )
 
+#: The section's title.
+TITLE = "Free vibration"
+
 #: Working digits of both routes.
 DIGITS = 30
 #: Digits shown in the table.
@@ -188,7 +191,7 @@ def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
 
 def build(data: ReportData) -> Section:
     """The free-vibration section."""
-    sec = Section("free", "Free vibration")
+    sec = Section("free", TITLE)
     freq = optional_module("ftvib.frequencies")
     if freq is None:
         unavailable(sec, "The frequency tables", "ftvib.frequencies")

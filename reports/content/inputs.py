@@ -20,7 +20,11 @@ PAPER_LOADS: tuple[tuple[float, tuple[float, ...]], ...] = (
     (1500.0, (20.0, 25.0, 30.0, 35.0, 40.0)),
     (50000.0, (10.0, 15.0, 20.0, 25.0)),
 )
+
 PAPER_ECCENTRICITIES = (1.0, 2.0)
+
+#: The section's title.
+TITLE = "The beam and its data"
 
 #: Short names of the beam quantities for the input table.
 SHORT_NAMES = {
@@ -53,7 +57,7 @@ def in_unit(value_si: float, kind: str, unit: str) -> float:
 def build(data: ReportData) -> Section:
     """The input section: beam table, derived C_S, load cases."""
     beam = data.beam
-    sec = Section("inputs", "The beam and its data")
+    sec = Section("inputs", TITLE)
     source = (
         "the embedded default (the paper's bridge)"
         if data.config.source_name.startswith("<default")

@@ -24,6 +24,9 @@ from ftvib.reports.content.inputs import symbol_latex
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
 
+#: The section's title.
+TITLE = "Free vibration: parametric study"
+
 #: Points per sweep.
 STEPS = 61
 
@@ -118,7 +121,7 @@ def figure3(study: dict[str, Any]) -> Figure:
 
 def build(data: ReportData) -> Section:
     """The parametric-study section."""
-    sec = Section("parametric", "Free vibration: parametric study")
+    sec = Section("parametric", TITLE)
     par = optional_module("ftvib.parametric")
     if par is None:
         unavailable(sec, "The parametric study (Fig. 3)", "ftvib.parametric")

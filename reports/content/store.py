@@ -73,6 +73,7 @@ def section_to_json(sec: Section) -> str:
         "figures": figs,
         "missing": sec.missing,
         "summary": sec.summary,
+        "failures": sec.failures,
     }
     return json.dumps(_encode(doc), sort_keys=True, separators=(",", ":"))
 
@@ -88,6 +89,7 @@ def section_from_json(text: str) -> Section:
         figures=figs,
         missing=doc["missing"],
         summary=doc["summary"],
+        failures=doc.get("failures", []),
     )
 
 
@@ -157,8 +159,11 @@ def load_section(config: Config, name: str) -> Section | None:
 
 
 def store_section(config: Config, name: str, sec: Section) -> None:
-    """Cache a computed section (skipped silently if the cache is off or not writable)."""
-    if not enabled():
+    """Cache a computed section (skipped silently if the cache is off or not writable).
+
+    A section that failed is not cached, so the next run tries again.
+    """
+    if not enabled() or sec.failures:
         return
     data = section_to_json(sec).encode("utf-8")
     path = _path(section_key(config, name))

@@ -290,3 +290,41 @@ def test_worker_builds_a_section_like_this_process() -> None:
     assert remote is not None
     local = build_section("inputs", ReportData(config))
     assert section_to_json(remote) == section_to_json(local)
+
+
+def test_a_failing_section_says_so_and_the_command_exits_1(
+    tmp_path: Path, capsys, monkeypatch: pytest.MonkeyPatch
+) -> None:  # type: ignore[no-untyped-def]
+    import types
+
+    import ftvib.reports.content as content
+
+    broken = types.ModuleType("broken")
+    broken.TITLE = "Broken"  # type: ignore[attr-defined]
+
+    def build(data):  # type: ignore[no-untyped-def]
+        return 1 / 0
+
+    broken.build = build  # type: ignore[attr-defined]
+    with monkeypatch.context() as m:
+        m.setattr(content.importlib, "import_module", lambda name: broken)
+        failed = content.build_section("broken", None)  # type: ignore[arg-type]
+    assert failed.title == "Broken"
+    assert failed.failures and failed.failures[0].startswith("ZeroDivisionError: division by zero")
+    assert "could not be computed" in failed.blocks[0]["text"]
+
+    def build_context(config, progress=None, formats=None):  # type: ignore[no-untyped-def]
+        return BuiltReport(
+            context=minimal_context(),
+            missing=[],
+            data=None,
+            failures=["audit: boom"],  # type: ignore[arg-type]
+        )
+
+    monkeypatch.setattr("ftvib.reports.content.build_context", build_context)
+    status, err = _run(["--out", str(tmp_path / "r"), "--format", "html"], capsys)
+    assert status == 1
+    assert (tmp_path / "r" / "report.html").is_file()
+    assert err.splitlines()[-1] == (
+        "ftvib: error: report: written, but section(s) audit failed (the report says why)"
+    )

@@ -77,6 +77,7 @@ def test_sections_in_order_and_all_computed(html: str, tex: str) -> None:
     # A section whose solver is missing says so; at the end of the work none may.
     assert "not available in this build" not in html
     assert "not available in this build" not in tex
+    assert "could not be computed for this input" not in html
 
 
 def _equation_blocks(html: str) -> dict[str, str]:
