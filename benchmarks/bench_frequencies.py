@@ -26,9 +26,9 @@ from pathlib import Path
 
 import mpmath
 import numpy as np
+
 from ftvib.codegen import kernel
 from ftvib.derivation.store import atomic_write_text
-
 from ftvib.determinant import find_roots
 from ftvib.model import paper_beam
 from ftvib.modes import beam_args

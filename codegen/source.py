@@ -48,9 +48,10 @@ def kernel_source(
         The cache key, recorded in the docstring.
     """
     import sympy as sp
-    from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS
     from sympy.printing.numpy import NumPyPrinter
     from sympy.printing.pycode import MpmathPrinter
+
+    from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS
 
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}")

@@ -55,6 +55,7 @@ class KernelSpec:
 
 def _k_of_n(expr: Any) -> Any:
     import sympy as sp
+
     from ftvib.derivation.symbols import k, l, n
 
     return expr.subs(k, n * sp.pi / l)
@@ -74,6 +75,7 @@ def _omega2_coupled(d: Any) -> tuple:
 
 def _ratio_r(d: Any) -> tuple:
     import sympy as sp
+
     from ftvib.derivation.symbols import n, omega
 
     W2 = sp.Symbol("omega2", positive=True)

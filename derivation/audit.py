@@ -18,6 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import sympy as sp
+
 from ftvib.derivation import boundary, elimination, forced, motion, printed
 from ftvib.derivation.symbols import (
     CM,

@@ -16,6 +16,7 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+
 from ftvib.derivation.elimination import v_from_theta
 from ftvib.derivation.symbols import l, rho, rhos, thb, x
 

@@ -30,6 +30,7 @@ effects of the load, damping.
 from __future__ import annotations
 
 import sympy as sp
+
 from ftvib.derivation.symbols import CM, E, G, Jd, Jy, Jz, P, ThetaM, c, e, m, t, theta, v, w, x, zM
 
 

@@ -38,6 +38,7 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+
 from ftvib.derivation.motion import equations_of_motion
 from ftvib.derivation.symbols import (
     Omega,

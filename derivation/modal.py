@@ -13,6 +13,7 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+
 from ftvib.derivation.elimination import characteristic_polynomial
 from ftvib.derivation.motion import equations_of_motion
 from ftvib.derivation.symbols import (

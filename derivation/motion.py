@@ -19,9 +19,10 @@ from __future__ import annotations
 from functools import cache
 
 import sympy as sp
+from sympy.calculus.euler import euler_equations
+
 from ftvib.derivation.energy import lagrangian_density
 from ftvib.derivation.symbols import CM, CS, Jz, P, t, theta, v, w, x, zM
-from sympy.calculus.euler import euler_equations
 
 
 @cache

@@ -10,6 +10,7 @@ with the derived one.  The speed ``v`` of the paper is ``c`` here (see
 from __future__ import annotations
 
 import sympy as sp
+
 from ftvib.derivation.symbols import (
     CM,
     CS,

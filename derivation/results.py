@@ -20,6 +20,7 @@ from importlib import metadata
 from pathlib import Path
 
 import sympy as sp
+
 from ftvib.derivation import boundary, elimination, energy, forced, modal, motion
 from ftvib.derivation.store import atomic_write_text, cache_root, source_hash
 

@@ -96,10 +96,9 @@ def build_report(
     Sections that could not be computed are listed in ``failures`` (if given) and said so
     in the report.
     """
+    from ftvib.config import load_config
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, write_report
-
-    from ftvib.config import load_config
 
     say = progress or (lambda _m: None)
     check_formats(formats)  # fail on a bad --format before the computation

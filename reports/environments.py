@@ -20,6 +20,8 @@ from importlib import resources
 from typing import Any
 
 import jinja2
+from markupsafe import Markup, escape
+
 from ftvib.reports.mathml import to_mathml
 from ftvib.reports.texttools import (
     format_number,
@@ -29,7 +31,6 @@ from ftvib.reports.texttools import (
     tex_escape,
     tex_math,
 )
-from markupsafe import Markup, escape
 
 
 class TexSafe(str):

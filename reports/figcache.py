@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 import matplotlib
+
 from ftvib.derivation.store import atomic_write_bytes, cache_root
 from ftvib.reports import figures
 

@@ -18,8 +18,9 @@ import re
 import xml.etree.ElementTree as ET
 from functools import lru_cache
 
-from ftvib.reports.texttools import tex_math
 from latex2mathml.converter import convert
+
+from ftvib.reports.texttools import tex_math
 
 
 class MathConversionError(ValueError):

@@ -19,10 +19,9 @@ from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from ftvib.errors import InputError
 from ftvib.reports.context import normalize_context
 from ftvib.reports.render import html_from_model, render_figures, tex_from_model
-
-from ftvib.errors import InputError
 
 #: The formats :func:`write_report` knows.
 FORMATS: frozenset[str] = frozenset({"html", "tex", "pdf"})

@@ -11,10 +11,11 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from markupsafe import Markup
+
 from ftvib.reports.context import normalize_context
 from ftvib.reports.environments import html_environment, read_css, tex_environment
 from ftvib.reports.figures import figure_pdf, figure_svg
-from markupsafe import Markup
 
 HTML_TEMPLATE = "report.html.j2"
 TEX_TEMPLATE = "report.tex.j2"

@@ -53,6 +53,8 @@ def match_first(beam: Beam, parameter: str, index: int, target: float, hold: str
     single stiffness or mass (Rayleigh), which the bracket check confirms.
     """
     limit = MAX_FACTOR
+    if hold == "CS" and beam.zM == 0.0:
+        hold = "CM"  # CS = CM: the two readings coincide
     if hold == "CS":  # CM = CS - zM^2 Jz must stay positive
         limit = min(limit, 0.999 * beam.CS / (beam.zM**2 * beam.Jz))
 

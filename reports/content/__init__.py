@@ -23,12 +23,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ftvib.config import Config
 from ftvib.reports import figcache
 from ftvib.reports.content import appendix, store, worker
 from ftvib.reports.content.base import ReportData, Section
 from ftvib.reports.texttools import escape_dollars
-
-from ftvib.config import Config
 
 #: The numbered sections in report order (modules of this package with ``build(data)``).
 SECTION_BUILDERS: tuple[str, ...] = (

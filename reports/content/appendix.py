@@ -10,9 +10,8 @@ import shlex
 from importlib import metadata
 from typing import Any
 
-from ftvib.reports.content.base import ReportData
-
 from ftvib.config import DEFAULT_NAME
+from ftvib.reports.content.base import ReportData
 
 #: Distributions whose versions the appendix lists, in this order.
 DISTRIBUTIONS = (

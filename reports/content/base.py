@@ -18,10 +18,9 @@ from dataclasses import dataclass, field
 from types import ModuleType
 from typing import Any
 
-from ftvib.reports.figures import Figure
-
 from ftvib.config import Config
 from ftvib.model import Beam
+from ftvib.reports.figures import Figure
 
 #: Significant digits of computed values in tables.
 DIGITS = 4

@@ -13,13 +13,13 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+
+from ftvib.fem import fem_extremes, fem_response
+from ftvib.model import MovingLoad
 from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
 from ftvib.reports.content.forced import SCALE, SYMBOL, table1_rows
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
-
-from ftvib.fem import fem_extremes, fem_response
-from ftvib.model import MovingLoad
 from ftvib.units import KP
 
 #: The section's title.

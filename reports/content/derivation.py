@@ -15,6 +15,7 @@ import re
 from typing import Any
 
 import sympy as sp
+
 from ftvib.derivation import symbols as dsym
 from ftvib.reports.content.base import ReportData, Section, note_text
 from ftvib.reports.content.mathfmt import equation_latex, paper_latex

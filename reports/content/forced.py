@@ -14,6 +14,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+
+from ftvib.model import ASSUMED_FIELDS, paper_beam
 from ftvib.reports.content.base import (
     ReportData,
     Section,
@@ -24,8 +26,6 @@ from ftvib.reports.content.base import (
 )
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
-
-from ftvib.model import ASSUMED_FIELDS, paper_beam
 from ftvib.units import KP
 
 #: The section's title.

@@ -9,10 +9,9 @@ assumptions.  The load cases are those of the paper's Sec. 3.2 / Table 1.
 from __future__ import annotations
 
 from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS
+from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
 from ftvib.reports.content.base import ReportData, Section, sci, unit_text
 from ftvib.reports.content.mathfmt import paper_latex
-
-from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
 from ftvib.units import SI_UNITS, registry
 
 #: The load cases of the paper's Sec. 3.2: (P in kp, speeds in m/s); e = 1 and 2 m each.

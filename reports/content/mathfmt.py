@@ -19,10 +19,11 @@ from collections.abc import Sequence
 from typing import Any
 
 import sympy as sp
-from ftvib.derivation import symbols as dsym
 from sympy.core.function import AppliedUndef
 from sympy.printing.conventions import split_super_sub
 from sympy.printing.latex import LatexPrinter
+
+from ftvib.derivation import symbols as dsym
 
 #: Estimated width (in characters of math) above which a side of an equation is broken.
 LINE_WIDTH = 56.0

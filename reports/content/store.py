@@ -21,11 +21,10 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from ftvib.config import Config
 from ftvib.derivation.store import atomic_write_bytes, cache_root
 from ftvib.reports.content.base import Section
 from ftvib.reports.figcache import enabled, spec_figure
-
-from ftvib.config import Config
 
 #: Distributions whose versions enter the key.
 KEY_DISTRIBUTIONS = ("numpy", "sympy", "mpmath", "matplotlib", "pint", "jinja2", "latex2mathml")
@@ -94,12 +93,11 @@ def section_from_json(text: str) -> Section:
 
 
 def _stage_dirs() -> list[Path]:
+    import ftvib
     import ftvib.codegen
     import ftvib.derivation
     import ftvib.reports
     import ftvib.templates
-
-    import ftvib
 
     mods = (ftvib, ftvib.derivation, ftvib.codegen, ftvib.reports, ftvib.templates)
     return sorted({Path(m.__file__).resolve().parent for m in mods})  # type: ignore[arg-type]

@@ -19,9 +19,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ftvib.reports.content.base import ReportData, Section
-
 from ftvib.config import Config, parse_config
+from ftvib.reports.content.base import ReportData, Section
 
 #: Environment variable that turns the second process off.
 PARALLEL_ENV = "FTVIB_REPORT_PARALLEL"

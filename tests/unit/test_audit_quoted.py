@@ -49,3 +49,12 @@ def test_impossible_pattern_is_rejected() -> None:
 def test_unreachable_target_gives_no_factor() -> None:
     """Jd hardly matters (Sec. 3.1): no 10x increase changes omega_sigma_1 by 50 %."""
     assert match_first(BEAM, "Jd", 0, 0.5).factor is None
+
+
+def test_cs_reading_with_zero_zM() -> None:
+    """Regression: hold="CS" with zM = 0 divided by zM^2 (ZeroDivisionError in the report).
+
+    With zM = 0, CS = CM and the CS-held reading is the CM-held one.
+    """
+    beam = BEAM.with_(zM=0.0)
+    assert match_first(beam, "Jz", 0, 0.01, "CS") == match_first(beam, "Jz", 0, 0.01, "CM")

@@ -14,9 +14,9 @@ import sys
 import mpmath
 import numpy as np
 import pytest
+
 from ftvib.codegen import kernel, kernel_path
 from ftvib.codegen.specs import SPECS
-
 from ftvib.model import paper_beam
 from ftvib.modes import beam_args
 

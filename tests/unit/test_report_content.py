@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
+
+from ftvib import cli
 from ftvib.derivation import symbols as dsym
 from ftvib.reports import ContextError, normalize_context, render_html, render_tex
 from ftvib.reports import command as cmd
@@ -27,8 +29,6 @@ from ftvib.reports.content.mathfmt import (
     visual_width,
 )
 from ftvib.reports.sample import minimal_context
-
-from ftvib import cli
 
 # -- printer ---------------------------------------------------------------------------------
 
@@ -277,11 +277,10 @@ def test_section_json_round_trip_keeps_tuples_and_figures() -> None:
 
 
 def test_worker_builds_a_section_like_this_process() -> None:
+    from ftvib.config import load_config
     from ftvib.reports.content import build_section, worker
     from ftvib.reports.content.base import ReportData
     from ftvib.reports.content.store import section_to_json
-
-    from ftvib.config import load_config
 
     config = load_config(None)
     job = worker.start(config, ["inputs"])

@@ -17,10 +17,11 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from report_tools import chromium, dark_fraction, ink_box, require, screenshot
+
 from ftvib.reports import ReportBuildError, render_html, to_mathml, write_report
 from ftvib.reports.environments import read_css
 from ftvib.reports.sample import HOSTILE, hostile_context, minimal_context, sample_context
-from report_tools import chromium, dark_fraction, ink_box, require, screenshot
 
 # -- LaTeX -------------------------------------------------------------------------------------
 

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import matplotlib
 import pytest
-from ftvib.reports import WIDTHS_CM, Figure, figure_pdf, figure_svg, line_figure, paper_style
 from matplotlib.figure import Figure as MplFigure
+
+from ftvib.reports import WIDTHS_CM, Figure, figure_pdf, figure_svg, line_figure, paper_style
 
 
 def ramp_series(n_series: int, panel: int = 0) -> list[dict]:

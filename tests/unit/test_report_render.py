@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 
 import pytest
+
+from ftvib.errors import InputError
 from ftvib.reports import (
     MARKER,
     ContextError,
@@ -29,8 +31,6 @@ from ftvib.reports import (
 from ftvib.reports import output as output_mod
 from ftvib.reports.environments import tex_environment
 from ftvib.reports.sample import hostile_context, minimal_context, sample_context
-
-from ftvib.errors import InputError
 
 
 @pytest.fixture(scope="module")

@@ -11,6 +11,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 
 import pytest
+
 from ftvib.reports.mathml import MathConversionError, to_mathml
 from ftvib.reports.texttools import (
     escape_dollars,

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import pytest
 import sympy as sp
+
 from ftvib.derivation import audit, boundary, elimination, forced, modal, motion, printed
 from ftvib.derivation.symbols import (
     Omega,

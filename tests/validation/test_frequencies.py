@@ -29,11 +29,11 @@ import math
 import mpmath
 import numpy as np
 import pytest
-from ftvib.codegen import kernel
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from sections import plate_girder, u_girder
 
+from ftvib.codegen import kernel
 from ftvib.determinant import find_roots
 from ftvib.frequencies import coupled_frequencies, vertical_frequencies
 from ftvib.model import Beam, paper_beam

@@ -21,10 +21,11 @@ from html import unescape
 from pathlib import Path
 
 import pytest
+from report_tools import chromium, dark_fraction, ink_box, require, screenshot
+
 from ftvib.reports import latex_available
 from ftvib.reports.command import build_report
 from ftvib.reports.environments import read_css
-from report_tools import chromium, dark_fraction, ink_box, require, screenshot
 
 #: Section ids in the paper's order (the appendix is rendered separately).
 SECTIONS = (
