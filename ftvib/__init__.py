@@ -23,6 +23,7 @@ is loaded only when a kernel or derived equation is missing from the cache.
 """
 
 import os as _os
+from typing import Any
 
 
 def _add_checkout_stages() -> None:
@@ -52,7 +53,7 @@ __version__ = "0.1.0"
 _LAZY = {"Beam", "MovingLoad", "paper_beam"}
 
 
-def __getattr__(name: str) -> object:
+def __getattr__(name: str) -> Any:
     """``ftvib.Beam``, ``ftvib.MovingLoad``, ``ftvib.paper_beam``, imported on first use.
 
     Lazy so that importing an earlier stage (``ftvib.derivation``, ``ftvib.codegen``) does
