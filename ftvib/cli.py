@@ -5,15 +5,25 @@ parser) and ``run(args) -> int``.  The modules are found through the entry-point
 ``ftvib.commands`` declared in ``pyproject.toml``: the solver-stage commands live in
 :mod:`ftvib.commands`, ``report`` in :mod:`ftvib.reports.command`.  This keeps the
 dispatcher free of imports from later stages (data and imports flow derivation -> codegen
--> ftvib -> reports); only the package metadata composes them.  Bad input never gives a
-traceback: :class:`ftvib.errors.InputError` and argument errors print one line on stderr,
-``ftvib: error: <field>: <problem>``, and exit with status 2.
+-> ftvib -> reports); only the package metadata composes them.
+
+Exit status and stderr (never a traceback):
+
+* 0: success (stderr may carry progress lines and cache notices).
+* 2: bad input: :class:`ftvib.errors.InputError`, an argument error or an operating-system
+  error (missing or unwritable file, full disk) print one line,
+  ``ftvib: error: <field>: <problem>``; control characters and line breaks of user text
+  in it are escaped, so it is always exactly one line.
+* 1: a bug: any other exception prints one line, ``ftvib: internal error: ...``; set
+  ``FTVIB_DEBUG=1`` to get the traceback instead.
+* 130: interrupted (Ctrl-C).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 from importlib import metadata
@@ -29,11 +39,20 @@ def command_modules() -> list[tuple[str, str]]:
     return [(ep.name, ep.value) for ep in eps]
 
 
+def one_line(text: str) -> str:
+    """``text`` with every non-printable character (line breaks, tabs, control characters,
+    lone surrogates) written as its Python escape, so that it prints as exactly one line."""
+    return "".join(
+        c if c.isprintable() else c.encode("unicode_escape", "backslashreplace").decode("ascii")
+        for c in text
+    )
+
+
 class _Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line on stderr and exit status 2."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        sys.stderr.write(f"ftvib: error: {message}\n")
+        sys.stderr.write(f"ftvib: error: {one_line(message)}\n")
         raise SystemExit(2)
 
 
@@ -60,13 +79,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except InputError as exc:
-        sys.stderr.write(f"ftvib: error: {exc}\n")
+        sys.stderr.write(f"ftvib: error: {one_line(str(exc))}\n")
         return 2
     except KeyboardInterrupt:
         sys.stderr.write("ftvib: interrupted\n")
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:
+        where = exc.filename if exc.filename is not None else "system"
+        sys.stderr.write(f"ftvib: error: {one_line(f'{where}: {exc.strerror or exc}')}\n")
+        return 2
+    except Exception as exc:
+        if os.environ.get("FTVIB_DEBUG"):
+            raise
+        what = f"{type(exc).__name__}: {exc}"
+        sys.stderr.write(
+            f"ftvib: internal error: {one_line(what)[:500]} "
+            "(a bug: please report it; FTVIB_DEBUG=1 shows the traceback)\n"
+        )
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

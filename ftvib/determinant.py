@@ -42,7 +42,17 @@ interior local minima of ``log |det|`` (two close roots give no sign change); ea
 refined with :func:`mpmath.findroot` at ``digits + 10`` decimal digits and certified by a
 sign change across ``omega (1 -+ 10^-(digits + 1))``.  The number of accepted roots below
 the top of the scan is checked against the count of integers passed by the ``k_j l / pi``
-(the number of zeros of the sine factors); a mismatch raises :class:`RuntimeError`.
+(the number of zeros of the sine factors); a mismatch raises :class:`UnresolvedError`.
+
+Limits.  The scan is in double precision: for a beam whose characteristic roots ``s`` span
+more than about 15 decades (a warping constant so small, or a coupling ``zM`` so weak, that
+the small roots drown in the rounding of the large ones) or whose data overflow doubles, it
+cannot resolve the roots.  Such a beam is refused with :class:`UnresolvedError` (an
+:class:`~ftvib.errors.InputError` naming ``beam``) after a bounded amount of work:
+non-finite scan values, a root that cannot be certified where the completeness count says
+one is missing, or no complete set of roots after :data:`MAX_DOUBLINGS` doublings of the
+scan range.  A candidate bracket that does not certify (a near-zero of ``|det|`` without a
+root) is skipped; the completeness check guarantees that no root was skipped.
 """
 
 from __future__ import annotations
@@ -57,6 +67,7 @@ import numpy as np
 from ftvib._checks import check_int
 from ftvib.codegen import kernel
 from ftvib.errors import InputError
+from ftvib.guarded import ENVELOPE_HIGH, ENVELOPE_LOW, in_envelope, natural_groups
 from ftvib.model import Beam
 from ftvib.modes import beam_args
 
@@ -74,6 +85,23 @@ GUARD_DIGITS = 10
 
 #: Largest change of any ``k_j l / pi`` between neighbouring scan points.
 MAX_PHASE_STEP = 0.125
+
+#: Doublings of the scan range after the first scan before the beam is refused.
+MAX_DOUBLINGS = 4
+
+#: Most points of one scan grid.
+MAX_SCAN_POINTS = 200_000
+
+
+class UnresolvedError(InputError):
+    """The double-precision scan cannot resolve the determinant's roots for this beam."""
+
+    def __init__(self, detail: str) -> None:
+        super().__init__(
+            "beam",
+            f"the determinant method cannot resolve this beam's roots in double precision "
+            f"({detail}); use the closed form",
+        )
 
 
 def check_beam(beam: Beam) -> None:
@@ -192,9 +220,11 @@ def _s_roots_np(omega: np.ndarray, args: tuple[float, ...]) -> np.ndarray:
     """Sorted, snapped roots ``s`` of Eq. (11) for each omega: shape (N, 4) complex."""
     c = [
         np.broadcast_to(np.asarray(ci, dtype=float), omega.shape)
-        for ci in kernel("charpoly")(omega, args)
+        for ci in kernel("charpoly")(omega, [np.float64(x) for x in args])
     ]
     a = [ci / c[0] for ci in c]
+    if not all(np.all(np.isfinite(ai)) for ai in a):
+        raise UnresolvedError("the coefficients of Eq. (10) overflow")
     comp = np.zeros(omega.shape + (4, 4))
     comp[:, 0, :] = -np.stack(a[1:], axis=-1)
     comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
@@ -207,19 +237,26 @@ def _s_roots_np(omega: np.ndarray, args: tuple[float, ...]) -> np.ndarray:
 
 def _scan_values(omega: np.ndarray, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
     """Normalised determinant (N,) and phases ``k_j l / pi`` (N, 4) on a grid (numpy)."""
-    s = _s_roots_np(omega, args)
-    root = np.sqrt(s)
-    rho = np.stack([-root, root], axis=-1).reshape(omega.shape + (8,))
-    entries = kernel("bc_column")(rho, omega[:, None], args)
-    full = np.stack([np.broadcast_to(np.asarray(e, dtype=complex), rho.shape) for e in entries])
-    right = rho.real > 0
-    M = np.where(right[None], full[8:], full[:8])  # (8 rows, N, 8 cols)
-    M = np.moveaxis(M, 0, 1)  # (N, rows, cols)
-    M = M / np.max(np.abs(M), axis=2, keepdims=True)
-    M = M / np.linalg.norm(M, axis=1, keepdims=True)
-    is_neg = (s.imag == 0) & (s.real < 0)
-    det = np.linalg.det(M) / (1j ** np.sum(is_neg, axis=-1))
-    phase = np.where(is_neg, np.sqrt(np.where(is_neg, -s.real, 0.0)) * args[0] / np.pi, 0.0)
+    # Both bases are evaluated and one is picked per column: the other one may overflow
+    # (exp(rho l) for Re rho > 0), which is harmless, so floating-point warnings are off.
+    with np.errstate(all="ignore"):
+        s = _s_roots_np(omega, args)
+        root = np.sqrt(s)
+        rho = np.stack([-root, root], axis=-1).reshape(omega.shape + (8,))
+        entries = kernel("bc_column")(rho, omega[:, None], [np.float64(x) for x in args])
+        full = np.stack([np.broadcast_to(np.asarray(e, dtype=complex), rho.shape) for e in entries])
+        right = rho.real > 0
+        M = np.where(right[None], full[8:], full[:8])  # (8 rows, N, 8 cols)
+        M = np.moveaxis(M, 0, 1)  # (N, rows, cols)
+        if not np.all(np.isfinite(M)):
+            raise UnresolvedError("boundary-condition entries overflow")
+        M = M / np.max(np.abs(M), axis=2, keepdims=True)
+        M = M / np.linalg.norm(M, axis=1, keepdims=True)
+        if not np.all(np.isfinite(M)):
+            raise UnresolvedError("a boundary-condition row or column vanishes")
+        is_neg = (s.imag == 0) & (s.real < 0)
+        det = np.linalg.det(M) / (1j ** np.sum(is_neg, axis=-1))
+        phase = np.where(is_neg, np.sqrt(np.where(is_neg, -s.real, 0.0)) * args[0] / np.pi, 0.0)
     return det.real, phase
 
 
@@ -245,8 +282,10 @@ def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np
         bad = np.nonzero(step > MAX_PHASE_STEP)[0]
         if bad.size == 0:
             return omega, det
+        if omega.size + bad.size > MAX_SCAN_POINTS:
+            break
         omega = np.sort(np.concatenate([omega, 0.5 * (omega[bad] + omega[bad + 1])]))
-    raise RuntimeError("determinant scan: grid refinement did not converge")  # pragma: no cover
+    raise UnresolvedError(f"the scan grid up to {omega_max:.6g} rad/s does not converge")
 
 
 def candidate_brackets(
@@ -356,16 +395,31 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
     check_int(digits, "digits", 1, MAX_DIGITS)
     check_int(count, "count", 1, MAX_COUNT)
     args = beam_args(beam)
+    groups, _ = natural_groups(args)
+    if not bool(in_envelope(groups, np.array(1.0))):
+        raise UnresolvedError(
+            f"a dimensionless group of the beam (G/E, J/l^4, CM/l^6, zM/l, ThetaM/(m l^2)) "
+            f"is outside [{ENVELOPE_LOW:g}, {ENVELOPE_HIGH:g}]"
+        )
     omega_max = 1.0
+    # The scan's top: the first power of two where the sine factors have passed count + 1
+    # zeros (going down first if 1 rad/s is already far above them).
+    while omega_max > 1e-300 and phase_count(omega_max / 2.0, args) >= count + 1:
+        omega_max /= 2.0
     while phase_count(omega_max, args) < count + 1:
         omega_max *= 2.0
+        if not np.isfinite(omega_max):
+            raise UnresolvedError("no characteristic root oscillates below 1e308 rad/s")
     with mpmath.workdps(digits + GUARD_DIGITS):
         B = mp_beam(beam)
-        while True:
+        for _ in range(MAX_DOUBLINGS + 1):
             grid, det = scan_grid(omega_max, args)
             modes: list[Any] = []
             for bracket in candidate_brackets(grid, det, args):
-                root = refine(bracket, args, B, digits)
+                try:
+                    root = refine(bracket, args, B, digits)
+                except RuntimeError:
+                    continue  # no certified root in it; completeness is checked below
                 mode = null_mode(root.omega, B)
                 if accept(mode):
                     modes.append(mode)
@@ -374,9 +428,10 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
                     # zeros of the sine factors lie below the end of this bracket.
                     expected = phase_count(bracket[1], args)
                     if expected != count:
-                        raise RuntimeError(
-                            f"determinant scan up to {bracket[1]:.6g} rad/s accepted {count} "
+                        raise UnresolvedError(
+                            f"the scan up to {bracket[1]:.6g} rad/s accepted {count} "
                             f"roots, the characteristic roots say {expected}"
                         )
                     return modes
             omega_max *= 2.0
+    raise UnresolvedError(f"fewer than {count} certified roots below {omega_max / 2:.6g} rad/s")

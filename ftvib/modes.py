@@ -5,7 +5,10 @@ and the coupled lateral-torsional problem has two modes ``Psi_n = sin(n pi x / l
 ``Z_n = r Psi_n`` with ``omega_sigma_n^2`` the two roots of Eq. (11) at ``rho = i n pi / l``.
 The branch is named by where the mode's kinetic energy sits: ``lateral`` if
 ``m r^2 > ThetaM`` (more in the lateral motion of S), else ``torsional``.  All evaluation
-goes through generated kernels (:mod:`ftvib.codegen`); nothing here is retyped.
+goes through generated kernels (:mod:`ftvib.codegen`); nothing here is retyped.  The
+frequencies and mode vectors are evaluated by :mod:`ftvib.guarded` (natural units, an mpmath
+fallback outside the verified range of double precision, and a clear error instead of NaN
+or infinity).
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftvib.codegen import kernel
+from ftvib.guarded import coupled, vertical_omega2
 from ftvib.model import Beam
 
 
@@ -69,7 +73,7 @@ class CoupledModes:
 def vertical_omegas(beam: Beam, n_max: int) -> np.ndarray:
     """``omega_kn`` (rad/s) for ``n = 1..n_max``, Eq. (7)."""
     n = np.arange(1, n_max + 1)
-    return np.sqrt(kernel("omega_k2")(n, beam_args(beam)))
+    return np.sqrt(vertical_omega2(n, beam_args(beam)))
 
 
 def mode_vectors(n: np.ndarray, omega2: np.ndarray, args: tuple) -> tuple[np.ndarray, np.ndarray]:
@@ -92,15 +96,10 @@ def mode_vectors(n: np.ndarray, omega2: np.ndarray, args: tuple) -> tuple[np.nda
 def coupled_modes(beam: Beam, n_max: int) -> CoupledModes:
     """Closed-form coupled modes for ``n = 1..n_max`` (both roots of Eq. 11 per ``n``)."""
     n = np.arange(1, n_max + 1)
-    args = beam_args(beam)
-    lower, upper = kernel("omega2_coupled")(n, args)
-    omega2 = np.stack([lower, upper], axis=1)
-    Z, Psi = mode_vectors(n[:, None], omega2, args)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        r = np.where(Psi != 0, Z / np.where(Psi != 0, Psi, 1.0), np.inf) + 0.0
-    norm = np.hypot(Z, Psi)
-    sign = np.where(Psi != 0, np.sign(Psi), np.sign(Z))  # theta_part > 0, else v_part > 0
-    v_part, theta_part = sign * Z / norm + 0.0, sign * Psi / norm + 0.0
+    omega2, v_part, theta_part = coupled(n, beam_args(beam))
+    # Z / Psi; +inf for a mode without rotation (v_part = 1 by the sign convention).
+    r = np.where(theta_part != 0, v_part / np.where(theta_part != 0, theta_part, 1.0), np.inf)
+    r = r + 0.0
     is_lat = beam.m * v_part**2 > beam.ThetaM * theta_part**2
     return CoupledModes(
         n=n, omega=np.sqrt(omega2), r=r, lateral=is_lat, v_part=v_part, theta_part=theta_part

@@ -30,10 +30,9 @@ from typing import Any
 import numpy as np
 
 from ftvib._checks import check_int
-from ftvib.codegen import kernel
 from ftvib.errors import InputError
 from ftvib.model import BEAM_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
-from ftvib.modes import mode_vectors
+from ftvib.guarded import coupled
 from ftvib.units import SI_UNITS, registry
 
 #: The five parameters of the paper's Fig. 3.
@@ -118,13 +117,12 @@ def ranked_coupled_batch(
         raise ValueError("ranked_coupled_batch: parameters must be scalars or 1-D arrays")
     args = tuple(np.broadcast_to(np.asarray(a, dtype=float), shape)[None, :] for a in args)
     n = np.arange(1, count + 1, dtype=float)[:, None]
-    lower, upper = kernel("omega2_coupled")(n, args)
-    omega2 = np.concatenate(
-        [np.broadcast_to(lower, (count,) + shape), np.broadcast_to(upper, (count,) + shape)]
-    )
+    w2, v_part, theta_part = coupled(n, args)  # (count, P, 2), guarded (ftvib.guarded)
+    omega2 = np.concatenate([w2[..., 0], w2[..., 1]])
     nn = np.concatenate([n, n]) * np.ones(shape)
-    Z, Psi = mode_vectors(nn, omega2, args)
-    M11, M22 = (np.broadcast_to(q, omega2.shape) for q in kernel("modal_KM")(nn, args)[3:])
+    Z = np.concatenate([v_part[..., 0], v_part[..., 1]])
+    Psi = np.concatenate([theta_part[..., 0], theta_part[..., 1]])
+    M11, M22 = args[8], args[9]  # m and ThetaM: M11 / M22 = m / ThetaM (modal_KM)
     lateral = M11 * Z**2 > M22 * Psi**2
     order = np.argsort(omega2, axis=0, kind="stable")[:count]
     pick = lambda q: np.take_along_axis(q, order, axis=0).T  # noqa: E731

@@ -1,9 +1,15 @@
-"""Shared test setup: every test session gets its own empty cache directory.
+"""Shared test setup: a private cache directory per session and the hypothesis profiles.
 
 ``FTVIB_CACHE_DIR`` points at a session-scoped temporary folder, so tests never read or
 write the user's cache (``~/.cache/ftvib``) and a run starts from a cold cache.  A
 session-scoped fixture cannot use the function-scoped ``monkeypatch``, so ``os.environ`` is
 set directly and restored at the end of the session.
+
+Hypothesis runs with the profile ``ci`` unless ``HYPOTHESIS_PROFILE`` names another: a
+fixed seed (``derandomize``: the same examples on every run and machine), no example
+database, no deadline (the first call of a kernel may generate it), and a bounded number of
+examples (tests that need fewer set their own ``max_examples``).  ``thorough`` draws 20
+times as many random examples for a local bug hunt: ``HYPOTHESIS_PROFILE=thorough pytest``.
 """
 
 from __future__ import annotations
@@ -13,6 +19,27 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
+
+settings.register_profile(
+    "ci",
+    derandomize=True,
+    database=None,
+    deadline=None,
+    max_examples=50,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.register_profile(
+    "thorough",
+    derandomize=False,
+    database=None,
+    deadline=None,
+    max_examples=1000,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
 @pytest.fixture(scope="session", autouse=True)
