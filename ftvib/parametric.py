@@ -31,8 +31,8 @@ import numpy as np
 
 from ftvib._checks import check_int
 from ftvib.errors import InputError
-from ftvib.model import BEAM_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
 from ftvib.guarded import coupled
+from ftvib.model import BEAM_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
 from ftvib.units import SI_UNITS, registry
 
 #: The five parameters of the paper's Fig. 3.
