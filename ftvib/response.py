@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike
 from ftvib.errors import InputError
 from ftvib.extremes import Fn, refine
 from ftvib.model import Beam, MovingLoad
+from ftvib.rounding import check_rounding
 from ftvib.series import (
     DEFAULT_MODES,
     ModalSeries,
@@ -353,6 +354,17 @@ def moving_load_response(
                 x_load=load.speed * tq,
                 phase="passage" if tq <= t_e else "free",
             )
+    check_rounding(
+        series,
+        np.array([load.P]),
+        np.array([load.e]),
+        c,
+        t[:, -1],
+        {
+            q: np.array([max(abs(values[N][q]["max"]), abs(values[N][q]["min"]))])
+            for q in QUANTITIES
+        },
+    )
     tt = t[0]
     return Response(
         beam=beam,

@@ -23,6 +23,7 @@ from ftvib.errors import InputError
 from ftvib.model import Beam
 from ftvib.modes import coupled_modes, vertical_omegas
 from ftvib.response import QUANTITIES, auto_times, batch_extremes, check_after_exit, time_grid
+from ftvib.rounding import check_rounding
 from ftvib.series import DEFAULT_MODES, check_modes, check_section, modal_series
 from ftvib.static import static_extremes
 
@@ -178,6 +179,11 @@ def speed_sweep(
         n_pass = n_times or auto_times(series, float(beam.span / c.min()))
         t = time_grid(beam.span, c, n_pass, t_after)
         res = batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])
+        scale = {
+            q: np.maximum(np.abs(res[(q, N)]["max"]), np.abs(res[(q, N)]["min"]))
+            for q in QUANTITIES
+        }
+        check_rounding(series, np.full(c.size, P), np.full(c.size, e), c, t[:, -1], scale)
         for q in QUANTITIES:
             r = res[(q, N)]
             sl = slice(s0, s0 + c.size)
