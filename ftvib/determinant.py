@@ -44,15 +44,17 @@ sign change across ``omega (1 -+ 10^-(digits + 1))``.  The number of accepted ro
 the top of the scan is checked against the count of integers passed by the ``k_j l / pi``
 (the number of zeros of the sine factors); a mismatch raises :class:`UnresolvedError`.
 
-Limits.  The scan is in double precision: for a beam whose characteristic roots ``s`` span
-more than about 15 decades (a warping constant so small, or a coupling ``zM`` so weak, that
-the small roots drown in the rounding of the large ones) or whose data overflow doubles, it
-cannot resolve the roots.  Such a beam is refused with :class:`UnresolvedError` (an
-:class:`~ftvib.errors.InputError` naming ``beam``) after a bounded amount of work:
-non-finite scan values, a root that cannot be certified where the completeness count says
-one is missing, or no complete set of roots after :data:`MAX_DOUBLINGS` doublings of the
-scan range.  A candidate bracket that does not certify (a near-zero of ``|det|`` without a
-root) is skipped; the completeness check guarantees that no root was skipped.
+Limits.  The scan is in double precision.  A beam is refused with :class:`UnresolvedError`
+(an :class:`~ftvib.errors.InputError` naming ``beam``, "use the closed form") after a bounded
+amount of work when the scan cannot resolve its roots: a dimensionless group outside the
+envelope of :mod:`ftvib.guarded`; roots ``s`` of Eq. (11) spanning more than
+:data:`MAX_ROOT_RATIO` at the top of the scan (a warping constant so small that the small
+roots drown in the rounding of the large ones: about ``CM < 1e-15`` m^6 for the paper's
+bridge); non-finite scan values; a scan grid that does not converge; a completeness
+mismatch; or no complete set of roots after :data:`MAX_DOUBLINGS` doublings of the scan
+range.  A candidate bracket that does not certify (a near-zero of ``|det|`` without a root,
+as found for very weak coupling, ``zM < 1e-8`` m) is skipped; the completeness check
+guarantees that no root was skipped.
 """
 
 from __future__ import annotations
@@ -88,6 +90,10 @@ MAX_PHASE_STEP = 0.125
 
 #: Doublings of the scan range after the first scan before the beam is refused.
 MAX_DOUBLINGS = 4
+
+#: Largest ratio of the largest to the smallest ``|s|`` root of Eq. (11) at the top of the
+#: scan (a warping constant ~1e-15 of the paper's gives 6e12 and is still resolved).
+MAX_ROOT_RATIO = 1e14
 
 #: Most points of one scan grid.
 MAX_SCAN_POINTS = 200_000
@@ -410,6 +416,12 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
         omega_max *= 2.0
         if not np.isfinite(omega_max):
             raise UnresolvedError("no characteristic root oscillates below 1e308 rad/s")
+    s = np.abs(_s_roots_np(np.array([omega_max]), args)[0])
+    if not s.min() * MAX_ROOT_RATIO >= s.max():
+        raise UnresolvedError(
+            f"the roots s of Eq. (11) span {s.max() / s.min():.1e}, more than the "
+            f"{MAX_ROOT_RATIO:.0e} a double-precision eigenvalue solver can separate"
+        )
     with mpmath.workdps(digits + GUARD_DIGITS):
         B = mp_beam(beam)
         for _ in range(MAX_DOUBLINGS + 1):

@@ -18,7 +18,7 @@ and ``omega^2 = omega'^2 E / m``, ``Z = Z' l``.  For real beams the groups lie b
 1e-25 and 10, whatever units the input was written in.
 
 Envelope.  Where every positive group lies in ``[ENVELOPE_LOW, ENVELOPE_HIGH]``,
-``|zM/l| <= ENVELOPE_HIGH`` and ``n <= N_SAFE``, no term of the kernels can leave the
+``zM/l`` is 0 or of size in that range too, and ``n <= N_SAFE``, no term of the kernels can leave the
 range of doubles in a way that changes the result (the smallest term that is squared is
 about 1e-29, the largest product about 1e290), and the double-precision results agree with
 mpmath to 1e-12 relative (``tests/unit/test_numerics_hard.py`` checks this on draws at the
@@ -98,8 +98,9 @@ def in_envelope(groups: tuple[np.ndarray, ...], n: np.ndarray) -> np.ndarray:
     """True where the groups and ``n`` lie inside the verified envelope (broadcast shape)."""
     ok = np.asarray(n, dtype=float) <= N_SAFE
     for i, g in enumerate(groups):
-        if i == 7:  # zM / l: signed, may be zero
-            ok = ok & (np.abs(g) <= ENVELOPE_HIGH)
+        if i == 7:  # zM / l: signed, zero or of size inside the envelope
+            size = np.abs(g)
+            ok = ok & ((size == 0) | ((size >= ENVELOPE_LOW) & (size <= ENVELOPE_HIGH)))
         else:
             ok = ok & (g >= ENVELOPE_LOW) & (g <= ENVELOPE_HIGH)
     return ok
@@ -198,19 +199,52 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
     return omega2, v_part + 0.0, theta_part + 0.0
 
 
-def _null_vector(KM: tuple[Any, ...], w2: Any, lib: Any) -> tuple[Any, Any]:
-    """``(Z, Psi)`` from the row of ``K - omega^2 M`` with the larger norm (unnormalised)."""
+def _null_vector(KM: tuple[Any, ...], w2: Any, lib: Any, j: Any = None) -> tuple[Any, Any]:
+    """``(Z, Psi)`` of the mode at ``w2`` (unnormalised): see :func:`null_vector`.
+
+    ``lib`` is ``np`` (arrays whose last axis is the root, lower then upper) or ``mpmath``
+    (one root, ``j`` = 0 lower or 1 upper).
+    """
     K11, K12, K22, M11, M22 = KM
     if lib is np:
         K11, K12, K22, M11, M22 = (np.asarray(q, dtype=float)[..., None] for q in KM)
-        ones = np.ones_like(w2)
-        row1 = (-K12 * ones, K11 - w2 * M11)
-        row2 = (K22 - w2 * M22, -K12 * ones)
-        use1 = np.hypot(*row1) >= np.hypot(*row2)
-        return np.where(use1, row1[0], row2[0]), np.where(use1, row1[1], row2[1])
-    row1 = (-K12, K11 - w2 * M11)
-    row2 = (K22 - w2 * M22, -K12)
-    return row1 if mpmath.hypot(*row1) >= mpmath.hypot(*row2) else row2
+        Z, Psi = null_vector(K11, K12, K22, M11, M22, w2)
+        zero = (Z == 0) & (Psi == 0)
+        if np.any(zero):  # double root with zM = 0: any vector; lower torsional, upper lateral
+            root = np.broadcast_to(np.arange(2), Z.shape)
+            Z = np.where(zero, (root == 1).astype(float), Z)
+            Psi = np.where(zero, (root == 0).astype(float), Psi)
+        return Z, Psi
+    d1, d2 = K11 - w2 * M11, K22 - w2 * M22
+    e1, e2 = abs(K11) + abs(w2 * M11), abs(K22) + abs(w2 * M22)
+    Z, Psi = (-K12, d1) if abs(d1) * e2 >= abs(d2) * e1 else (d2, -K12)
+    if Z == 0 and Psi == 0:
+        return (mpmath.mpf(1), mpmath.mpf(0)) if j == 1 else (mpmath.mpf(0), mpmath.mpf(1))
+    return Z, Psi
+
+
+def null_vector(
+    K11: Any, K12: Any, K22: Any, M11: Any, M22: Any, w2: Any
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(Z, Psi)`` spanning the null space of ``K_n - omega^2 M_n`` (arrays broadcast).
+
+    Row 1 (Eq. 5b) gives ``(-K12, d1)``, row 2 (Eq. 5c) ``(d2, -K12)`` with
+    ``d_i = K_ii - omega^2 M_ii``; in exact arithmetic they are parallel.  Each ``d_i`` is
+    a difference of two numbers of size ``e_i = |K_ii| + omega^2 M_ii``, so it is accurate
+    to about ``u e_i`` and pure rounding noise when ``omega^2`` is the Rayleigh quotient of
+    that coordinate (the lateral root of a weakly coupled section in row 1; the upper root
+    of a section whose ``K22`` is dominated by ``zM^2 Jz`` in row 2).  The row whose ``d_i``
+    is the more accurate relative to its noise (``|d_i| / e_i`` larger) is used: since
+    ``d1 d2 = K12^2`` at a root, the other one is then small and the chosen row is
+    accurate.  At ``zM = 0`` it gives exactly ``Psi = 0`` (lateral) or ``Z = 0``.
+    """
+    d1 = K11 - w2 * M11
+    d2 = K22 - w2 * M22
+    e1 = np.abs(K11) + np.abs(w2 * M11)
+    e2 = np.abs(K22) + np.abs(w2 * M22)
+    use1 = np.abs(d1) * e2 >= np.abs(d2) * e1
+    ones = np.ones_like(d1)
+    return np.where(use1, -K12 * ones, d2), np.where(use1, d1, -K12 * ones)
 
 
 def _normalise(Z: Any, Psi: Any, lib: Any) -> tuple[Any, Any]:
@@ -244,5 +278,5 @@ def _fallback_coupled(
             for j in range(2):
                 w2 = roots[j]
                 omega2[idx + (j,)] = _to_normal(w2, f"omega_sigma^2 (n = {int(nn)})")
-                v, th = _normalise(*_null_vector(KM, w2, mpmath), mpmath)
+                v, th = _normalise(*_null_vector(KM, w2, mpmath, j), mpmath)
                 v_part[idx + (j,)], theta_part[idx + (j,)] = float(v), float(th)

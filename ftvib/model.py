@@ -33,6 +33,18 @@ BEAM_FIELDS: dict[str, tuple[str, str, str]] = {
 #: Fields that must be strictly positive (zM is a signed offset and may be zero).
 POSITIVE_FIELDS = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "m", "ThetaM")
 
+#: Smallest magnitude of a non-zero input: below it a double is subnormal (fewer than 16
+#: significant digits) and every result computed from it loses digits.
+SMALLEST_NORMAL = 2.2250738585072014e-308
+
+
+def _check_not_subnormal(value: float, field: str) -> None:
+    if value != 0 and abs(value) < SMALLEST_NORMAL:
+        raise InputError(
+            field, f"{value!r} is too small to compute with (0, or at least 2.2e-308 in magnitude)"
+        )
+
+
 #: Fields not printed by the paper: their default values are assumptions.
 ASSUMED_FIELDS = ("E", "G")
 
@@ -82,6 +94,7 @@ class Beam:
                 raise InputError(f"beam.{f.name}", "must be finite")
             if f.name in POSITIVE_FIELDS and value <= 0:
                 raise InputError(f"beam.{f.name}", "must be positive")
+            _check_not_subnormal(value, f"beam.{f.name}")
 
     @property
     def CS(self) -> float:
@@ -122,6 +135,7 @@ class MovingLoad:
                 raise InputError(f"load.{name}", "must be a real number")
             if not math.isfinite(value):
                 raise InputError(f"load.{name}", "must be finite")
+            _check_not_subnormal(value, f"load.{name}")
         if self.speed <= 0:
             raise InputError("load.speed", "must be positive")
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftvib.codegen import kernel
-from ftvib.guarded import coupled, vertical_omega2
+from ftvib.guarded import coupled, null_vector, vertical_omega2
 from ftvib.model import Beam
 
 
@@ -79,18 +79,16 @@ def vertical_omegas(beam: Beam, n_max: int) -> np.ndarray:
 def mode_vectors(n: np.ndarray, omega2: np.ndarray, args: tuple) -> tuple[np.ndarray, np.ndarray]:
     """``(Z_n, Psi_n)`` amplitudes (unnormalised) of the modes at ``omega2``; arrays broadcast.
 
-    The null vector of ``K_n - omega^2 M_n`` (kernel ``modal_KM``) taken from the row with
-    the larger norm: row 1 (Eq. 5b) gives ``(-K12, K11 - omega^2 M11)``, row 2 (Eq. 5c)
-    ``(K22 - omega^2 M22, -K12)``.  Row 1 alone (``r`` of kernel ``ratio_r``) loses all
-    accuracy for the lateral root of a weakly coupled section (``zM`` small), where both
-    of its entries are rounding noise; with the larger row ``Z / Psi`` is accurate, and
-    at ``zM = 0`` it is exactly ``inf`` (lateral) or 0 (torsional).
+    The null vector of ``K_n - omega^2 M_n`` (kernel ``modal_KM``) from its better-conditioned
+    row, :func:`ftvib.guarded.null_vector`.  Row 1 alone (``r`` of kernel ``ratio_r``) loses
+    all accuracy for the lateral root of a weakly coupled section (``zM`` small), where both
+    of its entries are rounding noise; choosing the row whose ``K_ii - omega^2 M_ii`` is
+    accurate makes ``Z / Psi`` accurate, and at ``zM = 0`` exactly ``inf`` (lateral) or 0
+    (torsional).  :func:`coupled_modes` evaluates the same in natural units with the
+    guards of :mod:`ftvib.guarded`.
     """
     K11, K12, K22, M11, M22 = kernel("modal_KM")(n, args)
-    row1 = (-K12 * np.ones_like(omega2), K11 - omega2 * M11)
-    row2 = (K22 - omega2 * M22, -K12 * np.ones_like(omega2))
-    use1 = np.hypot(*row1) >= np.hypot(*row2)
-    return np.where(use1, row1[0], row2[0]), np.where(use1, row1[1], row2[1])
+    return null_vector(K11, K12, K22, M11, M22, omega2)
 
 
 def coupled_modes(beam: Beam, n_max: int) -> CoupledModes:

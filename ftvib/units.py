@@ -55,6 +55,60 @@ _NUMBER_UNIT = re.compile(
 )
 
 
+#: Tokens of a unit expression: unit names, small integer exponents, operators.
+_UNIT_TOKEN = re.compile(
+    r"(?P<num>\d+(?:\.\d*)?)|(?P<name>[^\W\d]+)|(?P<op>\*\*|[*/^()\-])|(?P<ws>\s+)|(?P<bad>.)",
+    re.DOTALL,
+)
+
+#: Largest magnitude of an exponent in a unit expression (``m^6`` is the largest needed).
+MAX_UNIT_EXPONENT = 12
+
+
+def _check_unit_syntax(unit_text: str, field: str) -> None:
+    """Refuse unit text that is not unit names, operators and small integer exponents.
+
+    pint's parser evaluates arithmetic, so ``m**(10**10**10)`` would run for ever and
+    ``pi*m`` or ``m%`` would scale the number.  Accepted: unit names, ``*``, ``/``,
+    whitespace, parentheses, and after a unit name or ``)`` one exponent ``^k``, ``**k``,
+    ``^-k`` or ``^(-k)`` with an integer ``k <= MAX_UNIT_EXPONENT`` (no exponent of an
+    exponent).
+    """
+    toks = [(t.lastgroup, t.group()) for t in _UNIT_TOKEN.finditer(unit_text)]
+    toks = [t for t in toks if t[0] != "ws"]
+
+    def refuse(why: str) -> InputError:
+        return InputError(field, f"unit {unit_text!r}: {why} (e.g. m^4, kp*s^2/m^2)")
+
+    i = 0
+    while i < len(toks):
+        kind, text = toks[i]
+        if kind == "bad":
+            raise refuse(f"unexpected character {text!r}")
+        if kind == "num" or text == "-":
+            raise refuse("numbers are allowed only as integer exponents")
+        if text in ("^", "**"):
+            if i == 0 or not (toks[i - 1][0] == "name" or toks[i - 1][1] == ")"):
+                raise refuse("an exponent needs a unit before it")
+            j = i + 1
+            paren = j < len(toks) and toks[j][1] == "("
+            j += paren
+            j += j < len(toks) and toks[j][1] == "-"
+            if not (j < len(toks) and toks[j][0] == "num" and toks[j][1].isdigit()):
+                raise refuse("an exponent must be an integer")
+            if int(toks[j][1]) > MAX_UNIT_EXPONENT:
+                raise refuse(f"exponents are at most {MAX_UNIT_EXPONENT}")
+            if paren:
+                j += 1
+                if not (j < len(toks) and toks[j][1] == ")"):
+                    raise refuse("an exponent must be an integer")
+            i = j + 1
+            if i < len(toks) and toks[i][1] in ("^", "**"):
+                raise refuse("no exponent of an exponent")
+            continue
+        i += 1
+
+
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
     """Return the shared unit registry with ``kp`` (kilopond) defined."""
@@ -105,6 +159,7 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
     number, unit_text = match.group("number"), match.group("unit").strip()
     if not unit_text:
         raise InputError(field, _no_unit(text, kind, expected))
+    _check_unit_syntax(unit_text, field)
     ureg = registry()
     try:
         unit = ureg.parse_units(unit_text)
@@ -114,6 +169,11 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
         ) from None
     if unit.dimensionless:
         raise InputError(field, _no_unit(text, kind, expected))
+    for name in re.findall(r"[^\W\d]+", unit_text):
+        if ureg.parse_units(name).dimensionless:
+            raise InputError(
+                field, f"{name!r} in {unit_text!r} is a pure number, not a unit (no arithmetic)"
+            )
     if unit.dimensionality != ureg.get_dimensionality(DIMENSIONS[kind]):
         raise InputError(
             field, f"unit of {text!r} does not fit a {kind} (expected e.g. {expected})"

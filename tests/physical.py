@@ -16,6 +16,7 @@ Two families of beams:
 
 from __future__ import annotations
 
+import math
 import os
 
 from hypothesis import strategies as st
@@ -31,7 +32,8 @@ def examples(n: int) -> int:
 
 def log_uniform(lo: float, hi: float) -> st.SearchStrategy[float]:
     """Floats ``lo * (hi/lo)**u`` with ``u`` uniform in [0, 1] (a ratio drawn evenly in decades)."""
-    return st.floats(0.0, 1.0).map(lambda u: lo * (hi / lo) ** u)
+    a, b = math.log10(lo), math.log10(hi)
+    return st.floats(0.0, 1.0).map(lambda u: min(max(10 ** (a + (b - a) * u), lo), hi))
 
 
 @st.composite
@@ -75,10 +77,11 @@ def beams() -> st.SearchStrategy[Beam]:
 
 
 def loads(max_speed: float = 120.0) -> st.SearchStrategy[MovingLoad]:
-    """A vehicle: 1 kN - 1 MN, eccentricity -3..3 m, speed 1 m/s .. ``max_speed``."""
+    """A vehicle: 1 kN - 1 MN, eccentricity 0 or 1 cm - 3 m either side, speed 1 m/s ..
+    ``max_speed``."""
     return st.builds(
         MovingLoad,
         P=log_uniform(1e3, 1e6),
-        e=st.floats(-3.0, 3.0),
+        e=st.one_of(st.just(0.0), st.floats(0.01, 3.0), st.floats(-3.0, -0.01)),
         speed=log_uniform(1.0, max_speed),
     )
