@@ -29,7 +29,8 @@ and ``I'(t_e) / omega``).  The rounding error of the sum is bounded by
     \varepsilon_q = u\\,(F + M) \\sum_j |a_j|\\, T_j\\, (1 + \\omega_j t_{max} + \\Omega_j t_e)
 
 with ``F`` = :data:`FLOPS` operations per term, ``M`` terms, and the last factor the growth
-of the phase error.  :func:`check_rounding`
+of the phase error; times the load, plus ``(F + M)`` times the spacing of subnormal
+numbers (4.9e-324) for results near underflow.  :func:`check_rounding`
 refuses (``InputError`` naming ``load``) a response whose bound exceeds
 :data:`MAX_RELATIVE_ROUNDING` of the largest magnitude of the quantity, instead of printing
 rounding noise.  ``tests/unit/test_numerics_hard.py`` compares the bound with the actual
@@ -46,6 +47,8 @@ from ftvib.errors import InputError
 
 #: Unit roundoff of doubles.
 UNIT_ROUNDOFF = float(np.finfo(float).eps) / 2
+
+_SUBNORMAL = float(np.finfo(float).smallest_subnormal)
 
 #: Floating-point operations per modal term (kernels ``duhamel``/``duhamel_free``).
 FLOPS = 16
@@ -123,9 +126,12 @@ def check_rounding(
     bounds = rounding_bounds(series, c, t_max)
     for q, b in bounds.items():
         load = np.abs(P) if q == "w" else np.abs(e * P)
+        # Plus the absolute spacing of subnormal numbers, for results near underflow.
+        terms = series.a_w.size if q == "w" else series.a_v.size
+        absolute = b * load + (FLOPS + terms) * _SUBNORMAL
         s = np.asarray(scale[q], dtype=float)
         with np.errstate(divide="ignore", invalid="ignore"):
-            rel = np.where(s > 0, b * load / s, 0.0)
+            rel = np.where(s > 0, absolute / s, 0.0)
         bad = np.nonzero(~(rel <= MAX_RELATIVE_ROUNDING))[0]
         if bad.size:
             i = bad[np.argmax(np.nan_to_num(rel[bad], nan=np.inf))]

@@ -45,6 +45,9 @@ from ftvib.static import static_response
 from ftvib.units import KP, SI_UNITS, registry
 
 MODES = 8  # half-wave numbers: enough for the properties, fast
+#: A vehicle's eccentricity: 0, or 1 cm to 3 m either side (tinier values give results near
+#: underflow, with fewer digits than the 1e-12 of the identities below).
+ECCENTRICITY = st.one_of(st.just(0.0), st.floats(0.01, 3.0), st.floats(-3.0, -0.01))
 TIMES = 301  # a fixed grid, so that histories of different beams can be compared
 
 
@@ -77,7 +80,7 @@ def test_response_is_linear_in_P(beam: Beam, load: MovingLoad, alpha: float) -> 
 
 
 @settings(max_examples=examples(15))
-@given(beams(), loads(), st.floats(-3.0, 3.0, allow_subnormal=False))
+@given(beams(), loads(), ECCENTRICITY)
 def test_response_is_linear_in_e_and_w_ignores_it(beam: Beam, load: MovingLoad, e2: float) -> None:
     a = respond(beam, load)
     b = respond(beam, MovingLoad(load.P, e2, load.speed))
@@ -316,7 +319,12 @@ FEM = {"n_elements": 6, "steps_per_pass": 120}
 
 
 @settings(max_examples=examples(10))
-@given(beams(), loads(), st.floats(-3.0, 3.0, allow_subnormal=False), st.floats(-4.0, 4.0))
+@given(
+    beams(),
+    loads(),
+    ECCENTRICITY,
+    st.one_of(st.just(0.0), st.floats(0.01, 4.0), st.floats(-4.0, -0.01)),
+)
 def test_fem_is_linear_and_w_ignores_e(
     beam: Beam, load: MovingLoad, e2: float, alpha: float
 ) -> None:
