@@ -72,9 +72,24 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _check_argv(parser: argparse.ArgumentParser, argv: Sequence[str]) -> None:
+    """Refuse what a real command line cannot hold but a Python caller's list can: NUL
+    characters (argv entries are C strings) and lone surrogates that are not the escapes
+    of undecodable bytes (they cannot be file names)."""
+    for arg in argv:
+        if "\x00" in arg:
+            parser.error("an argument contains a NUL character")
+        try:
+            os.fsencode(arg)
+        except UnicodeEncodeError:
+            parser.error(f"argument {arg[:60]!r} is not valid text (a lone surrogate)")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     parser = build_parser()
+    if argv is not None:
+        _check_argv(parser, argv)
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
