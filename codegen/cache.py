@@ -13,7 +13,7 @@ from typing import Any
 
 from ftvib.codegen.source import BACKENDS
 from ftvib.codegen.specs import SPECS
-from ftvib.derivation.store import atomic_write_text, cache_root, source_hash
+from ftvib.derivation.store import atomic_write_text, cache_root, remove_foreign, source_hash
 
 
 @lru_cache(maxsize=1)
@@ -54,17 +54,33 @@ def _generate(name: str, backend: str, path: Path) -> None:
     scalar_args, outputs = spec.build(load())
     text = kernel_source(name, spec.doc, spec.args, scalar_args, outputs, backend, path.stem)
     marker = path.with_suffix(".ready")
-    marker.unlink(missing_ok=True)
+    remove_foreign(marker)
+    remove_foreign(path)
     atomic_write_text(path, text)
     atomic_write_text(marker, hashlib.sha256(text.encode()).hexdigest())
 
 
 def _is_valid(path: Path) -> bool:
     marker = path.with_suffix(".ready")
-    if not (path.exists() and marker.exists()):
+    try:
+        digest = hashlib.sha256(path.read_bytes()).hexdigest()
+        return marker.read_text(encoding="utf-8", errors="replace").strip() == digest
+    except OSError:  # missing, a folder, unreadable: not a valid cached kernel
         return False
-    digest = hashlib.sha256(path.read_bytes()).hexdigest()
-    return marker.read_text(encoding="utf-8", errors="replace").strip() == digest
+
+
+def _import(path: Path) -> Any:
+    """Import the generated module at ``path``; None if it is not one of ours."""
+    spec = importlib.util.spec_from_file_location(f"ftvib_kernel_{path.stem}", path)
+    if spec is None or spec.loader is None:  # pragma: no cover
+        return None
+    module = importlib.util.module_from_spec(spec)
+    try:
+        spec.loader.exec_module(module)
+    except (Exception, SystemExit):  # any failure to import (even sys.exit) means: regenerate
+        return None
+    ours = f"Cache key: {path.stem}" in (module.__doc__ or "")
+    return module if ours and callable(getattr(module, "kernel", None)) else None
 
 
 @cache
@@ -84,17 +100,16 @@ def kernel(name: str, backend: str = "numpy") -> Callable[..., Any]:
         raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
     path = kernel_path(name, backend)
     if not _is_valid(path):
-        if path.exists():
+        if path.exists() or path.with_suffix(".ready").exists():
             sys.stderr.write(f"ftvib: cached kernel {path.name} was corrupt; regenerating it\n")
         _generate(name, backend, path)
-    spec = importlib.util.spec_from_file_location(f"ftvib_kernel_{path.stem}", path)
-    if spec is None or spec.loader is None:  # pragma: no cover
-        raise ImportError(f"cannot import kernel {path}")
-    module = importlib.util.module_from_spec(spec)
-    try:
-        spec.loader.exec_module(module)
-    except Exception:
-        sys.stderr.write(f"ftvib: cached kernel {path.name} failed to import; regenerating it\n")
+    module = _import(path)
+    if module is None:
+        sys.stderr.write(
+            f"ftvib: cached kernel {path.name} was foreign or failed to import; regenerating it\n"
+        )
         _generate(name, backend, path)
-        spec.loader.exec_module(module)
+        module = _import(path)
+        if module is None:  # pragma: no cover - a generator bug, not a cache problem
+            raise ImportError(f"cannot import the freshly generated kernel {path}")
     return module.kernel

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import sympy as sp
 from ftvib.derivation import boundary, elimination, energy, forced, modal, motion
-from ftvib.derivation.store import atomic_write_text, cache_root, source_hash
+from ftvib.derivation.store import atomic_write_text, cache_root, remove_foreign, source_hash
 
 
 def _builders() -> dict[str, Callable[[], object]]:
@@ -144,19 +144,31 @@ def load(progress: Callable[[str], None] | None = None) -> Derived:
     return _MEMO[data_path]
 
 
+def _read_cached(data_path: Path, ready_path: Path) -> Derived | None:
+    """The cached results if the files are complete, ours and readable; else None."""
+    try:
+        text = data_path.read_text(encoding="utf-8", errors="replace")
+        marker = ready_path.read_text(encoding="utf-8", errors="replace").strip()
+    except OSError:  # missing, a folder, unreadable
+        return None
+    if marker != hashlib.sha256(text.encode()).hexdigest():
+        return None  # partly written, or changed since
+    try:
+        payload = json.loads(text)
+        expr = {name: sp.sympify(s) for name, s in payload["expr"].items()}
+        if set(expr) != set(NAMES):
+            return None  # another version's results
+        return Derived(expr=expr, audit=payload["audit"], latex=payload["latex"])
+    except Exception:  # foreign content of any shape (sympify raises many types): rebuild
+        return None
+
+
 def _load(progress: Callable[[str], None] | None) -> Derived:
     data_path, ready_path = _paths()
-    if data_path.exists() and ready_path.exists():
-        text = data_path.read_text(encoding="utf-8", errors="replace")
-        digest = hashlib.sha256(text.encode()).hexdigest()
-        if ready_path.read_text(encoding="utf-8", errors="replace").strip() == digest:
-            try:
-                payload = json.loads(text)
-                expr = {name: sp.sympify(s) for name, s in payload["expr"].items()}
-                if set(expr) == set(NAMES):
-                    return Derived(expr=expr, audit=payload["audit"], latex=payload["latex"])
-            except (ValueError, KeyError, TypeError, SyntaxError, sp.SympifyError):
-                pass
+    if data_path.exists() or ready_path.exists():
+        cached = _read_cached(data_path, ready_path)
+        if cached is not None:
+            return cached
         sys.stderr.write(
             f"ftvib: cached derivation {data_path.name} was unreadable; rebuilding it\n"
         )
@@ -168,7 +180,8 @@ def _load(progress: Callable[[str], None] | None) -> Derived:
         "latex": derived.latex,
     }
     text = json.dumps(payload, indent=1, sort_keys=True)
-    ready_path.unlink(missing_ok=True)
+    remove_foreign(ready_path)
+    remove_foreign(data_path)
     atomic_write_text(data_path, text)
     atomic_write_text(ready_path, hashlib.sha256(text.encode()).hexdigest())
     return derived

@@ -32,6 +32,12 @@ def cache_root() -> Path:
     return base / "ftvib"
 
 
+def _name_the_file(exc: BaseException, path: Path) -> None:
+    """Let an OSError without a file name (e.g. a full disk) name the file being written."""
+    if isinstance(exc, OSError) and exc.filename is None:
+        exc.filename = str(path)
+
+
 def atomic_write_text(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` atomically (temporary file in the same folder, then rename)."""
     path = Path(path)
@@ -42,8 +48,9 @@ def atomic_write_text(path: Path, text: str) -> None:
             fh.write(text)
         os.chmod(tmp, _umask_mode())  # mkstemp creates 0600; give the usual mode
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         Path(tmp).unlink(missing_ok=True)
+        _name_the_file(exc, path)
         raise
 
 
@@ -57,9 +64,20 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
             fh.write(data)
         os.chmod(tmp, _umask_mode())
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         Path(tmp).unlink(missing_ok=True)
+        _name_the_file(exc, path)
         raise
+
+
+def remove_foreign(path: Path) -> None:
+    """Remove whatever occupies one of the cache's own file names (a stale or foreign file,
+    or a folder), so that the file can be written there.  Only used on cache paths."""
+    path = Path(path)
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
+    else:
+        path.unlink(missing_ok=True)
 
 
 def source_hash(*paths: Path, extra: str = "") -> str:

@@ -170,7 +170,14 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
     if unit.dimensionless:
         raise InputError(field, _no_unit(text, kind, expected))
     for name in re.findall(r"[^\W\d]+", unit_text):
-        if ureg.parse_units(name).dimensionless:
+        try:
+            # pint cancels "nope/nope" without looking the names up: check each one.
+            pure_number = ureg.parse_units(name).dimensionless
+        except Exception as exc:  # pint raises many types for malformed unit strings
+            raise InputError(
+                field, f"cannot read {name!r} in {unit_text!r} as a unit ({type(exc).__name__})"
+            ) from None
+        if pure_number:
             raise InputError(
                 field, f"{name!r} in {unit_text!r} is a pure number, not a unit (no arithmetic)"
             )

@@ -124,6 +124,13 @@ def test_arithmetic_in_units_is_refused(text: str) -> None:
         parse_quantity(text, "length", "x")
 
 
+def test_cancelled_unknown_unit_is_refused() -> None:
+    """Regression (found by the thorough fuzz): ``m*nope/nope`` passed pint's parser (it
+    cancels the unknown names) and then raised UndefinedUnitError with a traceback."""
+    with pytest.raises(InputError, match="nope"):
+        parse_quantity("0.0 m*nope/nope", "area_moment", "x")
+
+
 @pytest.mark.parametrize("text", ["1 m^(-1)*m^2", "2 (m)", "3 m ^ 2 / m", "4 m**-1 * m**2"])
 def test_unit_expressions_still_accepted(text: str) -> None:
     assert parse_quantity(text, "length", "x") == float(text.split()[0])
