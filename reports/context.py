@@ -8,6 +8,7 @@ No equation of the paper is implemented here.  A *context* is a plain dict::
         "abstract": str | None,             # text with $...$ inline math
         "sections": [{"id": str, "title": str, "blocks": [block, ...]}, ...],
         "figures": [Figure, ...] | {name: Figure},
+        "figure_start": int,                # optional number of the first figure (default 1)
         "appendix": {                       # optional reproducibility appendix
             "versions": {name: version},
             "command": str,
@@ -28,7 +29,11 @@ Blocks (``kind`` first; "text" fields allow ``$...$`` inline math, "plain" field
 * ``{"kind": "table", "caption", "columns", "rows", "notes", "digits", "align"}``: cells are
   ``int``/``float`` (formatted with ``digits`` significant digits, default 4), ``str`` (text)
   or ``None`` (empty); ``align`` is optional, one of ``"l"``, ``"c"``, ``"r"`` per column
-  (default: ``"r"`` for all-numeric columns); ``notes`` a str or a list of str
+  (default: ``"r"`` for all-numeric columns) or ``"pNN"``, a left-aligned column whose text
+  wraps at ``0.NN`` of the line width; ``notes`` a str or a list of str; ``size`` optional,
+  ``"normal"`` (default), ``"small"`` or ``"footnotesize"``; ``long`` optional: whether the
+  table may break across pages (default: more than :data:`LONG_TABLE_ROWS` rows or more than
+  :data:`LONG_TABLE_CHARS` characters of cell text); a short table is kept in one piece
 * ``{"kind": "figure", "name", "caption"}``: ``name`` of a :class:`~ftvib.reports.figures.Figure`
   in ``figures``; ``caption`` overrides the figure's own
 * ``{"kind": "list", "items", "ordered"}``: items are text
@@ -51,6 +56,9 @@ from ftvib.reports.texttools import slugify
 #: Audit statuses with their own badge colour; any other string gets the neutral badge.
 STATUS_CLASSES: dict[str, str] = {
     "verified": "ok",
+    "identical": "ok",
+    "equivalent": "ok",
+    "supported": "ok",
     "confirmed": "ok",
     "reproduced": "ok",
     "corrected": "warn",
@@ -58,11 +66,29 @@ STATUS_CLASSES: dict[str, str] = {
     "differs": "bad",
     "discrepancy": "bad",
     "wrong": "bad",
+    "not supported": "bad",
+    "partly supported": "warn",
     "unverified": "none",
     "not checked": "none",
+    "not audited": "none",
+    "not printed": "none",
+    "derived": "none",
 }
 
 _SECTION_ID = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
+_ALIGN = re.compile(r"^(?:[lcr]|p[0-9]{2})$")
+_TABLE_SIZES = ("normal", "small", "footnotesize")
+#: A table with more rows than this may break across pages (unless ``long`` says otherwise).
+LONG_TABLE_ROWS = 24
+#: ... and so may one with more characters of cell text than this.
+LONG_TABLE_CHARS = 2500
+
+
+def _tex_column(align: str) -> str:
+    """The tabular column spec of one ``align`` entry (``"p30"``: wrapped, 0.30 linewidth)."""
+    if align.startswith("p"):
+        return r">{\raggedright\arraybackslash}p{0." + align[1:] + r"\linewidth}"
+    return align
 
 
 class ContextError(ValueError):
@@ -159,8 +185,19 @@ def _block(
                 for j in range(len(cols))
             ]
         align = list(align)
-        if len(align) != len(cols) or any(a not in ("l", "c", "r") for a in align):
-            raise ContextError(f"{where}.align: one of 'l', 'c', 'r' per column")
+        if len(align) != len(cols) or not all(
+            isinstance(a, str) and _ALIGN.match(a) for a in align
+        ):
+            raise ContextError(f"{where}.align: one of 'l', 'c', 'r', 'pNN' per column")
+        size = b.get("size", "normal")
+        if size not in _TABLE_SIZES:
+            raise ContextError(f"{where}.size: one of {', '.join(_TABLE_SIZES)}")
+        long = b.get("long")
+        if long is None:
+            chars = sum(len(c["value"]) for r in cells for c in r if c["kind"] == "text")
+            long = len(cells) > LONG_TABLE_ROWS or chars > LONG_TABLE_CHARS
+        if not isinstance(long, bool):
+            raise ContextError(f"{where}.long: true or false")
         notes = b.get("notes") or []
         notes = [notes] if isinstance(notes, str) else list(notes)
         digits = b.get("digits", 4)
@@ -173,6 +210,10 @@ def _block(
             "columns": cols,
             "rows": cells,
             "align": align,
+            "html_align": [a[0] for a in align],
+            "tex_spec": "".join(_tex_column(a) for a in align),
+            "size": size,
+            "long": long,
             "notes": [_text(n, f"{where}.notes") for n in notes],
             "digits": digits,
             "number": num.tables,
@@ -263,6 +304,10 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
         raise ContextError("the report context is a dict")
     figs = _figures(context.get("figures"))
     num = _Numbering()
+    start = context.get("figure_start", 1)
+    if not isinstance(start, int) or isinstance(start, bool) or start < 1:
+        raise ContextError("figure_start: a positive integer")
+    num.figures = start - 1
     sections: list[dict[str, Any]] = []
     raw_sections = context.get("sections") or []
     for s_no, sec in enumerate(raw_sections, start=1):
@@ -297,6 +342,7 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
         "authors_note": _opt_text(context.get("authors_note"), "authors_note"),
         "abstract": _opt_text(context.get("abstract"), "abstract"),
         "sections": sections,
+        "figure_start": start,
         "figures": {k: v for k, v in figs.items() if k in used},
         "appendix": _appendix(context.get("appendix")),
     }

@@ -1,0 +1,193 @@
+"""The paper-style report's content: one builder per section, assembled into a context.
+
+No equation of the paper is implemented here; the builders call the solver stage and print
+the derivation's SymPy objects.  Sections, in the order of the paper:
+
+* :mod:`~ftvib.reports.content.inputs`: the beam and load data (Sec. 3.1, 3.2);
+* :mod:`~ftvib.reports.content.derivation`: Eqs. (5)-(19) with their audit status;
+* :mod:`~ftvib.reports.content.free`: natural frequencies (Eqs. 7, 11, 12-13), mode shapes;
+* :mod:`~ftvib.reports.content.parametric`: the parametric study (Fig. 3);
+* :mod:`~ftvib.reports.content.forced`: Table 1, influence lines (Figs. 4-12), speed sweep;
+* :mod:`~ftvib.reports.content.check`: closed form against the finite-element integration;
+* :mod:`~ftvib.reports.content.audit`: the audit of the printed equations and numbers;
+* :mod:`~ftvib.reports.content.conclusions`: the paper's conclusions, each with a verdict;
+* :mod:`~ftvib.reports.content.appendix`: reproducibility.
+"""
+
+from __future__ import annotations
+
+import importlib
+import traceback
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ftvib.reports import figcache
+from ftvib.reports.content import appendix, store, worker
+from ftvib.reports.content.base import ReportData, Section
+from ftvib.reports.texttools import escape_dollars
+
+from ftvib.config import Config
+
+#: The numbered sections in report order (modules of this package with ``build(data)``).
+SECTION_BUILDERS: tuple[str, ...] = (
+    "inputs",
+    "derivation",
+    "free",
+    "parametric",
+    "forced",
+    "check",
+    "audit",
+    "conclusions",
+)
+#: Number of the report's first figure: the paper's Fig. 3, so Figs. 3-12 keep its numbers.
+FIGURE_START = 3
+#: Sections built in a second process while the first builds the others and draws figures.
+WORKER_SECTIONS: tuple[str, ...] = ("audit", "conclusions")
+#: The section after which the worker starts (the derivation it needs is cached by then).
+WORKER_AFTER = "derivation"
+
+
+@dataclass
+class BuiltReport:
+    """A report context and what could not be computed in this build."""
+
+    context: dict[str, Any]
+    missing: list[str]
+    data: ReportData
+    #: ``"section: error"`` for every section that failed.
+    failures: list[str] = field(default_factory=list)
+
+
+def build_section(name: str, data: ReportData) -> Section:
+    """Build section ``name`` (a module of this package) for ``data``.
+
+    An exception in a solver (a bug, or an input it cannot handle) does not stop the
+    report: the section then says what failed and where (:attr:`Section.failures`), and
+    ``ftvib report`` exits with status 1 after writing it.
+    """
+    module = importlib.import_module(f"ftvib.reports.content.{name}")
+    try:
+        return module.build(data)  # type: ignore[no-any-return]
+    except Exception as exc:  # noqa: BLE001 - reported in the section and by the command
+        return failed_section(name, getattr(module, "TITLE", name), exc)
+
+
+def failed_section(name: str, title: str, exc: BaseException) -> Section:
+    """A section that says it could not be computed, naming the error and where it arose."""
+    where = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+    origin = f" ({Path(where.filename).name}, line {where.lineno})" if where else ""
+    text = f"{type(exc).__name__}: {exc}{origin}"
+    sec = Section(name, title)
+    sec.failures.append(text)
+    sec.para(
+        "This section could not be computed for this input: "
+        + escape_dollars(text)
+        + ".  The rest of the report is unaffected; please report this error."
+    )
+    return sec
+
+
+def _figure_formats(formats: list[str] | None) -> list[str]:
+    fmts = formats or []
+    return (["svg"] if "html" in fmts else []) + (["pdf"] if {"tex", "pdf"} & set(fmts) else [])
+
+
+def build_context(
+    config: Config,
+    progress: Callable[[str], None] | None = None,
+    formats: list[str] | None = None,
+) -> BuiltReport:
+    """Compute everything and return the report context for ``config``.
+
+    Sections come from the section cache (:mod:`~ftvib.reports.content.store`) when the
+    code and the input are unchanged; otherwise they are built, the audit sections in a
+    second process (:mod:`~ftvib.reports.content.worker`) while this one builds the others
+    and draws their figures.
+
+    Parameters
+    ----------
+    config
+        The validated input (:func:`ftvib.config.load_config`).
+    progress
+        Called with one line per step.
+    formats
+        The formats asked for (their figures are drawn while the worker runs).
+    """
+    say = progress or (lambda _msg: None)
+    data = ReportData(config, say)
+    built: dict[str, Section] = {}
+    for name in SECTION_BUILDERS:
+        cached = store.load_section(config, name)
+        if cached is not None:
+            built[name] = cached
+    if built:
+        say(f"sections from the cache: {', '.join(n for n in SECTION_BUILDERS if n in built)}")
+    todo = [n for n in SECTION_BUILDERS if n not in built]
+    in_worker = [n for n in WORKER_SECTIONS if n in todo]
+    job: worker.Worker | None = None
+
+    def start_worker() -> None:
+        nonlocal job
+        if in_worker and job is None:
+            say(f"starting a second process for: {', '.join(in_worker)}")
+            job = worker.start(config, in_worker)
+
+    if WORKER_AFTER not in todo:
+        start_worker()
+    for name in todo:
+        if name in in_worker:
+            continue
+        built[name] = build_section(name, data)
+        store.store_section(config, name, built[name])
+        if name == WORKER_AFTER:
+            start_worker()
+    if job is not None:
+        figcache.prerender(
+            [f for n in SECTION_BUILDERS if n in built for f in built[n].figures],
+            _figure_formats(formats),
+            say,
+        )
+        say(f"waiting for the second process ({', '.join(in_worker)})")
+        results = job.join()
+        if results is None:
+            say("the second process failed; building its sections here")
+        else:
+            for name, sec in zip(in_worker, results, strict=True):
+                built[name] = sec
+    for name in in_worker:
+        if name not in built:
+            built[name] = build_section(name, data)
+        store.store_section(config, name, built[name])
+    sections = [built[n] for n in SECTION_BUILDERS]
+    figures = [f for s in sections for f in s.figures]
+    missing = sorted({m for s in sections for m in s.missing})
+    context = {
+        "title": config.title,
+        "authors_note": (
+            "Computed by ftvib from the derivation of Michaltsos, Sarantithou & "
+            'Sophianopoulos, J. Sound Vib. 280 (2005) 479-494 ("the paper"), and checked '
+            "against it."
+        ),
+        "abstract": _abstract(sections),
+        "sections": [s.as_context() for s in sections],
+        "figures": figures,
+        # The first figure is the paper's Fig. 3 (Figs. 1-2 are its sketches of the beam).
+        "figure_start": FIGURE_START,
+        "appendix": appendix.build(data),
+    }
+    failures = [f"{s.id}: {f}" for s in sections for f in s.failures]
+    return BuiltReport(context=context, missing=missing, data=data, failures=failures)
+
+
+def _abstract(sections: list[Section]) -> str:
+    text = (
+        "This report re-derives symbolically the flexural-torsional vibration of a simply "
+        "supported thin-walled beam with a monosymmetric open section under an eccentric "
+        "moving load, computes its natural frequencies (closed form and $8 \\times 8$ "
+        "determinant), the parametric study of the paper's Fig. 3, the moving-load response "
+        "of Table 1 and Figs. 4-12, checks the closed form against a finite-element time "
+        "integration, and audits the paper's printed equations, numbers and conclusions."
+    )
+    return " ".join([text, *(line for s in sections for line in s.summary)])
