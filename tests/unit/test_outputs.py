@@ -58,21 +58,6 @@ def fail_replace(exc: BaseException) -> Callable[..., None]:
     return replace
 
 
-def test_full_disk_while_caching_names_the_file(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    """A cache that cannot be written is an environment error: one line naming the file."""
-    monkeypatch.setenv("FTVIB_CACHE_DIR", str(tmp_path / "cache"))
-    kernel.cache_clear()
-    monkeypatch.setattr(store.os, "replace", fail_replace(OSError(28, "No space left on device")))
-    try:
-        code, out, err = run(["frequencies", "--count", "1"])
-    finally:
-        kernel.cache_clear()
-    assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {tmp_path / 'cache'}") and "No space left" in err
-
-
 @pytest.mark.parametrize("writer", [atomic_write_text, atomic_write_bytes])
 @pytest.mark.parametrize("exc", [OSError(28, "No space left on device"), KeyboardInterrupt()])
 def test_failed_rename_keeps_previous_file(
@@ -220,6 +205,21 @@ def test_derivation_cache_survives_corruption(
     assert data.is_file() and ready.is_file()
     results._load(None)  # the rebuilt cache is read back, silently
     assert private_derivation == [1, 1] and capfd.readouterr().err == ""
+
+
+def test_full_disk_while_caching_names_the_file(
+    private_derivation: list[int], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A cache that cannot be written is an environment error: one line naming the file
+    (the first write of a cold cache is the derivation's JSON)."""
+    kernel.cache_clear()
+    monkeypatch.setattr(store.os, "replace", fail_replace(OSError(28, "No space left on device")))
+    try:
+        code, out, err = run(["frequencies", "--count", "1"])
+    finally:
+        kernel.cache_clear()
+    assert code == 2 and out == "" and len(err.splitlines()) == 1
+    assert err.startswith(f"ftvib: error: {tmp_path / 'derivation'}") and "No space left" in err
 
 
 def test_foreign_files_in_the_derivation_folder_are_ignored(
