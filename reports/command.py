@@ -68,6 +68,10 @@ def parse_formats(text: str | None) -> tuple[list[str], bool]:
         name = part.strip().lower()
         if name and name not in fmts:
             fmts.append(name)
+    if not fmts:
+        from ftvib.errors import InputError
+
+        raise InputError("--format", f"no format in {text!r}; give some of html, tex, pdf")
     return fmts, True
 
 

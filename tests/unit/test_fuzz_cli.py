@@ -306,3 +306,28 @@ def test_subprocess_errors_are_one_line(args: list, scratch: Path) -> None:
 def test_subprocess_valid_run(scratch: Path) -> None:
     code, out, err = subprocess_run(["frequencies", "--count", "2", "--json"], scratch)
     assert code == 0 and out.startswith("{") and "Traceback" not in err
+
+
+EARLY_BAD_FILES = [
+    "empty.toml", "binary.toml", "latin1.toml", "bare.toml", "dimension.toml", "nan.toml",
+    "zero-cm.toml", "unknown-key.toml", "foreign.toml", "json.toml", "long-title.toml",
+    "control-title.toml", "folder", "big.toml", "missing.toml", "/dev/null",
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("command", sorted(ARGUMENT_ERRORS_ONLY & set(OPTIONS)))
+@pytest.mark.parametrize("path", EARLY_BAD_FILES)
+def test_slow_commands_refuse_bad_files_before_computing(
+    command: str, path: str, scratch: Path, tmp_path: Path
+) -> None:
+    """``report`` and ``audit`` read and check the input first: a bad file costs nothing."""
+    assert check([command, "--config", path], tmp_path) == 2
+
+
+@pytest.mark.parametrize("formats", ["docx", "html,odt", ",", "PDF;rm"])
+def test_report_refuses_bad_formats_before_computing(
+    formats: str, scratch: Path, tmp_path: Path
+) -> None:
+    if "report" not in OPTIONS:
+        pytest.skip("no report command registered")
+    assert check(["report", "--format", formats], tmp_path) == 2
