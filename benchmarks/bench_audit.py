@@ -20,10 +20,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-from ftvib.table1 import compute_table1
 
 from ftvib import paper_beam
 from ftvib.audit import run_audit
+from ftvib.table1 import compute_table1
 
 REPEAT_BASELINE = 20
 REPEAT_AUDIT = 2
