@@ -65,11 +65,13 @@ def run(args: argparse.Namespace) -> int:
     x = section(args.at, beam)
     sw = speed_sweep(beam, P, e, np.linspace(c0, c1, steps), x=x, modes=N, t_after_exit=t_after)
     if args.csv:
+        # No amplification where the static response is zero (e.g. v and theta for e = 0):
+        # an empty cell, not "nan".
         amp = {
             q: (
                 sw.amplification[q]
                 if sw.amplification[q] is not None
-                else np.full(sw.speeds.size, np.nan)
+                else np.full(sw.speeds.size, "", dtype=object)
             )
             for q in ("w", "v", "theta")
         }

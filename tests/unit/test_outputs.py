@@ -300,3 +300,19 @@ def test_foreign_files_in_the_kernel_folder_are_left_alone(
     for name, text in foreign.items():
         assert (folder / name).read_text() == text
     assert kcache.kernel_path("omega_k2").name not in foreign
+
+
+def test_speed_sweep_csv_has_no_nan(tmp_path: Path) -> None:
+    """Regression: with e = 0 the amplification of v and theta (static value 0) was written
+    as "nan" into the CSV; it is an empty cell."""
+    target = tmp_path / "sweep.csv"
+    argv = [
+        "speed-sweep", "--load", "1500 kp", "--eccentricity", "0 m", "--from", "10 m/s",
+        "--to", "30 m/s", "--steps", "3", "--modes", "4", "--csv", str(target),
+    ]  # fmt: skip
+    assert run(argv)[0] == 0
+    text = target.read_text()
+    assert "nan" not in text.lower()
+    header, *rows = text.splitlines()
+    column = header.split(",").index("amplification_v")
+    assert all(row.split(",")[column] == "" for row in rows)
