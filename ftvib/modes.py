@@ -5,7 +5,10 @@ and the coupled lateral-torsional problem has two modes ``Psi_n = sin(n pi x / l
 ``Z_n = r Psi_n`` with ``omega_sigma_n^2`` the two roots of Eq. (11) at ``rho = i n pi / l``.
 The branch is named by where the mode's kinetic energy sits: ``lateral`` if
 ``m r^2 > ThetaM`` (more in the lateral motion of S), else ``torsional``.  All evaluation
-goes through generated kernels (:mod:`ftvib.codegen`); nothing here is retyped.
+goes through generated kernels (:mod:`ftvib.codegen`); nothing here is retyped.  The
+frequencies and mode vectors are evaluated by :mod:`ftvib.guarded` (natural units, an mpmath
+fallback outside the verified range of double precision, and a clear error instead of NaN
+or infinity).
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftvib.codegen import kernel
+from ftvib.guarded import coupled, null_vector, vertical_omega2
 from ftvib.model import Beam
 
 
@@ -69,38 +73,31 @@ class CoupledModes:
 def vertical_omegas(beam: Beam, n_max: int) -> np.ndarray:
     """``omega_kn`` (rad/s) for ``n = 1..n_max``, Eq. (7)."""
     n = np.arange(1, n_max + 1)
-    return np.sqrt(kernel("omega_k2")(n, beam_args(beam)))
+    return np.sqrt(vertical_omega2(n, beam_args(beam)))
 
 
 def mode_vectors(n: np.ndarray, omega2: np.ndarray, args: tuple) -> tuple[np.ndarray, np.ndarray]:
     """``(Z_n, Psi_n)`` amplitudes (unnormalised) of the modes at ``omega2``; arrays broadcast.
 
-    The null vector of ``K_n - omega^2 M_n`` (kernel ``modal_KM``) taken from the row with
-    the larger norm: row 1 (Eq. 5b) gives ``(-K12, K11 - omega^2 M11)``, row 2 (Eq. 5c)
-    ``(K22 - omega^2 M22, -K12)``.  Row 1 alone (``r`` of kernel ``ratio_r``) loses all
-    accuracy for the lateral root of a weakly coupled section (``zM`` small), where both
-    of its entries are rounding noise; with the larger row ``Z / Psi`` is accurate, and
-    at ``zM = 0`` it is exactly ``inf`` (lateral) or 0 (torsional).
+    The null vector of ``K_n - omega^2 M_n`` (kernel ``modal_KM``) from its better-conditioned
+    row, :func:`ftvib.guarded.null_vector`.  Row 1 alone (``r`` of kernel ``ratio_r``) loses
+    all accuracy for the lateral root of a weakly coupled section (``zM`` small), where both
+    of its entries are rounding noise; choosing the row whose ``K_ii - omega^2 M_ii`` is
+    accurate makes ``Z / Psi`` accurate, and at ``zM = 0`` exactly ``inf`` (lateral) or 0
+    (torsional).  :func:`coupled_modes` evaluates the same in natural units with the
+    guards of :mod:`ftvib.guarded`.
     """
     K11, K12, K22, M11, M22 = kernel("modal_KM")(n, args)
-    row1 = (-K12 * np.ones_like(omega2), K11 - omega2 * M11)
-    row2 = (K22 - omega2 * M22, -K12 * np.ones_like(omega2))
-    use1 = np.hypot(*row1) >= np.hypot(*row2)
-    return np.where(use1, row1[0], row2[0]), np.where(use1, row1[1], row2[1])
+    return null_vector(K11, K12, K22, M11, M22, omega2)
 
 
 def coupled_modes(beam: Beam, n_max: int) -> CoupledModes:
     """Closed-form coupled modes for ``n = 1..n_max`` (both roots of Eq. 11 per ``n``)."""
     n = np.arange(1, n_max + 1)
-    args = beam_args(beam)
-    lower, upper = kernel("omega2_coupled")(n, args)
-    omega2 = np.stack([lower, upper], axis=1)
-    Z, Psi = mode_vectors(n[:, None], omega2, args)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        r = np.where(Psi != 0, Z / np.where(Psi != 0, Psi, 1.0), np.inf) + 0.0
-    norm = np.hypot(Z, Psi)
-    sign = np.where(Psi != 0, np.sign(Psi), np.sign(Z))  # theta_part > 0, else v_part > 0
-    v_part, theta_part = sign * Z / norm + 0.0, sign * Psi / norm + 0.0
+    omega2, v_part, theta_part = coupled(n, beam_args(beam))
+    # Z / Psi; +inf for a mode without rotation (v_part = 1 by the sign convention).
+    r = np.where(theta_part != 0, v_part / np.where(theta_part != 0, theta_part, 1.0), np.inf)
+    r = r + 0.0
     is_lat = beam.m * v_part**2 > beam.ThetaM * theta_part**2
     return CoupledModes(
         n=n, omega=np.sqrt(omega2), r=r, lateral=is_lat, v_part=v_part, theta_part=theta_part
