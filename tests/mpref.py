@@ -13,8 +13,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import mpmath
-from ftvib.codegen import kernel
 
+from ftvib.codegen import kernel
 from ftvib.model import Beam, MovingLoad
 from ftvib.modes import beam_args
 

@@ -32,7 +32,6 @@ from unittest import mock
 import mpmath
 import numpy as np
 import pytest
-from ftvib.codegen import kernel
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from mpref import mp_history
@@ -40,6 +39,7 @@ from physical import beams, examples, log_uniform
 from sections import plate_girder
 
 import ftvib.guarded as guarded
+from ftvib.codegen import kernel
 from ftvib.determinant import UnresolvedError, find_roots
 from ftvib.errors import InputError
 from ftvib.frequencies import coupled_frequencies

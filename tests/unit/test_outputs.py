@@ -31,12 +31,12 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
+
+from ftvib.cli import main
 from ftvib.codegen import cache as kcache
 from ftvib.codegen import kernel, kernel_path
 from ftvib.derivation import results, store
 from ftvib.derivation.store import atomic_write_bytes, atomic_write_text
-
-from ftvib.cli import main
 from ftvib.model import paper_beam
 from ftvib.modes import beam_args
 
