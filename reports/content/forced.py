@@ -163,12 +163,17 @@ def _influence_figure(number: int, case: Any, lines: dict[str, Any], styles: dic
         "xlim": (0.0, x[-1]),
         "legend": "outside" if len(case.curves) > 2 else "inside",
     }
+    several_speeds = len({c.speed for c in case.curves}) > 1
     caption = (
         f"As the paper's Fig. {number}: {case.caption}"
         + _style_text(case)
-        + ".  Abscissa: the position of the slowest load (the paper's Sec. 3.2); a faster "
-        "load has left the span before the end of the axis and its curve continues in "
-        "free vibration."
+        + (
+            ".  Abscissa: the position of the slowest load (the paper's Sec. 3.2); a faster "
+            "load has left the span before the end of the axis and its curve continues in "
+            "free vibration."
+            if several_speeds
+            else ".  Abscissa: the position of the load."
+        )
     )
     return spec_figure(f"fig{number}-influence", caption, spec)
 
