@@ -241,21 +241,10 @@ def _reconciled_table1(sec: Section, data: ReportData, beam: Any) -> None:
     mod = optional_module("ftvib.table1")
     if mod is None:
         return
-    from ftvib.reports.content.forced import SCALE
+    from ftvib.reports.content.forced import SCALE, table1_cells
 
     rows = data.step("Table 1 with the reconciled inputs", lambda: mod.compute_table1(beam))
-    cells = []
-    for r in rows:
-        row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
-        for q in ("w", "v", "theta"):
-            scale = SCALE[q][0]
-            paper = r.paper[q]
-            row += [
-                r.computed[q] * scale,
-                None if paper is None else paper * scale,
-                percent(r.deviation[q], 1),
-            ]
-        cells.append(row)
+    cells = table1_cells(rows)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
     for q in ("w", "v", "theta"):
         cols += [f"{COLUMN_NAMES[q]} ({SCALE[q][1]})", "paper", "dev."]

@@ -61,8 +61,8 @@ def changed_inputs(data: ReportData) -> list[str]:
     return [f for f, v in data.beam.as_dict().items() if v != getattr(ref, f)]
 
 
-def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
-    changed = changed_inputs(data)
+def table1_cells(rows: list[Any]) -> list[list[Any]]:
+    """Table 1 rows as cells: P, e, c, then computed, printed and deviation per column."""
     cells = []
     for r in rows:
         row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
@@ -75,6 +75,12 @@ def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
                 percent(r.deviation[q], 1),
             ]
         cells.append(row)
+    return cells
+
+
+def _table1(sec: Section, data: ReportData, rows: list[Any]) -> None:
+    changed = changed_inputs(data)
+    cells = table1_cells(rows)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
     for q, head in (("w", "max $w$"), ("v", "min $v$"), ("theta", "max $\\vartheta$")):
         unit = SCALE[q][1]
