@@ -18,11 +18,11 @@ and ``omega^2 = omega'^2 E / m``, ``Z = Z' l``.  For real beams the groups lie b
 1e-25 and 10, whatever units the input was written in.
 
 Envelope.  Where every positive group lies in ``[ENVELOPE_LOW, ENVELOPE_HIGH]``,
-``zM/l`` is 0 or of size in that range too, and ``n <= N_SAFE``, no term of the kernels can leave the
-range of doubles in a way that changes the result (the smallest term that is squared is
-about 1e-29, the largest product about 1e290), and the double-precision results agree with
-mpmath to 1e-12 relative (``tests/unit/test_numerics_hard.py`` checks this on draws at the
-corners of the envelope).  Any other entry, and any entry whose double result is not a
+``zM/l`` is 0 or of size in that range too, and ``n <= N_SAFE``, the double-precision
+results agree with mpmath to 1e-12 relative (frequencies) and the mode vectors are
+backward accurate to 1e-12 (``tests/unit/test_numerics_hard.py`` checks this, with the
+fallback disabled, on draws that include the corners of the envelope; 3000 draws of the
+``thorough`` profile found no failure).  Any other entry, and any entry whose double result is not a
 finite normal number, is recomputed elementwise with the kernels' mpmath backend at
 :data:`FALLBACK_DPS` digits from the SI values (mpmath has no exponent range problem) and
 rounded to double.  A result that is not a normal positive double even then (``omega^2``
