@@ -316,3 +316,20 @@ def test_speed_sweep_csv_has_no_nan(tmp_path: Path) -> None:
     header, *rows = text.splitlines()
     column = header.split(",").index("amplification_v")
     assert all(row.split(",")[column] == "" for row in rows)
+
+
+def test_cache_folder_that_is_a_file(
+    private_derivation: list[int], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """FTVIB_CACHE_DIR naming a file: one line naming the path, exit status 2."""
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("FTVIB_CACHE_DIR", str(blocker))
+    kernel.cache_clear()
+    try:
+        code, out, err = run(["frequencies", "--count", "1"])
+    finally:
+        kernel.cache_clear()
+    assert code == 2 and out == "" and len(err.splitlines()) == 1
+    assert err.startswith(f"ftvib: error: {blocker}") and "Not a directory" in err
+    assert blocker.read_text() == "not a folder"
