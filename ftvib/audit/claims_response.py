@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftvib.audit.cases import LoadCases, cases_of
+from ftvib.audit.cases import LoadCases, TableModel, cases_of
 from ftvib.audit.context import Claim, ClaimContext, Outcome
 from ftvib.audit.printed import COLUMNS, PrintedTable
 from ftvib.model import Beam
@@ -109,14 +109,24 @@ def _no_beam() -> Outcome:
     return Outcome(None, "no reconciled beam (step 3 changed no input)")
 
 
-def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
+def _prepare(
+    ctx: ClaimContext, scope: ResponseScope
+) -> Outcome | tuple[TableModel, Beam, LoadCases]:
+    """The table model, the scope's beam and load cases, or why the claim cannot be checked."""
     if ctx.model is None:
         return _no_model()
     beam = scope.beam(ctx)
     if beam is None:
         return _no_beam()
-    cases = scope.cases(ctx.table)
-    base, double = ctx.model(beam, cases), ctx.model(beam, cases.scaled(P=2.0))
+    return ctx.model, beam, scope.cases(ctx.table)
+
+
+def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
+    ready = _prepare(ctx, scope)
+    if isinstance(ready, Outcome):
+        return ready
+    model, beam, cases = ready
+    base, double = model(beam, cases), model(beam, cases.scaled(P=2.0))
     dev = {
         c: _ratio(np.max(np.abs(double[c] - 2.0 * base[c])), np.max(np.abs(2.0 * base[c])))
         for c in COLUMNS
@@ -130,13 +140,11 @@ def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 
 
 def _e_coupled_only(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    if ctx.model is None:
-        return _no_model()
-    beam = scope.beam(ctx)
-    if beam is None:
-        return _no_beam()
-    cases = scope.cases(ctx.table)
-    base, double = ctx.model(beam, cases), ctx.model(beam, cases.scaled(e=2.0))
+    ready = _prepare(ctx, scope)
+    if isinstance(ready, Outcome):
+        return ready
+    model, beam, cases = ready
+    base, double = model(beam, cases), model(beam, cases.scaled(e=2.0))
     rel = {c: _ratio(np.max(np.abs(double[c] - base[c])), np.max(np.abs(base[c]))) for c in COLUMNS}
     holds = rel["w"] < LINEAR_TOL and rel["v"] > CONSIDERABLE and rel["theta"] > CONSIDERABLE
     text = "doubling e changes " + ", ".join(f"{c} by {r:.3g} (relative)" for c, r in rel.items())
@@ -161,13 +169,11 @@ def _printed_decreases(table: PrintedTable) -> list[str]:
 
 
 def _speed_increases(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    if ctx.model is None:
-        return _no_model()
-    beam = scope.beam(ctx)
-    if beam is None:
-        return _no_beam()
-    cases = scope.cases(ctx.table)
-    out = ctx.model(beam, cases)
+    ready = _prepare(ctx, scope)
+    if isinstance(ready, Outcome):
+        return ready
+    model, beam, cases = ready
+    out = model(beam, cases)
     falls = []
     for (P, e), _ in _groups(cases).items():
         idx = np.flatnonzero((cases.P == P) & (cases.e == e))
@@ -211,13 +217,11 @@ def _positions_differ(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 
 
 def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    if ctx.model is None:
-        return _no_model()
-    beam = scope.beam(ctx)
-    if beam is None:
-        return _no_beam()
-    cases = scope.cases(ctx.table)
-    out = ctx.model(beam, cases)
+    ready = _prepare(ctx, scope)
+    if isinstance(ready, Outcome):
+        return ready
+    model, beam, cases = ready
+    out = model(beam, cases)
     heavy, large = float(np.max(cases.P)), float(np.max(cases.e))
     speeds = cases.speed[cases.P == heavy]
     parts, holds = [], True
@@ -244,13 +248,11 @@ def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
 
 
 def _speed_considerable(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    if ctx.model is None:
-        return _no_model()
-    beam = scope.beam(ctx)
-    if beam is None:
-        return _no_beam()
-    cases = scope.cases(ctx.table)
-    out = ctx.model(beam, cases)
+    ready = _prepare(ctx, scope)
+    if isinstance(ready, Outcome):
+        return ready
+    model, beam, cases = ready
+    out = model(beam, cases)
     parts, holds = [], True
     for (P, e), _ in _groups(cases).items():
         idx = cases.P == P
