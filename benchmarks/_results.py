@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from ftvib.derivation.store import atomic_write_text
+from ftvib.cache import atomic_write_text
 
 #: The folder of the result files (kept in the repository).
 RESULTS = Path(__file__).resolve().parent / "results"

@@ -1,7 +1,7 @@
 """Timing of the whole reproducibility audit (:func:`ftvib.audit.run_audit`) for the paper's bridge.
 
 Target (issue 6): under 60 s on this machine (2 cores).  The baseline is one
-:func:`ftvib.table1.compute_table1` call (the 18 cases of Table 1 for one beam); the audit
+:func:`ftvib.paper.table1.compute_table1` call (the 18 cases of Table 1 for one beam); the audit
 costs a few hundred such evaluations (the single-input fits dominate), so the ratio says
 how many Table 1 evaluations the audit is worth.  The kernels and the derivation are
 generated beforehand (a warm cache), as for a user's second run.
@@ -23,7 +23,7 @@ from _results import write_result
 
 from ftvib import paper_beam
 from ftvib.audit import run_audit
-from ftvib.table1 import compute_table1
+from ftvib.paper.table1 import compute_table1
 
 REPEAT_BASELINE = 20
 REPEAT_AUDIT = 2

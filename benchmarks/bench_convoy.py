@@ -3,13 +3,13 @@
 Workloads on the paper's bridge, midspan, 32 half-wave numbers, automatic time grid,
 passage only, warm (kernels generated; one untimed call first), best of ``REPEAT``:
 
-* baseline: :func:`ftvib.response.moving_load_response`, one 145 kN axle at e = 1 m, 20 m/s;
-* :func:`ftvib.convoy_response.convoy_response` for 1 axle (the overhead of the convoy
+* baseline: :func:`ftvib.forced.response.moving_load_response`, one 145 kN axle at e = 1 m, 20 m/s;
+* :func:`ftvib.loads.response.convoy_response` for 1 axle (the overhead of the convoy
   code), the LRFD design tandem (2 axles), the HL-93 truck (3) and two HL-93 trucks 15 m
   apart (6 axles), at 20 m/s; ratio to the baseline;
 * a speed sweep of the 6-axle convoy, 100 speeds 5-50 m/s
-  (:func:`ftvib.convoy_sweep.convoy_speed_sweep`), against the single-load sweep
-  (:func:`ftvib.speed_sweep.speed_sweep`) over the same speeds.
+  (:func:`ftvib.loads.speed_sweep.convoy_speed_sweep`), against the single-load sweep
+  (:func:`ftvib.forced.speed_sweep.speed_sweep`) over the same speeds.
 
 The convoy's cost grows with the number of (distinct-offset) axles and with the length of
 its passage, ``(l + L) / c`` against ``l / c``.  Writes ``benchmarks/results/convoy.json``.
@@ -27,13 +27,13 @@ import numpy as np
 from _results import write_result
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.convoy import Axle, Convoy, Vehicle
-from ftvib.convoy_config import packaged_presets
-from ftvib.convoy_response import convoy_response
-from ftvib.convoy_sweep import convoy_speed_sweep
-from ftvib.response import moving_load_response
-from ftvib.series import DEFAULT_MODES
-from ftvib.speed_sweep import speed_sweep
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.series import DEFAULT_MODES
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.input.loads import packaged_presets
+from ftvib.loads.axles import Axle, AxleGroup, Convoy
+from ftvib.loads.response import convoy_response
+from ftvib.loads.speed_sweep import convoy_speed_sweep
 
 REPEAT = 5
 SPEED = 20.0
@@ -55,8 +55,8 @@ def convoys() -> dict[str, Convoy]:
     """The timed convoys, by label."""
     p = packaged_presets()
 
-    def of(name: str, offset: float = 0.0) -> Vehicle:
-        return Vehicle(name, tuple(Axle(a.P, 1.0, a.offset) for a in p[name].axles), offset)
+    def of(name: str, offset: float = 0.0) -> AxleGroup:
+        return AxleGroup(name, tuple(Axle(a.P, 1.0, a.offset) for a in p[name].axles), offset)
 
     truck = of("hl93-truck")
     second = of("hl93-truck", truck.length + 15.0)

@@ -1,6 +1,6 @@
 """Timing of the damped closed form against the undamped one, in the same process.
 
-Workload: :func:`ftvib.speed_sweep.speed_sweep` of the paper's bridge over 1000 speeds,
+Workload: :func:`ftvib.forced.speed_sweep.speed_sweep` of the paper's bridge over 1000 speeds,
 5-100 m/s, P = 1500 kp, e = 1 m, 32 half-wave numbers, midspan, passage only (the workload of
 ``bench_response.py``) and the same with 2 s of free vibration after the exit; each undamped
 (the paper's model, kernels ``duhamel*``) and with one ratio of 2 % for every mode (kernels
@@ -25,9 +25,9 @@ import numpy as np
 from _results import write_result
 
 from ftvib import paper_beam
-from ftvib.damping import Damping
-from ftvib.speed_sweep import speed_sweep
-from ftvib.units import KP
+from ftvib.forced.damping import Damping
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.model.units import KP
 
 REPEAT = 3
 SWEEP = np.linspace(5.0, 100.0, 1000)
@@ -71,7 +71,7 @@ def main() -> dict:
             "max_amplification_w_undamped": float(a0),
             "max_amplification_w_damped": float(a1),
         }
-    from ftvib.modes import coupled_modes, vertical_omegas
+    from ftvib.free.sine_modes import coupled_modes, vertical_omegas
 
     zc = rayleigh.coupled_ratios(coupled_modes(beam, 32).omega)
     zw = rayleigh.vertical_ratios(vertical_omegas(beam, 32))

@@ -1,4 +1,4 @@
-"""Timing of the finite-element/Newmark moving-load check (:func:`ftvib.fem.fem_response`).
+"""Timing of the finite-element/Newmark moving-load check (:func:`ftvib.checks.beam_fe.fem_response`).
 
 The paper's case: ``paper_beam()``, P = 1500 kp, e = 1 m, c = 20 m/s (Table 1, first row),
 at the default resolution (40 elements, 2000 steps per pass) and at twice the mesh and step
@@ -22,8 +22,8 @@ import numpy as np
 from _results import write_result
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.fem import fem_response
-from ftvib.units import KP
+from ftvib.checks.beam_fe import fem_response
+from ftvib.model.units import KP
 
 RESOLUTIONS = ((40, 2000), (80, 4000))
 REPEAT = 5

@@ -8,7 +8,7 @@ generation, ~20 s in a fresh cache, is excluded):
    Baseline: ``numpy.linalg.eigvals`` of the 2x2 problem ``M^-1/2 K M^-1/2`` of the same
    sets (``K, M`` from kernel ``modal_KM``), vectorised over the sets.  Target < 1 s.
 2. ``determinant``: the first 10 coupled frequencies of the paper's beam as roots of the
-   8x8 determinant at 30 significant digits (:func:`ftvib.determinant.find_roots`).
+   8x8 determinant at 30 significant digits (:func:`ftvib.free.determinant.roots.find_roots`).
    Baseline: the same 10 frequencies from ``numpy.linalg.eigvals`` of the 2x2 problems of
    ``n = 1..10`` of that beam (double precision).  Target < 10 s.
 
@@ -28,9 +28,9 @@ import numpy as np
 from _results import write_result
 
 from ftvib.codegen import kernel
-from ftvib.determinant import find_roots
-from ftvib.model import paper_beam
-from ftvib.modes import beam_args
+from ftvib.free.determinant.roots import find_roots
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import paper_beam
 
 SETS = 1_000_000
 

@@ -3,9 +3,9 @@
 Two workloads, both with the defaults (32 half-wave numbers, automatic time grid, passage
 only, midspan), warm (kernels generated and imported, one untimed call first):
 
-* Table 1: :func:`ftvib.table1.compute_table1`, the 18 load cases (target < 0.5 s);
+* Table 1: :func:`ftvib.paper.table1.compute_table1`, the 18 load cases (target < 0.5 s);
 * a sweep of 1000 speeds, 5-100 m/s, P = 1500 kp, e = 1 m,
-  :func:`ftvib.speed_sweep.speed_sweep` (target < 2 s).
+  :func:`ftvib.forced.speed_sweep.speed_sweep` (target < 2 s).
 
 Baseline: the same modal equations (18), ``I'' + omega^2 I = omega sin(Omega t)`` for every
 mode of the series kept at midspan (16 vertical + 32 coupled for N = 32), integrated with
@@ -32,11 +32,11 @@ from _results import write_result
 from scipy.integrate import solve_ivp
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.response import auto_times, moving_load_response
-from ftvib.series import DEFAULT_MODES, modal_series
-from ftvib.speed_sweep import speed_sweep
-from ftvib.table1 import compute_table1, printed_table1
-from ftvib.units import KP
+from ftvib.forced.response import auto_times, moving_load_response
+from ftvib.forced.series import DEFAULT_MODES, modal_series
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.model.units import KP
+from ftvib.paper.table1 import compute_table1, printed_table1
 
 REPEAT = 5
 SWEEP = np.linspace(5.0, 100.0, 1000)

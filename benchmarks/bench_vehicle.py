@@ -3,7 +3,7 @@
 Workload: the paper's bridge, midspan, speed 20 m/s, e = 1 m, passage only.  In the limit
 case the vehicle has ``Mv / (m l) = 1e-12`` (body frequency 24 rad/s; the interaction is
 then 1e-12 relative), so the difference from the closed form
-(:func:`ftvib.response.moving_load_response` with ``P = Mv g``, the same modes and time
+(:func:`ftvib.forced.response.moving_load_response` with ``P = Mv g``, the same modes and time
 grid) is the integrator's error.  For each method, number of half-wave numbers ``N`` and
 ``rtol`` (``atol = rtol`` relative to the component scales) the benchmark records the wall
 time of :func:`ftvib.vehicle.integrate.vehicle_response`, the largest history difference
@@ -32,7 +32,7 @@ import scipy
 from _results import write_result
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.response import moving_load_response
+from ftvib.forced.response import moving_load_response
 from ftvib.vehicle.integrate import DEFAULT_ATOL, DEFAULT_RTOL, vehicle_response
 from ftvib.vehicle.model import SprungVehicle
 

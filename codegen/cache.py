@@ -11,9 +11,9 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from ftvib.cache import atomic_write_text, cache_root, remove_foreign, source_hash
 from ftvib.codegen.source import BACKENDS
 from ftvib.codegen.specs import SPECS
-from ftvib.derivation.store import atomic_write_text, cache_root, remove_foreign, source_hash
 
 
 @lru_cache(maxsize=1)

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from ftvib.cache import atomic_write_text, cache_root, remove_foreign, source_hash
 from ftvib.derivation import (
     boundary,
     damped,
@@ -31,7 +32,6 @@ from ftvib.derivation import (
     motion,
     overdamped,
 )
-from ftvib.derivation.store import atomic_write_text, cache_root, remove_foreign, source_hash
 
 
 def _builders() -> dict[str, Callable[[], object]]:
@@ -115,7 +115,7 @@ def cache_key() -> str:
 
 def derive_all(progress: Callable[[str], None] | None = None) -> Derived:
     """Run the whole derivation (slow: SymPy), without the cache."""
-    from ftvib.derivation.audit import audit_equations
+    from ftvib.derivation.compare_printed import audit_equations
 
     expr: dict[str, object] = {}
     for name, build in _builders().items():

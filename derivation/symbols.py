@@ -54,5 +54,5 @@ ks = sp.symbols("k_1:9")
 
 #: The beam's parameters in the order every generated kernel takes them.
 BEAM_SYMBOLS = (l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)
-#: Their names in :class:`ftvib.model.Beam` (``span`` for ``l``).
+#: Their names in :class:`ftvib.model.beam.Beam` (``span`` for ``l``).
 BEAM_NAMES = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")

@@ -22,10 +22,10 @@ import math
 import numpy as np
 
 from ftvib import paper_beam
-from ftvib.convoy import Axle, Convoy, train
-from ftvib.convoy_config import packaged_presets
-from ftvib.convoy_response import convoy_response
-from ftvib.modes import vertical_omegas
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.input.loads import packaged_presets
+from ftvib.loads.axles import Axle, Convoy, train
+from ftvib.loads.response import convoy_response
 
 
 def _free_amplitude(beam, convoy: Convoy, c: float) -> float:  # noqa: ANN001

@@ -21,11 +21,11 @@ import math
 
 import numpy as np
 
-from ftvib.damping import Damping
-from ftvib.model import MovingLoad
-from ftvib.modes import vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.speed_sweep import speed_sweep
+from ftvib.forced.damping import Damping
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.model.beam import MovingLoad
 
 try:  # run as a script: examples/ is on sys.path
     from moving_force_plain_beam import BEAM, P

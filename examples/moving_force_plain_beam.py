@@ -29,9 +29,9 @@ import math
 
 import numpy as np
 
-from ftvib.model import Beam
-from ftvib.modes import vertical_omegas
-from ftvib.speed_sweep import speed_sweep
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.model.beam import Beam
 
 #: A plain steel girder: 20 m span, E = 210 GPa, Jy = 0.01 m^4, 5 t/m (the lateral and
 #: torsional data are placeholders; with e = 0 they are not loaded).

@@ -18,8 +18,8 @@ Run ``python examples/paper_bridge.py``.
 from __future__ import annotations
 
 from ftvib import paper_beam
-from ftvib.frequencies import coupled_frequencies
-from ftvib.table1 import compute_table1
+from ftvib.free.frequencies import coupled_frequencies
+from ftvib.paper.table1 import compute_table1
 
 
 def main() -> dict[str, object]:

@@ -20,11 +20,11 @@ from __future__ import annotations
 
 from typing import Any
 
+from ftvib.checks.section_fe import available, compare
 from ftvib.crosssection import i_girder, section_input
 from ftvib.crosssection.closed_form import monosymmetric_i
-from ftvib.crosssection.fe_check import available, compare
-from ftvib.model import Beam
-from ftvib.modes import ranked_coupled, vertical_omegas
+from ftvib.free.sine_modes import ranked_coupled, vertical_omegas
+from ftvib.model.beam import Beam
 
 #: Plates in m: overall depth, top flange width and thickness, bottom flange, web thickness.
 DEPTH, B1, T1, B2, T2, TW = 1.860, 0.400, 0.025, 0.700, 0.035, 0.014

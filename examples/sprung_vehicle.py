@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 
 from ftvib import paper_beam
-from ftvib.units import KP
+from ftvib.model.units import KP
 from ftvib.vehicle import SprungVehicle
 from ftvib.vehicle.compare import compare
 from ftvib.vehicle.integrate import vehicle_response

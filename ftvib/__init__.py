@@ -40,7 +40,7 @@ def _add_checkout_stages() -> None:
     root = _os.path.dirname(here)
     if _os.path.isdir(_os.path.join(here, "derivation")):
         return
-    if _os.path.isfile(_os.path.join(root, "derivation", "store.py")) and _os.path.isfile(
+    if _os.path.isfile(_os.path.join(root, "derivation", "energy.py")) and _os.path.isfile(
         _os.path.join(root, "pyproject.toml")
     ):
         __path__.append(root)
@@ -60,9 +60,9 @@ def __getattr__(name: str) -> Any:
     not load the solver stage (and pint) through this package's ``__init__``.
     """
     if name in _LAZY:
-        from ftvib import model
+        from ftvib.model import beam
 
-        return getattr(model, name)
+        return getattr(beam, name)
     raise AttributeError(f"module 'ftvib' has no attribute {name!r}")
 
 

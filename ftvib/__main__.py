@@ -2,6 +2,6 @@
 
 import sys
 
-from ftvib.cli import main
+from ftvib.cli.main import main
 
 sys.exit(main())

@@ -28,7 +28,7 @@ LATEX_PROGRAMS = ("latexmk", "pdflatex")
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``report`` parser."""
-    from ftvib.commands._common import add_config_argument
+    from ftvib.cli.options import add_config_argument
 
     p = sub.add_parser(
         "report",
@@ -69,7 +69,7 @@ def parse_formats(text: str | None) -> tuple[list[str], bool]:
         if name and name not in fmts:
             fmts.append(name)
     if not fmts:
-        from ftvib.errors import InputError
+        from ftvib.model.errors import InputError
 
         raise InputError("--format", f"no format in {text!r}; give some of html, tex, pdf")
     return fmts, True
@@ -100,7 +100,7 @@ def build_report(
     Sections that could not be computed are listed in ``failures`` (if given) and said so
     in the report.
     """
-    from ftvib.config import load_config
+    from ftvib.input.config import load_config
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, write_report
 
@@ -119,7 +119,7 @@ def build_report(
 
 def run(args: argparse.Namespace) -> int:
     """Write the report; return the exit status."""
-    from ftvib.errors import InputError
+    from ftvib.model.errors import InputError
 
     formats, explicit = parse_formats(args.format)
     progress = Progress()

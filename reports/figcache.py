@@ -6,7 +6,7 @@ the plotting code and the matplotlib version.  :func:`spec_key` hashes exactly t
 canonical JSON of the figure's *spec* (the arguments of :func:`~ftvib.reports.figures.line_figure`,
 floats written exactly), the source of :mod:`ftvib.reports.figures`, the print style and the
 matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` (see
-:func:`ftvib.derivation.store.cache_root`), are written atomically, and carry a SHA-256
+:func:`ftvib.cache.cache_root`), are written atomically, and carry a SHA-256
 sidecar that is checked on every read (a damaged file is rendered again).  Renderings are
 also kept in memory for the rest of the process.  Set the environment variable
 ``FTVIB_REPORT_CACHE=off`` to render every figure afresh (the memory copy is still used
@@ -25,7 +25,7 @@ from typing import Any
 
 import matplotlib
 
-from ftvib.derivation.store import atomic_write_bytes, cache_root
+from ftvib.cache import atomic_write_bytes, cache_root
 from ftvib.reports import figures
 
 

@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 from ftvib.reports.context import normalize_context
 from ftvib.reports.render import html_from_model, render_figures, tex_from_model
 
@@ -214,7 +214,7 @@ def write_report(
 
     Raises
     ------
-    ftvib.errors.InputError
+    ftvib.model.errors.InputError
         ``--format`` for an unknown format or pdf without latexmk/pdflatex (checked before
         anything is rendered); ``--out`` for an unusable output directory.
     ReportBuildError

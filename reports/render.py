@@ -13,6 +13,7 @@ from typing import Any
 
 from markupsafe import Markup
 
+from ftvib.reports import figcache
 from ftvib.reports.context import normalize_context
 from ftvib.reports.environments import html_environment, read_css, tex_environment
 from ftvib.reports.figures import figure_pdf, figure_svg
@@ -37,8 +38,6 @@ def render_figures(
     progress: Callable[[str], None] | None = None,
 ) -> RenderedFigures:
     """Build each figure of a normalized context once and save it as SVG and/or PDF."""
-    from ftvib.reports import figcache
-
     out = RenderedFigures()
     renderers = {"svg": figure_svg, "pdf": figure_pdf}
     for name, fig_record in model["figures"].items():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from ftvib.cli import main
+from ftvib.cli.main import main
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -4,7 +4,7 @@ Everything -- frequencies (Eqs. 7 and 11), mode ratios ``r = Z/Psi`` (null vecto
 ``K_n - omega^2 M_n``), amplitudes (19a-b) and Duhamel integrals (19) -- comes from the
 generated kernels' ``mpmath`` backend at ``dps`` decimal digits, so the reference has no
 cancellation, overflow or underflow at the precision of doubles.  It is the same series as
-:mod:`ftvib.series` (same truncation ``N``, same modes dropped for ``zM = 0``), so any
+:mod:`ftvib.forced.series` (same truncation ``N``, same modes dropped for ``zM = 0``), so any
 difference from the double-precision history is rounding error of the latter.
 """
 
@@ -15,8 +15,8 @@ from collections.abc import Sequence
 import mpmath
 
 from ftvib.codegen import kernel
-from ftvib.model import Beam, MovingLoad
-from ftvib.modes import beam_args
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import Beam, MovingLoad
 
 
 def mp_history(

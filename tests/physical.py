@@ -22,7 +22,7 @@ import os
 from hypothesis import strategies as st
 from sections import channel, monosymmetric_i
 
-from ftvib.model import BEAM_FIELDS, Beam, MovingLoad, paper_beam
+from ftvib.model.beam import BEAM_FIELDS, Beam, MovingLoad, paper_beam
 
 
 def examples(n: int) -> int:

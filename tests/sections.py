@@ -15,7 +15,7 @@ the axis of the rotary inertia in :mod:`ftvib.derivation.energy`.
 from __future__ import annotations
 
 from ftvib.crosssection import section_input, shapes
-from ftvib.model import Beam
+from ftvib.model.beam import Beam
 
 #: Steel: E, G (Pa) and density (kg/m^3).
 E_STEEL = 210e9

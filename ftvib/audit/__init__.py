@@ -16,7 +16,7 @@ other way round: nothing is tuned to the paper):
 5. :mod:`~ftvib.audit.variants`: Table 1 under other readings of the text.
 
 :func:`run_audit` (:mod:`~ftvib.audit.findings`) runs them all; the responses come from
-:mod:`~ftvib.audit.tablemodel`, which wraps :mod:`ftvib.table1`/:mod:`ftvib.response`.
+:mod:`~ftvib.audit.tablemodel`, which wraps :mod:`ftvib.paper.table1`/:mod:`ftvib.forced.response`.
 Part of the ``ftvib`` stage: it imports the derivation (for step 2) and the solvers, never
 :mod:`ftvib.reports`.
 """

@@ -14,9 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftvib.audit.printed import PrintedTable
-from ftvib.model import Beam
-from ftvib.units import KP
+from ftvib.model.beam import Beam
+from ftvib.model.units import KP
+from ftvib.paper.printed_table1 import PrintedTable
 
 
 @dataclass(frozen=True)

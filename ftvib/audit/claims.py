@@ -22,8 +22,8 @@ from ftvib.audit.claims_response import RESPONSE_CLAIMS, RESPONSE_SCOPES
 from ftvib.audit.context import Claim, ClaimContext, Outcome
 from ftvib.audit.freqstudy import CM_FLOOR, RANGE_SETS, RangeSet
 from ftvib.audit.quoted import MAX_FACTOR, match_first
-from ftvib.model import BEAM_FIELDS
-from ftvib.parametric import to_unit
+from ftvib.free.parametric import to_unit
+from ftvib.model.beam import BEAM_FIELDS
 
 #: Below this relative change an effect is negligible.
 NEGLIGIBLE = 0.01

@@ -20,9 +20,9 @@ import numpy as np
 
 from ftvib.audit.cases import LoadCases, TableModel, cases_of
 from ftvib.audit.context import Claim, ClaimContext, Outcome
-from ftvib.audit.printed import COLUMNS, PrintedTable
-from ftvib.model import Beam
-from ftvib.units import KP
+from ftvib.model.beam import Beam
+from ftvib.model.units import KP
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 #: A relative change of at least this is "considerable" (also used for the frequencies).
 CONSIDERABLE = 0.05

@@ -30,7 +30,7 @@ from itertools import combinations
 
 import numpy as np
 
-from ftvib.audit.printed import COLUMNS, PrintedTable
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 
 @dataclass(frozen=True)

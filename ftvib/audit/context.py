@@ -10,8 +10,8 @@ import numpy as np
 
 from ftvib.audit.cases import LoadCases, TableModel
 from ftvib.audit.freqstudy import FrequencyStudy
-from ftvib.audit.printed import PrintedTable
-from ftvib.model import Beam
+from ftvib.model.beam import Beam
+from ftvib.paper.printed_table1 import PrintedTable
 
 #: ``positions(beam, cases) -> {"w", "v", "theta"}``: load position (m) at each extreme.
 PositionModel = Callable[[Beam, LoadCases], dict[str, np.ndarray]]

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ftvib.audit.cases import LoadCases, TableModel
-from ftvib.audit.printed import COLUMNS
-from ftvib.model import BEAM_FIELDS, Beam
+from ftvib.model.beam import BEAM_FIELDS, Beam
+from ftvib.paper.printed_table1 import COLUMNS
 
 #: Inputs in the order reported: the beam (config names), then the load.
 INPUTS: tuple[str, ...] = (*BEAM_FIELDS, "P", "e", "speed")

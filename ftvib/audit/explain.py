@@ -27,8 +27,8 @@ import numpy as np
 
 from ftvib.audit.cases import BeamModel
 from ftvib.audit.fits import EXPLAIN_FACTOR, Fit, paper_unit_factor, rms_relative, rounding_level
-from ftvib.audit.printed import COLUMNS, PrintedTable
-from ftvib.model import Beam
+from ftvib.model.beam import Beam
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 #: A best explanation stands out when the next non-equivalent fit's residual is at least
 #: this times larger.

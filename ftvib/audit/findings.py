@@ -23,10 +23,11 @@ from ftvib.audit.dependencies import INPUTS, Dependencies, dependencies
 from ftvib.audit.explain import ColumnVerdict, column_verdicts
 from ftvib.audit.fits import Fit, fit_columns
 from ftvib.audit.freqstudy import FrequencyStudy
-from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
 from ftvib.audit.reconcile import Reconciliation, reconcile
-from ftvib.audit.variants import VariantResult
-from ftvib.model import Beam
+from ftvib.audit.tablemodel import position_model, response_model
+from ftvib.audit.variants import VariantResult, compute_variants
+from ftvib.model.beam import Beam, paper_beam
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, load_table1
 
 
 def _num(x: float | None) -> float | None:
@@ -213,8 +214,6 @@ def _variant_lines(variants: list[VariantResult]) -> list[str]:
 
 def default_models() -> tuple[TableModel, PositionModel]:
     """This project's closed-form table and position models (:mod:`ftvib.audit.tablemodel`)."""
-    from ftvib.audit.tablemodel import position_model, response_model
-
     return response_model(), position_model()
 
 
@@ -231,7 +230,7 @@ def run_audit(
     Parameters
     ----------
     config_or_beam : Config or Beam, optional
-        The beam audited (default :func:`ftvib.model.paper_beam`).
+        The beam audited (default :func:`ftvib.model.beam.paper_beam`).
     table : PrintedTable, optional
         The printed table (default the paper's Table 1).
     model, positions : callable, optional
@@ -243,9 +242,6 @@ def run_audit(
     -------
     AuditReport
     """
-    from ftvib.audit.variants import compute_variants
-    from ftvib.model import paper_beam
-
     beam = getattr(config_or_beam, "beam", config_or_beam)
     beam = paper_beam() if beam is None else beam
     table = load_table1() if table is None else table

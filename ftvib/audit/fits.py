@@ -34,9 +34,10 @@ import numpy as np
 
 from ftvib.audit.cases import BeamModel
 from ftvib.audit.minimise import scan_then_refine
-from ftvib.audit.printed import COLUMNS, PrintedTable
-from ftvib.errors import InputError
-from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, Beam
+from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
+from ftvib.model.errors import InputError
+from ftvib.model.units import SI_UNITS, registry
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 #: The searched range is ``[p0 / FIT_FACTOR, p0 * FIT_FACTOR]`` (wide enough for a unit slip
 #: of ``g = 9.81``).
@@ -59,7 +60,7 @@ EXPLAIN_FACTOR = 2.0
 class Fit:
     """One single-input fit of one column.
 
-    Values of the parameter are in the paper's units (:data:`ftvib.model.BEAM_FIELDS`).
+    Values of the parameter are in the paper's units (:data:`ftvib.model.beam.BEAM_FIELDS`).
 
     Attributes
     ----------
@@ -107,8 +108,6 @@ class Fit:
 
 def paper_unit_factor(name: str) -> float:
     """Factor converting the SI value of beam field ``name`` to the paper's unit."""
-    from ftvib.units import SI_UNITS, registry
-
     kind, unit, _ = BEAM_FIELDS[name]
     return float(registry().Quantity(1.0, SI_UNITS[kind]).to(unit).magnitude)
 

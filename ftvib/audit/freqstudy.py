@@ -4,12 +4,12 @@ The paper varies one of ``Jz, Jd, CM, m, ThetaM`` at a time (the other four at t
 values, ``l``, ``Jy``, ``zM`` fixed) and plots the three first coupled frequencies
 ``omega_sigma_1..3`` (Fig. 3, not reproduced in the text).  Here they are the three lowest
 coupled frequencies over all ``n`` and both roots of Eq. (11), computed by
-:func:`ftvib.parametric.sweep` on a geometric grid over a range of the parameter.
+:func:`ftvib.free.parametric.sweep` on a geometric grid over a range of the parameter.
 
 Ranges: the paper prints one, ``m`` from 2000 to 2740 kp s^2/m^2; the others are not
 printed (Fig. 3 is missing from the text).  :data:`RANGE_SETS` are the ranges tried: the
-``primary`` set is the parametric study's (:data:`ftvib.parametric.PAPER_M_RANGE` for ``m``,
-:data:`ftvib.parametric.RANGE_FACTORS` times the basic value for the others), the others
+``primary`` set is the parametric study's (:data:`ftvib.free.parametric.PAPER_M_RANGE` for ``m``,
+:data:`ftvib.free.parametric.RANGE_FACTORS` times the basic value for the others), the others
 are there so that a verdict can be said to hold, or not, for every reasonable range.
 
 Two readings of "``Jz`` varies": ``CM`` held fixed (the paper lists ``CM`` among the basic
@@ -25,9 +25,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftvib.model import Beam
-from ftvib.parametric import FIG3_PARAMETERS, PAPER_M_RANGE, RANGE_FACTORS, sweep
-from ftvib.units import KP
+from ftvib.free.parametric import FIG3_PARAMETERS, PAPER_M_RANGE, RANGE_FACTORS, sweep
+from ftvib.model.beam import Beam
+from ftvib.model.units import KP
 
 #: The parameters varied in Sec. 3.1.
 STUDY_PARAMETERS: tuple[str, ...] = FIG3_PARAMETERS
@@ -86,7 +86,7 @@ RANGE_SETS: tuple[RangeSet, ...] = (
         "primary",
         f"m {PAPER_M_RANGE_KP[0]:g}..{PAPER_M_RANGE_KP[1]:g} kp s^2/m^2 as printed; the others "
         f"{RANGE_FACTORS[0]:g}x..{RANGE_FACTORS[1]:g}x the basic value (not printed), as in "
-        "ftvib.parametric",
+        "ftvib.free.parametric",
         _uniform(*RANGE_FACTORS),
         PAPER_M_RANGE_KP,
     ),

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftvib.model import Beam
-from ftvib.parametric import sweep
+from ftvib.free.parametric import sweep
+from ftvib.model.beam import Beam
 
 #: Largest growth factor searched.
 MAX_FACTOR = 10.0

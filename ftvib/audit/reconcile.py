@@ -17,8 +17,8 @@ import numpy as np
 from ftvib.audit.cases import BeamModel
 from ftvib.audit.explain import ColumnVerdict
 from ftvib.audit.fits import paper_unit_factor, rms_relative
-from ftvib.audit.printed import COLUMNS, PrintedTable
-from ftvib.model import BEAM_FIELDS, Beam
+from ftvib.model.beam import BEAM_FIELDS, Beam
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 
 @dataclass(frozen=True)

@@ -1,26 +1,25 @@
 """This project's Table 1 model for the audit: the closed-form moving-load response.
 
-Wraps the batch evaluation behind :func:`ftvib.table1.compute_table1` (modal series of
-:mod:`ftvib.series`, extremes refined by :func:`ftvib.response.batch_extremes`, Eqs. 17-19)
+Wraps the batch evaluation behind :func:`ftvib.paper.table1.compute_table1` (modal series of
+:mod:`ftvib.forced.series`, extremes refined by :func:`ftvib.forced.response.batch_extremes`, Eqs. 17-19)
 for arbitrary load cases, so that the audit can perturb ``P``, ``e`` and the speed, and
 optionally with a subset of the modes (``select``, used by the model variants) or with the
 free vibration after the load has left the span.  The extremes are those Table 1 prints:
-max ``w``, min ``v``, max ``theta`` at midspan (:data:`ftvib.table1.COLUMNS`).
+max ``w``, min ``v``, max ``theta`` at midspan (:data:`ftvib.paper.table1.COLUMNS`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ftvib.audit.cases import LoadCases, TableModel
 from ftvib.audit.context import PositionModel
-from ftvib.model import Beam
-
-if TYPE_CHECKING:
-    from ftvib.series import ModalSeries
+from ftvib.forced.response import auto_times, batch_extremes, time_grid
+from ftvib.forced.series import DEFAULT_MODES, ModalSeries, check_modes, modal_series
+from ftvib.model.beam import Beam
+from ftvib.paper.table1 import COLUMNS
 
 #: ``select(series) -> series`` with some modes removed (see :mod:`ftvib.audit.variants`).
 Selection = Callable[["ModalSeries"], "ModalSeries"]
@@ -43,9 +42,9 @@ def table_extremes(
     cases : LoadCases
         Load cases (SI).
     modes : int, optional
-        Half-wave numbers ``n = 1..modes`` (default :data:`ftvib.series.DEFAULT_MODES`).
+        Half-wave numbers ``n = 1..modes`` (default :data:`ftvib.forced.series.DEFAULT_MODES`).
     select : callable, optional
-        Applied to the :class:`ftvib.series.ModalSeries` before evaluation.
+        Applied to the :class:`ftvib.forced.series.ModalSeries` before evaluation.
     t_after_exit : float
         Also search the free vibration for this long after the load left the span (s).
 
@@ -55,10 +54,6 @@ def table_extremes(
         ``{"w"|"v"|"theta": {"value": (S,), "x_load": (S,)}}``: the extreme Table 1 prints
         and the load position (m) at which it occurs.
     """
-    from ftvib.response import auto_times, batch_extremes, time_grid
-    from ftvib.series import DEFAULT_MODES, check_modes, modal_series
-    from ftvib.table1 import COLUMNS
-
     N = DEFAULT_MODES if modes is None else check_modes(modes)
     series = modal_series(beam, N, 0.5 * beam.span)
     if select is not None:

@@ -3,12 +3,9 @@
 from __future__ import annotations
 
 import textwrap
-from typing import TYPE_CHECKING
 
-from ftvib.audit.printed import COLUMNS
-
-if TYPE_CHECKING:
-    from ftvib.audit.findings import AuditReport
+from ftvib.audit.findings import AuditReport
+from ftvib.paper.printed_table1 import COLUMNS
 
 _WIDTH = 100
 

@@ -25,19 +25,19 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from ftvib.audit.cases import TableModel, cases_of
 from ftvib.audit.fits import rms_relative
-from ftvib.audit.printed import COLUMNS, PrintedTable
-from ftvib.errors import InputError
-from ftvib.model import Beam
-from ftvib.units import KP
-
-if TYPE_CHECKING:
-    from ftvib.series import ModalSeries
+from ftvib.audit.tablemodel import response_model
+from ftvib.forced.series import ModalSeries
+from ftvib.free.sine_modes import coupled_modes
+from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable
 
 
 @dataclass(frozen=True)
@@ -101,7 +101,7 @@ def _theta_about_m(b: Beam) -> Beam:
 
 
 def _keep(series: ModalSeries, keep_w: np.ndarray | None, keep_c: np.ndarray | None) -> ModalSeries:
-    """A copy of a :class:`ftvib.series.ModalSeries` with only some modes kept."""
+    """A copy of a :class:`ftvib.forced.series.ModalSeries` with only some modes kept."""
     changes: dict[str, Any] = {}
     if keep_w is not None:
         for name in ("k_w", "omega_w", "a_w", "n_w", "zeta_w"):
@@ -116,15 +116,12 @@ def _keep(series: ModalSeries, keep_w: np.ndarray | None, keep_c: np.ndarray | N
 
 def _lateral_flags(series: ModalSeries) -> np.ndarray:
     """Lateral-dominant flag of each coupled mode kept in ``series``."""
-    from ftvib.modes import coupled_modes
-
     modes = coupled_modes(series.beam, series.n_max)
     return modes.lateral[series.n_c - 1, series.branch_c]
 
 
 def _select_model(select: Callable[[ModalSeries], ModalSeries]) -> Callable[[], TableModel]:
     def make() -> TableModel:
-        from ftvib.audit.tablemodel import response_model
 
         return response_model(select=select)
 
@@ -133,7 +130,6 @@ def _select_model(select: Callable[[ModalSeries], ModalSeries]) -> Callable[[], 
 
 def _modes_model(modes: int) -> Callable[[], TableModel]:
     def make() -> TableModel:
-        from ftvib.audit.tablemodel import response_model
 
         return response_model(modes=modes)
 
@@ -141,7 +137,6 @@ def _modes_model(modes: int) -> Callable[[], TableModel]:
 
 
 def _free_model() -> TableModel:
-    from ftvib.audit.tablemodel import response_model
 
     return response_model(t_after_exit=FREE_TIME)
 
@@ -208,8 +203,6 @@ def compute_variant(
     variant: Variant, beam: Beam, table: PrintedTable, basic: TableModel | None = None
 ) -> VariantResult:
     """Recompute Table 1 under one reading and compare it with the printed values."""
-    from ftvib.audit.tablemodel import response_model
-
     cases = cases_of(table)
     try:
         b = beam if variant.beam is None else variant.beam(beam)

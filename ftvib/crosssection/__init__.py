@@ -1,6 +1,6 @@
 """Cross-section properties of thin-walled open monosymmetric sections from their geometry.
 
-Issue 8, item 1: a ``[section]`` table (:mod:`~ftvib.crosssection.table`) replaces the
+Issue 8, item 1: a ``[section]`` table (:mod:`~ftvib.input.section`) replaces the
 ``Jy, Jz, Jd, CM, zM, m, ThetaM`` of ``[beam]`` (the paper's Sec. 2.1 symbols) by values
 computed from the plates of the section.
 
@@ -10,10 +10,10 @@ computed from the plates of the section.
 * :mod:`~ftvib.crosssection.shapes`: I, T, channel, U-trough from a drawing's dimensions;
 * :mod:`~ftvib.crosssection.closed_form`: textbook formulas (validation);
 * :mod:`~ftvib.crosssection.mass`: ``m`` and ``ThetaM`` about S with non-structural mass;
-* :mod:`~ftvib.crosssection.fe_check`: the same section by finite elements
+* :mod:`~ftvib.checks.section_fe`: the same section by finite elements
   (``sectionproperties``, optional: ``pip install ftvib[sections]``).
 
-:func:`parse_section` is what :func:`ftvib.config.parse_config` calls.
+:func:`ftvib.input.section.parse_section` reads the ``[section]`` table into a :class:`SectionInput`.
 
 Paper's equations fed: the section's stiffness properties ``Jy, Jz, Jd, CM, zM`` are the
 coefficients of Eqs. (1)-(4a-c) and of the equations of motion (5a-c); ``m`` and ``ThetaM``
@@ -38,7 +38,7 @@ from ftvib.crosssection.mass import (
 )
 from ftvib.crosssection.plates import SectionProperties, thin_walled_properties
 from ftvib.crosssection.shapes import channel, i_girder, tee, u_trough
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 
 __all__ = [
     "ExtraMass",
@@ -48,7 +48,6 @@ __all__ = [
     "SectionProperties",
     "channel",
     "i_girder",
-    "parse_section",
     "section_input",
     "section_properties",
     "tee",
@@ -56,7 +55,7 @@ __all__ = [
     "u_trough",
 ]
 
-#: The beam fields a section gives (:data:`ftvib.config.SECTION_FIELDS`).
+#: The beam fields a section gives (:data:`ftvib.input.config.SECTION_FIELDS`).
 FIELDS = ("Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
 
 
@@ -89,7 +88,7 @@ class SectionInput:
     warnings: tuple[str, ...] = field(default=())
 
     def fields(self) -> dict[str, float]:
-        """``{Jy, Jz, Jd, CM, zM, m, ThetaM}`` in SI for :class:`ftvib.model.Beam`."""
+        """``{Jy, Jz, Jd, CM, zM, m, ThetaM}`` in SI for :class:`ftvib.model.beam.Beam`."""
         p = self.props
         return {
             "Jy": p.Jy,
@@ -127,7 +126,7 @@ def section_input(
     ------
     InputError
         If the section is not open, connected and monosymmetric, or a property that
-        :class:`ftvib.model.Beam` needs positive is not (e.g. ``CM = 0`` of a section whose
+        :class:`ftvib.model.beam.Beam` needs positive is not (e.g. ``CM = 0`` of a section whose
         plates all meet in one point and have no thickness warping).
     """
     props = props if props is not None else thin_walled_properties(plates)
@@ -165,25 +164,3 @@ def section_input(
 def section_properties(plates: list[Plate]) -> SectionProperties:
     """Thin-walled properties of ``plates`` (alias of :func:`thin_walled_properties`)."""
     return thin_walled_properties(plates)
-
-
-def parse_section(table: object) -> tuple[SectionInput, dict[str, float]]:
-    """Parse ``[section]``: return the section input and ``{Jy, Jz, Jd, CM, zM, m, ThetaM}`` in SI.
-
-    Raises
-    ------
-    InputError
-        Naming the offending key (see :mod:`ftvib.crosssection.table`).
-    """
-    from ftvib.crosssection.table import parse_density, parse_masses, parse_shape
-
-    if not isinstance(table, dict):
-        raise InputError(
-            "section", "must be a table: write [section] followed by key = value lines"
-        )
-    shape, dims, plates = parse_shape(table)
-    density = parse_density(table)
-    props = thin_walled_properties(plates)
-    extras = parse_masses(table.get("mass"), props.yS)
-    section = section_input(shape, plates, dims, density, extras, props)
-    return section, section.fields()

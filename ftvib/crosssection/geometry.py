@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 
 #: Largest number of plates of one section.
 MAX_PLATES = 200

@@ -26,10 +26,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ftvib.codegen import kernel
 from ftvib.crosssection.plates import SectionProperties
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 
-#: The packed beam order of the kernels (:func:`ftvib.modes.beam_args`).
+#: The packed beam order of the kernels (:func:`ftvib.free.sine_modes.beam_args`).
 _BEAM_ORDER = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
 
 #: Steel density in kg/m^3 (EN 1991-1-1, Table A.4: 77-78.5 kN/m^3).
@@ -138,8 +139,6 @@ def frequency_shift(
         G Jd]])`` (Eq. 5b-c; ``CS = CM + zM^2 Jz``; kernel ``modal_KM``), its determinant
         ``K11 S`` with ``S = (l/2) k^2 (E CM k^2 + G Jd)`` (kernel ``torsion_S``).
     """
-    from ftvib.codegen import kernel
-
     f = fields
     args = tuple(float(f.get(name, 0.0)) for name in _BEAM_ORDER)  # Jy is not used
     out = []

@@ -26,7 +26,7 @@ moments across their thickness, :math:`L t^3 / 12` along the plate's normal, in 
 (:math:`\\rho_t`: projection of the position from M on the plate direction; Trahair &
 Bradford, App. 10.9; it gives the tee's ``bf^3 tf^3/144 + h^3 tw^3/36``, otherwise zero).
 The centre-line model counts the plates' overlap at junctions twice: an ``O(t^2)`` error
-the finite-element check of :mod:`ftvib.crosssection.fe_check` measures.
+the finite-element check of :mod:`ftvib.checks.section_fe` measures.
 
 Sign of ``zM`` (the paper's, Eqs. 3-5): the shear centre's lateral displacement is
 ``v + zM theta`` and the load ``P`` (downward) with eccentricity ``e`` along ``+y`` does the
@@ -174,7 +174,7 @@ def thin_walled_properties(plates: list[Plate] | tuple[Plate, ...]) -> SectionPr
 
     Raises
     ------
-    ftvib.errors.InputError
+    ftvib.model.errors.InputError
         If the plates do not form one open section symmetric about a vertical axis.
     """
     given = tuple(plates)

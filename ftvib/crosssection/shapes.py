@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from ftvib.crosssection.geometry import Plate
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 
 #: Each shape's dimensions (keyword arguments and ``[section]`` keys) and their meaning.
 SHAPE_KEYS: dict[str, dict[str, str]] = {

@@ -18,12 +18,12 @@ Input table (all quantities ``"<number> <unit>"`` strings, any unit of the right
     x = "25 m"                  # section of the reported w, v, theta   (default midspan)
     modes = 16                  # half-wave numbers n = 1..modes        (default 16)
 
-Every problem raises :class:`ftvib.errors.InputError` naming the key
+Every problem raises :class:`ftvib.model.errors.InputError` naming the key
 (``vehicle.stiffness: must be positive``); unknown keys get a did-you-mean hint.
 """
 
 from __future__ import annotations
 
-from ftvib.vehicle.model import G_ACC, SprungVehicle, VehicleInput, parse_vehicle
+from ftvib.vehicle.model import G_ACC, SprungVehicle, VehicleInput
 
-__all__ = ["G_ACC", "SprungVehicle", "VehicleInput", "parse_vehicle"]
+__all__ = ["G_ACC", "SprungVehicle", "VehicleInput"]

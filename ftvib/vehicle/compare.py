@@ -1,6 +1,6 @@
 """The sprung-mass vehicle against the paper's moving force (Eqs. 17-19) of the same weight.
 
-The moving-force closed form (:func:`ftvib.response.moving_load_response`) with
+The moving-force closed form (:func:`ftvib.forced.response.moving_load_response`) with
 ``P = (Mv + mw) g``, the same eccentricity, speed, section, modes and modal damping of the
 beam (the damped closed form when the beam is damped) is the limit of the vehicle model for
 a light vehicle (``Mv / (m l) -> 0``); the ratio of the extremes measures the
@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ftvib.model import MovingLoad
-from ftvib.response import Response, moving_load_response
+from ftvib.forced.response import Response, moving_load_response
+from ftvib.model.beam import MovingLoad
 from ftvib.vehicle.integrate import VehicleResponse
 
 #: The bridge quantities compared.

@@ -16,7 +16,7 @@ omega_b``.  The rule (``method="auto"``, the default):
 1. DOP853 if ``W_explicit <= WORK_BUDGET``;
 2. otherwise, if the suspension is stiff (``omega_v > STIFF_RATIO omega_b``), BDF if
    ``W_implicit <= WORK_BUDGET``;
-3. otherwise :class:`ftvib.errors.InputError` naming the input that makes the run too
+3. otherwise :class:`ftvib.model.errors.InputError` naming the input that makes the run too
    expensive (``vehicle.stiffness``, ``vehicle.speed``, ``t_after_exit``).
 
 An explicitly requested method is checked against its own estimate.  Calibration (2-core
@@ -30,7 +30,7 @@ is bounded by :data:`MAX_SAMPLES`.
 
 from __future__ import annotations
 
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 
 #: Largest estimated work, radians of the fastest integrated oscillation (15-30 s).
 WORK_BUDGET = 1.5e5

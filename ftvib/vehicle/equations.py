@@ -3,7 +3,7 @@
 The beam is the paper's modal model (Eq. 17): vertical modes ``X_n = sin(k_n x)``,
 ``k_n = n pi / l``, with ``omega_kn`` (Eq. 7) and modal mass ``m l / 2``; coupled
 lateral-torsional modes ``(Z_n, Psi_n) = (v_nj, theta_nj) sin(k_n x)`` (Eq. 11, the
-normalised shapes of :func:`ftvib.modes.coupled_modes`) with modal mass
+normalised shapes of :func:`ftvib.free.sine_modes.coupled_modes`) with modal mass
 ``(l/2)(m v_nj^2 + ThetaM theta_nj^2)`` (= ``theta_nj^2 (l/2)(m r^2 + ThetaM)`` of Eq. 19b).
 The work of a vertical force ``F`` at ``x = c t`` with eccentricity ``e`` is
 ``F [w(ct) + e theta(ct)]`` (:func:`ftvib.derivation.energy.load_work_density`), so the
@@ -42,9 +42,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftvib.damping import Damping
-from ftvib.model import Beam
-from ftvib.modes import coupled_modes, vertical_omegas
+from ftvib.forced.damping import Damping
+from ftvib.free.sine_modes import coupled_modes, vertical_omegas
+from ftvib.model.beam import Beam
 from ftvib.vehicle.model import SprungVehicle
 
 

@@ -18,7 +18,7 @@ located on the grid and refined on the dense output (:func:`scipy.optimize.minim
 
 Paper's equations: the beam part is the modal expansion of Eq. (17), whose modal equations
 (18) are driven by the contact force instead of the constant ``P`` (frequencies of Eq. 7,
-coupled modes of Eqs. 8-13, from :mod:`ftvib.modes` through
+coupled modes of Eqs. 8-13, from :mod:`ftvib.free.sine_modes` through
 :mod:`ftvib.vehicle.equations`); since that force is not known in advance, numerical
 integration replaces the closed form of Eq. (19).  The vehicle's equations are not in the
 paper.
@@ -26,7 +26,7 @@ paper.
 Before integrating, :func:`ftvib.vehicle.cost.choose_method` estimates the work: DOP853 by
 default, BDF with the analytic Jacobian for a stiff suspension (``omega_v`` far above the
 kept beam modes) that an explicit method could not afford, and an
-:class:`~ftvib.errors.InputError` naming the responsible input when neither fits the budget.
+:class:`~ftvib.model.errors.InputError` naming the responsible input when neither fits the budget.
 After it, an :class:`OutsideModelWarning` is given when the vehicle is heavier than the span
 (``Mv + mw > m l``) or the response leaves small-displacement linear theory
 (``|theta| > 0.1 rad`` or ``|w|, |v| > l / 100``).
@@ -42,11 +42,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
-from ftvib.damping import Damping
-from ftvib.errors import InputError
-from ftvib.model import Beam
-from ftvib.response import Extreme, check_after_exit, check_times
-from ftvib.series import check_modes, check_section
+from ftvib.forced.damping import Damping
+from ftvib.forced.response import Extreme, check_after_exit, check_times
+from ftvib.forced.series import check_modes, check_section
+from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
 from ftvib.vehicle import cost
 from ftvib.vehicle.equations import BridgeModes, CoupledSystem, bridge_modes
 from ftvib.vehicle.model import SprungVehicle
@@ -117,7 +117,7 @@ class VehicleResponse:
         Contact force on the deck (N, downward; on the road after the exit) and the contact
         point's displacement ``w + e theta`` (m).
     extremes : dict
-        ``extremes[q][kind]`` (:class:`ftvib.response.Extreme`) for ``q`` in
+        ``extremes[q][kind]`` (:class:`ftvib.forced.response.Extreme`) for ``q`` in
         :data:`QUANTITIES` and ``kind`` in ``max, min`` (``F`` over the passage only).
     contact_loss : bool
         True if ``F < 0`` somewhere during the passage.

@@ -1,10 +1,10 @@
-"""The sprung-mass vehicle and its ``[vehicle]`` input table.
+"""The sprung-mass vehicle and the keys of its ``[vehicle]`` input table.
 
 A body of mass ``Mv`` on a suspension (spring ``kv``, viscous dashpot ``cv``) over an
 unsprung (wheel/axle) mass ``mw`` that stays in contact with the deck, at eccentricity ``e``
 from the beam's axis, driving at constant speed ``c``: the sprung-mass ("quarter-car")
 model of Biggs (1964, Ch. 8) and Yang & Yau (1997), here on the flexural-torsional beam
-of the paper.  The table syntax is in :mod:`ftvib.vehicle`.
+of the paper.  The table syntax is in :mod:`ftvib.vehicle`; :func:`ftvib.input.vehicle.parse_vehicle` reads it.
 
 No equation of the paper is implemented here: ``e`` and ``c`` are the paper's eccentricity
 and load speed (Eq. 16), and :meth:`SprungVehicle.weight`, ``(Mv + mw) g``, is the
@@ -17,9 +17,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ftvib.errors import InputError
-from ftvib.tomlinput import quantity, reject_unknown
-from ftvib.units import KP
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
 
 #: Standard gravity (m/s^2); the weight of the vehicle is ``(Mv + mw) g``.
 G_ACC = KP
@@ -126,46 +125,3 @@ class VehicleInput:
     vehicle: SprungVehicle
     x: float | None = None
     modes: int | None = None
-
-
-def parse_vehicle(table: object) -> VehicleInput:
-    """Parse the ``[vehicle]`` table of an input file (syntax: :mod:`ftvib.vehicle`).
-
-    Raises
-    ------
-    InputError
-        Naming the key: ``vehicle.stiffness: must be positive``, unknown keys with a
-        did-you-mean hint, missing keys, bare numbers without a unit.
-    """
-    if not isinstance(table, dict):
-        raise InputError(
-            "vehicle", "must be a table: write [vehicle] followed by key = value lines"
-        )
-    reject_unknown("vehicle", table, (*VEHICLE_KEYS, *OPTION_KEYS), "key", prefix="vehicle.")
-    missing = [k for k in REQUIRED_KEYS if k not in table]
-    if missing:
-        example = ", ".join(f'{k} = "{VEHICLE_KEYS[k][2]}"' for k in missing)
-        field = f"vehicle.{missing[0]}" if len(missing) == 1 else "vehicle"
-        raise InputError(field, f"missing key{'s' if len(missing) > 1 else ''}; e.g. {example}")
-    values: dict[str, float] = {}
-    for key, (attr, kind, example, _meaning) in VEHICLE_KEYS.items():
-        if key in table:
-            values[attr] = _quantity(table[key], key, kind, example)
-    vehicle = SprungVehicle(**values)
-    x = None
-    if "x" in table:
-        x = _quantity(table["x"], "x", "length", "25 m")
-        if x < 0:
-            raise InputError("vehicle.x", "must be a section in [0, span] m")
-    modes = None
-    if "modes" in table:
-        modes = table["modes"]
-        if isinstance(modes, bool) or not isinstance(modes, int) or not 1 <= modes <= MAX_MODES:
-            raise InputError(
-                "vehicle.modes", f"must be an integer from 1 to {MAX_MODES} (got {modes!r})"
-            )
-    return VehicleInput(vehicle=vehicle, x=x, modes=modes)
-
-
-def _quantity(value: object, key: str, kind: str, example: str) -> float:
-    return quantity(value, kind, f"vehicle.{key}", f'{key} = "{example}"')

@@ -21,34 +21,16 @@ the derivation's SymPy objects.  Sections, in the order of the paper:
 
 from __future__ import annotations
 
-import importlib
-import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
-from ftvib.config import Config
+from ftvib.input.config import Config
 from ftvib.reports import figcache
 from ftvib.reports.content import appendix, store, worker
 from ftvib.reports.content.base import ReportData, Section
-from ftvib.reports.texttools import escape_dollars
+from ftvib.reports.content.sections import SECTION_BUILDERS, build_section
 
-#: The numbered sections in report order (modules of this package with ``build(data)``).
-SECTION_BUILDERS: tuple[str, ...] = (
-    "inputs",
-    "derivation",
-    "free",
-    "parametric",
-    "forced",
-    "check",
-    "crosssection",
-    "damping",
-    "convoy",
-    "vehicle",
-    "audit",
-    "conclusions",
-)
 #: Sections beyond the paper, built only when the input has the named :class:`Config` field.
 OPTIONAL_SECTIONS: dict[str, str] = {
     "crosssection": "section",
@@ -75,37 +57,8 @@ class BuiltReport:
     failures: list[str] = field(default_factory=list)
 
 
-def build_section(name: str, data: ReportData) -> Section:
-    """Build section ``name`` (a module of this package) for ``data``.
-
-    An exception in a solver (a bug, or an input it cannot handle) does not stop the
-    report: the section then says what failed and where (:attr:`Section.failures`), and
-    ``ftvib report`` exits with status 1 after writing it.
-    """
-    module = importlib.import_module(f"ftvib.reports.content.{name}")
-    try:
-        return module.build(data)  # type: ignore[no-any-return]
-    except Exception as exc:  # noqa: BLE001 - reported in the section and by the command
-        return failed_section(name, getattr(module, "TITLE", name), exc)
-
-
-def failed_section(name: str, title: str, exc: BaseException) -> Section:
-    """A section that says it could not be computed, naming the error and where it arose."""
-    where = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
-    origin = f" ({Path(where.filename).name}, line {where.lineno})" if where else ""
-    text = f"{type(exc).__name__}: {exc}{origin}"
-    sec = Section(name, title)
-    sec.failures.append(text)
-    sec.para(
-        "This section could not be computed for this input: "
-        + escape_dollars(text)
-        + ".  The rest of the report is unaffected; please report this error."
-    )
-    return sec
-
-
 def active_sections(config: Config) -> tuple[str, ...]:
-    """The sections of :data:`SECTION_BUILDERS` that ``config`` asks for, in report order."""
+    """The sections of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS` that ``config`` asks for, in report order."""
     return tuple(
         name
         for name in SECTION_BUILDERS
@@ -133,7 +86,7 @@ def build_context(
     Parameters
     ----------
     config
-        The validated input (:func:`ftvib.config.load_config`).
+        The validated input (:func:`ftvib.input.config.load_config`).
     progress
         Called with one line per step.
     formats

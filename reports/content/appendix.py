@@ -10,7 +10,7 @@ import shlex
 from importlib import metadata
 from typing import Any
 
-from ftvib.config import DEFAULT_NAME
+from ftvib.input.config import DEFAULT_NAME
 from ftvib.reports.content.base import ReportData
 
 #: Distributions whose versions the appendix lists, in this order.

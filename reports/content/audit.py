@@ -1,7 +1,7 @@
 """Report section "Audit of the paper": printed equations, Table 1, claims (issue 6).
 
 No equation of the paper is implemented here.  The equation audit is the derivation's
-(:mod:`ftvib.derivation.audit`: each printed equation against the derived one by symbolic
+(:mod:`ftvib.derivation.compare_printed`: each printed equation against the derived one by symbolic
 identity); the numbers and statements come from :func:`ftvib.audit.run_audit`: the internal
 consistency of the printed Table 1, the inputs each column depends on, single-input fits
 (which one input, changed by how much, would reproduce a printed column), other readings
@@ -23,6 +23,7 @@ from ftvib.reports.content.base import (
     unavailable,
     unit_text,
 )
+from ftvib.reports.content.forced import SCALE, table1_cells
 from ftvib.reports.content.inputs import symbol_latex
 
 #: The section's title.
@@ -35,7 +36,7 @@ COLUMN_NAMES = {"w": "max $w$", "v": "min $v$", "theta": "max $\\vartheta$"}
 def audit_report(data: ReportData) -> Any | None:
     """:func:`ftvib.audit.run_audit` for the input (memoised), or None if not in this build."""
     mod = optional_module("ftvib.audit")
-    if mod is None or optional_module("ftvib.response") is None:
+    if mod is None or optional_module("ftvib.forced.response") is None:
         return None
     return data.step(
         "audit: Table 1 consistency, fits, claims, variants", lambda: mod.run_audit(data.config)
@@ -238,11 +239,9 @@ def _reconciliation(sec: Section, data: ReportData, rep: Any) -> None:
 
 
 def _reconciled_table1(sec: Section, data: ReportData, beam: Any) -> None:
-    mod = optional_module("ftvib.table1")
+    mod = optional_module("ftvib.paper.table1")
     if mod is None:
         return
-    from ftvib.reports.content.forced import SCALE, table1_cells
-
     rows = data.step("Table 1 with the reconciled inputs", lambda: mod.compute_table1(beam))
     cells = table1_cells(rows)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
@@ -315,7 +314,9 @@ def build(data: ReportData) -> Section:
     _equations(sec, data)
     rep = audit_report(data)
     if rep is None:
-        module = "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.response"
+        module = (
+            "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.forced.response"
+        )
         unavailable(sec, "The audit of Table 1 and of the paper's statements", module)
         return sec
     _consistency(sec, rep)

@@ -18,9 +18,10 @@ from dataclasses import dataclass, field
 from types import ModuleType
 from typing import Any
 
-from ftvib.config import Config
-from ftvib.model import Beam
+from ftvib.input.config import Config
+from ftvib.model.beam import Beam
 from ftvib.reports.figures import Figure
+from ftvib.reports.texttools import split_inline
 
 #: Significant digits of computed values in tables.
 DIGITS = 4
@@ -253,8 +254,6 @@ def note_text(note: str) -> str:
 
 def mixed_text(text: str) -> str:
     """Like :func:`note_text`, but keep ``$...$`` math that ``text`` already has."""
-    from ftvib.reports.texttools import split_inline
-
     out = []
     for kind, value in split_inline(text):
         out.append("$" + value + "$" if kind == "math" else note_text(value))

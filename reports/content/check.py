@@ -1,8 +1,8 @@
 """Report section "Independent check": modal closed form against finite elements (Eq. 16).
 
-No equation of the paper is implemented here.  The closed form (:mod:`ftvib.response`,
-:mod:`ftvib.table1`: modal superposition with Duhamel's integral, Eqs. 17-19) and the
-finite-element model (:mod:`ftvib.fem`: Hermite-cubic thin-walled beam elements integrated
+No equation of the paper is implemented here.  The closed form (:mod:`ftvib.forced.response`,
+:mod:`ftvib.paper.table1`: modal superposition with Duhamel's integral, Eqs. 17-19) and the
+finite-element model (:mod:`ftvib.checks.beam_fe`: Hermite-cubic thin-walled beam elements integrated
 by Newmark's average-acceleration method) share only the beam and load data.  Their
 extremes are compared for all 18 load cases of Table 1, and the time histories of one case
 are overlaid.
@@ -14,18 +14,25 @@ from typing import Any
 
 import numpy as np
 
-from ftvib.fem import fem_extremes, fem_response
-from ftvib.model import MovingLoad
-from ftvib.reports.content.base import ReportData, Section, optional_module, percent, sci
+from ftvib.checks.beam_fe import fem_extremes, fem_response
+from ftvib.model.beam import MovingLoad
+from ftvib.model.units import KP
+from ftvib.reports.content.base import (
+    ReportData,
+    Section,
+    optional_module,
+    percent,
+    sci,
+    unavailable,
+)
 from ftvib.reports.content.forced import SCALE, history_spec, sampled, table1_rows
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
-from ftvib.units import KP
 
 #: The section's title.
 TITLE = "Independent check: closed form against finite elements"
 
-#: Finite-element resolution (the defaults of :func:`ftvib.fem.fem_response`).
+#: Finite-element resolution (the defaults of :func:`ftvib.checks.beam_fe.fem_response`).
 N_ELEMENTS = 40
 STEPS_PER_PASS = 2000
 #: The case whose histories are overlaid: the paper's worst (heavy load, large e, 25 m/s).
@@ -94,7 +101,7 @@ def _refined_difference(data: ReportData, row: Any) -> float:
 
 
 def _history_figure(data: ReportData) -> Figure | None:
-    resp = optional_module("ftvib.response")
+    resp = optional_module("ftvib.forced.response")
     if resp is None:
         return None
     P_kp, e, c = HISTORY_CASE
@@ -140,9 +147,7 @@ def build(data: ReportData) -> Section:
     )
     rows = table1_rows(data)
     if rows is None:
-        from ftvib.reports.content.base import unavailable
-
-        unavailable(sec, "The closed-form side of the comparison", "ftvib.table1")
+        unavailable(sec, "The closed-form side of the comparison", "ftvib.paper.table1")
         return sec
     fe = _fe_extremes(data, rows)
     cells = []

@@ -65,7 +65,9 @@ def build(data: ReportData) -> Section:
     sec = Section("conclusions", TITLE)
     rep = audit_report(data)
     if rep is None:
-        module = "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.response"
+        module = (
+            "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.forced.response"
+        )
         unavailable(sec, "The verdicts on the paper's conclusions", module)
         return sec
     by_key = {r.claim.key: r for r in rep.claims}

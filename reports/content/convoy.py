@@ -1,8 +1,8 @@
 """Report section for the input's ``[loads]`` table: a convoy of axles (issue 8, item 3).
 
 No equation of the paper is implemented here: the response is the superposition in time
-of the paper's single-load solution (Eqs. 17-19), computed by :mod:`ftvib.convoy_response`
-and :mod:`ftvib.convoy_sweep`.  The section shows the axles, the midspan histories of the
+of the paper's single-load solution (Eqs. 17-19), computed by :mod:`ftvib.loads.response`
+and :mod:`ftvib.loads.speed_sweep`.  The section shows the axles, the midspan histories of the
 convoy against its heaviest axle alone, the extremes, and the dynamic amplification over a
 few speeds.  With a ``[damping]`` table every computation of the section uses its modal
 damping (the damped closed forms), and the text says so.
@@ -12,15 +12,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ftvib.convoy import Axle, Convoy
-from ftvib.convoy_response import convoy_response
-from ftvib.convoy_sweep import convoy_speed_sweep
-from ftvib.damping import describe
+from ftvib.forced.damping import describe
+from ftvib.forced.series import DEFAULT_MODES
+from ftvib.loads.axles import Axle, Convoy
+from ftvib.loads.response import convoy_response
+from ftvib.loads.speed_sweep import convoy_speed_sweep
 from ftvib.reports.content.base import ReportData, Section, sci
 from ftvib.reports.content.forced import SCALE, SYMBOL, history_spec, sampled
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
-from ftvib.series import DEFAULT_MODES
 
 #: The section's title.
 TITLE = "Beyond the paper: a convoy of axles"

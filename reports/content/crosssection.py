@@ -3,24 +3,24 @@
 No equation of the paper is implemented here.  The section's plates, its thin-walled
 properties (:mod:`ftvib.crosssection.plates`), their comparison with a finite-element
 analysis of the solid section when ``sectionproperties`` is installed
-(:mod:`ftvib.crosssection.fe_check`), the masses and the position of the mass centre, and
+(:mod:`ftvib.checks.section_fe`), the masses and the position of the mass centre, and
 a drawing of the section to scale.  The beam of every other section of the report is the
-one these properties give (:attr:`ftvib.config.Config.beam`).
+one these properties give (:attr:`ftvib.input.config.Config.beam`).
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from ftvib.checks.section_fe import available, compare
 from ftvib.crosssection import SectionInput
-from ftvib.crosssection.fe_check import available, compare
 from ftvib.crosssection.mass import COUPLING_WARNING, frequency_shift
 from ftvib.crosssection.shapes import SHAPE_KEYS
-from ftvib.model import BEAM_FIELDS
+from ftvib.model.beam import BEAM_FIELDS
+from ftvib.model.units import SI_UNITS
 from ftvib.reports.content.base import ReportData, Section, percent, sci, unit_text
 from ftvib.reports.content.inputs import SHORT_NAMES, symbol_latex
 from ftvib.reports.figcache import spec_figure
-from ftvib.units import SI_UNITS
 
 #: The section's title.
 TITLE = "Beyond the paper: the cross-section from its geometry"

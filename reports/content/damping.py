@@ -2,7 +2,7 @@
 
 The paper's model is undamped.  With a ``[damping]`` table every mode of Eq. (17) gets a
 viscous modal ratio and the closed form of Eq. (19) its damped counterpart
-(:mod:`ftvib.derivation.damped`; :mod:`ftvib.damping` for the ratios).  The section shows
+(:mod:`ftvib.derivation.damped`; :mod:`ftvib.forced.damping` for the ratios).  The section shows
 the ratios of the first modes, the dynamic amplification against the speed with and without
 damping, and the effect on the extremes of a few Table 1 cases.
 """
@@ -13,13 +13,16 @@ from typing import Any
 
 import numpy as np
 
-from ftvib.damping import Damping, describe
-from ftvib.errors import InputError
-from ftvib.model import MovingLoad
+from ftvib.forced.damping import Damping, describe
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.free.sine_modes import coupled_modes, vertical_omegas
+from ftvib.model.beam import MovingLoad
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
 from ftvib.reports.content.base import ReportData, Section, percent, sci
 from ftvib.reports.content.forced import SCALE, SYMBOL
 from ftvib.reports.figcache import spec_figure
-from ftvib.units import KP
 
 #: The section's title.
 TITLE = "Beyond the paper: modal damping"
@@ -37,7 +40,6 @@ CASES = ((1500.0, 1.0, 10.0), (1500.0, 1.0, 25.0), (50000.0, 2.0, 40.0))
 
 
 def _ratio_rows(beam: Any, damping: Damping) -> list[list[Any]]:
-    from ftvib.modes import coupled_modes, vertical_omegas
 
     omega_w = vertical_omegas(beam, MODES)
     cm = coupled_modes(beam, MODES)
@@ -62,9 +64,6 @@ def _ratio_rows(beam: Any, damping: Damping) -> list[list[Any]]:
 
 
 def _sweeps(data: ReportData, damping: Damping) -> tuple[np.ndarray, Any, Any]:
-    from ftvib.modes import vertical_omegas
-    from ftvib.speed_sweep import speed_sweep
-
     beam = data.beam
     c_res = float(vertical_omegas(beam, 1)[0]) * beam.span / np.pi
     speeds = np.linspace(*SPEED_RANGE, N_SPEEDS) * c_res
@@ -115,7 +114,6 @@ def _figure(alpha: np.ndarray, undamped: Any, damped: Any, damping: Damping) -> 
 
 
 def _case_rows(data: ReportData, damping: Damping) -> list[list[Any]]:
-    from ftvib.response import moving_load_response
 
     rows = []
     for P_kp, e, c in CASES:

@@ -1,11 +1,11 @@
 """Report section "Forced vibration": Table 1, the influence lines of Figs. 4-12, a speed sweep.
 
 No equation of the paper is implemented here.  Table 1 is recomputed by
-:func:`ftvib.table1.compute_table1` (Eqs. 17-19, modal closed form, passage only) and set
+:func:`ftvib.paper.table1.compute_table1` (Eqs. 17-19, modal closed form, passage only) and set
 beside the printed values with the relative deviations; nothing is fitted, and the table
 says which inputs differ from the paper's (only the assumed E and G by default).  Figs. 4-12
 are the cases and line styles of the paper's captions
-(:func:`ftvib.influence.paper_figure_cases`), drawn against the position of the slowest
+(:func:`ftvib.forced.influence.paper_figure_cases`), drawn against the position of the slowest
 load, as the paper's Sec. 3.2 says.  The speed sweep shows the dynamic amplification.
 """
 
@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from ftvib.model import ASSUMED_FIELDS, paper_beam
+from ftvib.model.beam import ASSUMED_FIELDS, paper_beam
+from ftvib.model.units import KP
 from ftvib.reports.content.base import (
     ReportData,
     Section,
@@ -26,7 +27,6 @@ from ftvib.reports.content.base import (
 )
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
-from ftvib.units import KP
 
 #: The section's title.
 TITLE = "Forced vibration"
@@ -101,7 +101,7 @@ def history_spec(
 
 def table1_rows(data: ReportData) -> list[Any] | None:
     """Table 1 recomputed for the input beam (memoised), or None without the solver."""
-    mod = optional_module("ftvib.table1")
+    mod = optional_module("ftvib.paper.table1")
     if mod is None:
         return None
     return data.step(  # type: ignore[no-any-return]
@@ -263,9 +263,9 @@ def _style_text(case: Any) -> str:
 
 
 def _influence(sec: Section, data: ReportData) -> None:
-    infl = optional_module("ftvib.influence")
+    infl = optional_module("ftvib.forced.influence")
     if infl is None:
-        unavailable(sec, "The influence lines (Figs. 4-12)", "ftvib.influence")
+        unavailable(sec, "The influence lines (Figs. 4-12)", "ftvib.forced.influence")
         return
     cases = infl.paper_figure_cases()
     sec.para(
@@ -285,9 +285,9 @@ def _influence(sec: Section, data: ReportData) -> None:
 
 
 def _sweep(sec: Section, data: ReportData) -> None:
-    mod = optional_module("ftvib.speed_sweep")
+    mod = optional_module("ftvib.forced.speed_sweep")
     if mod is None:
-        unavailable(sec, "The speed sweep", "ftvib.speed_sweep")
+        unavailable(sec, "The speed sweep", "ftvib.forced.speed_sweep")
         return
     P_kp, e = SWEEP_LOAD
     speeds = np.linspace(*SWEEP_RANGE, SWEEP_STEPS)
@@ -346,7 +346,7 @@ def build(data: ReportData) -> Section:
     rows = table1_rows(data)
     sec.sub("Table 1")
     if rows is None:
-        unavailable(sec, "Table 1", "ftvib.table1")
+        unavailable(sec, "Table 1", "ftvib.paper.table1")
     else:
         _table1(sec, data, rows)
     sec.sub("Influence lines")

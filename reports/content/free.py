@@ -1,10 +1,10 @@
 """Report section "Free vibration": frequency tables (Eqs. 7, 11, 12-13) and mode shapes (14, 15).
 
 No equation of the paper is implemented here.  The vertical frequencies are Eq. (7)
-(:func:`ftvib.frequencies.vertical_frequencies`); the coupled ones come by two routes that
+(:func:`ftvib.free.frequencies.vertical_frequencies`); the coupled ones come by two routes that
 share no code path below the derivation: the closed form (Eq. 11 at ``rho = i n pi / l``)
 and the roots of the 8x8 boundary determinant of Eqs. (12)-(13)
-(:func:`ftvib.determinant.find_roots`), both in mpmath at :data:`DIGITS` digits; the table
+(:func:`ftvib.free.determinant.roots.find_roots`), both in mpmath at :data:`DIGITS` digits; the table
 states the number of digits on which they agree.  The orthogonality (15) of the
 determinant's null-vector modes is checked numerically.
 """
@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ftvib.free.determinant.modes import energy_branch
 from ftvib.reports.content.base import (
     ReportData,
     Section,
@@ -36,9 +37,9 @@ COUPLED_COUNT = 6
 
 def coupled_results(data: ReportData) -> dict[str, Any] | None:
     """Closed-form and determinant frequencies of the coupled modes (memoised), or None."""
-    freq = optional_module("ftvib.frequencies")
-    det = optional_module("ftvib.determinant")
-    shapes = optional_module("ftvib.mode_shapes")
+    freq = optional_module("ftvib.free.frequencies")
+    det = optional_module("ftvib.free.determinant.roots")
+    shapes = optional_module("ftvib.free.determinant.modes")
 
     def closed() -> Any:
         return freq.coupled_frequencies(data.beam, COUPLED_COUNT, DIGITS)  # type: ignore[union-attr]
@@ -97,8 +98,6 @@ def _coupled(sec: Section, data: ReportData, res: dict[str, Any], freq: Any) -> 
     dets = res["determinant"]
     det_rows: list[Any] = [None] * len(closed)
     if dets is not None:
-        from ftvib.mode_shapes import energy_branch
-
         det_rows = [(m, *energy_branch(m, data.beam)) for m in dets]
     rows = []
     worst = 50
@@ -170,7 +169,7 @@ def _coupled(sec: Section, data: ReportData, res: dict[str, Any], freq: Any) -> 
 
 
 def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
-    ortho = optional_module("ftvib.orthogonality")
+    ortho = optional_module("ftvib.free.orthogonality")
     if ortho is None:
         return
     import numpy as np
@@ -192,9 +191,9 @@ def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
 def build(data: ReportData) -> Section:
     """The free-vibration section."""
     sec = Section("free", TITLE)
-    freq = optional_module("ftvib.frequencies")
+    freq = optional_module("ftvib.free.frequencies")
     if freq is None:
-        unavailable(sec, "The frequency tables", "ftvib.frequencies")
+        unavailable(sec, "The frequency tables", "ftvib.free.frequencies")
         return sec
     sec.para(
         "The vertical modes are uncoupled from the lateral-torsional ones (Eq. 5a).  The "
@@ -209,6 +208,6 @@ def build(data: ReportData) -> Section:
         if data.beam.zM == 0.0:
             sec.para("With $z_M = 0$ Eq. (8) is singular; the determinant route is not used.")
         else:
-            unavailable(sec, "The determinant route", "ftvib.determinant")
+            unavailable(sec, "The determinant route", "ftvib.free.determinant")
     _coupled(sec, data, res, freq)
     return sec

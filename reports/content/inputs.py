@@ -2,17 +2,17 @@
 
 No equation of the paper is implemented here.  Each beam quantity is listed with its
 symbol, its value in the paper's technical units (kp, m, s) and in SI; the quantities the
-paper does not print (:data:`ftvib.model.ASSUMED_FIELDS`, E and G) are marked as
+paper does not print (:data:`ftvib.model.beam.ASSUMED_FIELDS`, E and G) are marked as
 assumptions.  The load cases are those of the paper's Sec. 3.2 / Table 1.
 """
 
 from __future__ import annotations
 
 from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS
-from ftvib.model import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
+from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
+from ftvib.model.units import SI_UNITS, registry
 from ftvib.reports.content.base import ReportData, Section, sci, unit_text
 from ftvib.reports.content.mathfmt import paper_latex
-from ftvib.units import SI_UNITS, registry
 
 #: The load cases of the paper's Sec. 3.2: (P in kp, speeds in m/s); e = 1 and 2 m each.
 PAPER_LOADS: tuple[tuple[float, tuple[float, ...]], ...] = (

@@ -1,6 +1,6 @@
 """Report section "Parametric study": the paper's Fig. 3 and its quoted changes (Sec. 3.1).
 
-No equation of the paper is implemented here.  :func:`ftvib.parametric.fig3_study` gives
+No equation of the paper is implemented here.  :func:`ftvib.free.parametric.fig3_study` gives
 the first three coupled frequencies ``omega_sigma_i`` (Eq. 11, closed form) as each of
 ``Jz, Jd, CM, m, ThetaM`` varies with the other four at their basic values; the figure has
 one panel per parameter, and a table lists the change of each frequency over the range
@@ -66,7 +66,7 @@ def _mathtext_unit(unit: str) -> str:
 
 
 def figure3(study: dict[str, Any]) -> Figure:
-    """The five-panel Fig. 3 from a :func:`ftvib.parametric.fig3_study` result."""
+    """The five-panel Fig. 3 from a :func:`ftvib.free.parametric.fig3_study` result."""
     params = list(study)
     series: list[dict[str, Any]] = []
     powers = {name: axis_power(study[name].values) for name in params}
@@ -122,9 +122,9 @@ def figure3(study: dict[str, Any]) -> Figure:
 def build(data: ReportData) -> Section:
     """The parametric-study section."""
     sec = Section("parametric", TITLE)
-    par = optional_module("ftvib.parametric")
+    par = optional_module("ftvib.free.parametric")
     if par is None:
-        unavailable(sec, "The parametric study (Fig. 3)", "ftvib.parametric")
+        unavailable(sec, "The parametric study (Fig. 3)", "ftvib.free.parametric")
         return sec
     study = data.step(
         f"parametric study, Fig. 3 ({STEPS} points per parameter)",

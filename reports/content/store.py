@@ -21,8 +21,13 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from ftvib.config import Config
-from ftvib.derivation.store import atomic_write_bytes, cache_root
+import ftvib
+import ftvib.codegen
+import ftvib.derivation  # the package only (no SymPy): its folder enters the key
+import ftvib.reports
+import ftvib.templates
+from ftvib.cache import atomic_write_bytes, cache_root
+from ftvib.input.config import Config
 from ftvib.reports.content.base import Section
 from ftvib.reports.figcache import enabled, spec_figure
 
@@ -93,12 +98,6 @@ def section_from_json(text: str) -> Section:
 
 
 def _stage_dirs() -> list[Path]:
-    import ftvib
-    import ftvib.codegen
-    import ftvib.derivation
-    import ftvib.reports
-    import ftvib.templates
-
     mods = (ftvib, ftvib.derivation, ftvib.codegen, ftvib.reports, ftvib.templates)
     return sorted({Path(m.__file__).resolve().parent for m in mods})  # type: ignore[arg-type]
 

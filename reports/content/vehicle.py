@@ -14,11 +14,13 @@ from typing import Any
 
 import numpy as np
 
-from ftvib.damping import describe
+from ftvib.forced.damping import describe
 from ftvib.reports.content.base import ReportData, Section, sci
 from ftvib.reports.content.forced import SCALE, SYMBOL, history_spec, sampled
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
+from ftvib.vehicle.compare import compare
+from ftvib.vehicle.integrate import DEFAULT_MODES, vehicle_response
 
 #: The section's title.
 TITLE = "Beyond the paper: a sprung-mass vehicle"
@@ -28,9 +30,6 @@ PLOT_POINTS = 600
 
 
 def _compute(data: ReportData) -> Any:
-    from ftvib.vehicle.compare import compare
-    from ftvib.vehicle.integrate import DEFAULT_MODES, vehicle_response
-
     vin = data.config.vehicle
     resp = vehicle_response(
         data.beam,

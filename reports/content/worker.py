@@ -19,8 +19,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ftvib.config import Config, parse_config
+import ftvib
+from ftvib.input.config import Config, parse_config
 from ftvib.reports.content.base import ReportData, Section
+from ftvib.reports.content.sections import build_section
+from ftvib.reports.content.store import section_from_json, section_to_json
 
 #: Environment variable that turns the second process off.
 PARALLEL_ENV = "FTVIB_REPORT_PARALLEL"
@@ -41,8 +44,6 @@ class Worker:
 
     def join(self) -> list[Section] | None:
         """Wait for the worker; its sections in order, or None if it failed."""
-        from ftvib.reports.content.store import section_from_json
-
         try:
             status = self.proc.wait()
             out = self.folder / "out.json"
@@ -66,8 +67,6 @@ def start(config: Config, names: list[str]) -> Worker | None:
         json.dumps({"text": config.source_text, "name": config.source_name, "sections": names}),
         encoding="utf-8",
     )
-    import ftvib
-
     root = str(Path(ftvib.__file__).resolve().parent.parent)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([root, os.environ.get("PYTHONPATH", "")])}
     with open(folder / "stderr.txt", "wb") as err:
@@ -89,9 +88,6 @@ def start(config: Config, names: list[str]) -> Worker | None:
 
 def main(argv: list[str]) -> int:
     """Worker entry point: ``IN OUT``."""
-    from ftvib.reports.content import build_section
-    from ftvib.reports.content.store import section_to_json
-
     src, out = Path(argv[0]), Path(argv[1])
     doc = json.loads(src.read_text(encoding="utf-8"))
     config = parse_config(doc["text"], doc["name"])

@@ -2,7 +2,7 @@
 
 Coverage: the example parses with ``[section]``, ``[damping]``, ``[loads]`` and
 ``[vehicle]``, and its beam is the one computed from ``[section]``; every command that
-reads an input file runs on it (in-process through ``ftvib.cli.main``, small ``--modes``)
+reads an input file runs on it (in-process through ``ftvib.cli.main.main``, small ``--modes``)
 and the damped ones record the config's damping; the four optional report sections build
 without failures on the section's beam and say that they use the damping.  The full report
 (``ftvib report``, about 100 s on 2 cores) is the slow test at the end.  ``ftvib audit``
@@ -20,9 +20,9 @@ from pathlib import Path
 import pytest
 from cli_tools import run
 
-from ftvib.config import load_config
-from ftvib.crosssection import parse_section
-from ftvib.model import paper_beam
+from ftvib.input.config import load_config
+from ftvib.input.section import parse_section
+from ftvib.model.beam import paper_beam
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "bridge_all_features.toml"
 F = str(EXAMPLE)

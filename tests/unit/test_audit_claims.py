@@ -19,8 +19,8 @@ from ftvib.audit.cases import LoadCases
 from ftvib.audit.claims import CLAIMS, FAILS, HOLDS, UNCHECKED, check_claim, check_claims
 from ftvib.audit.context import Claim, ClaimContext, Outcome
 from ftvib.audit.freqstudy import FrequencyStudy
-from ftvib.audit.printed import load_table1
-from ftvib.model import Beam, paper_beam
+from ftvib.model.beam import Beam, paper_beam
+from ftvib.paper.printed_table1 import load_table1
 
 #: The paper's extracted text (outside the repository; the quote test skips without it).
 PAPER_TEXT = Path("/work/shared/seed/000_779494949905165f.txt")

@@ -16,8 +16,8 @@ import pytest
 import ftvib.audit
 from ftvib.audit.cases import LoadCases
 from ftvib.audit.findings import AuditReport, run_audit
-from ftvib.cli import main
-from ftvib.model import Beam, paper_beam
+from ftvib.cli.main import main
+from ftvib.model.beam import Beam, paper_beam
 
 
 def synthetic(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from ftvib.audit.consistency import check_consistency, load_scale
-from ftvib.audit.printed import COLUMNS, PrintedTable, _half_unit, load_table1, parse_table
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, _half_unit, load_table1, parse_table
 
 
 def lawful_table() -> PrintedTable:

@@ -11,7 +11,7 @@ import numpy as np
 
 from ftvib.audit.cases import LoadCases
 from ftvib.audit.dependencies import numeric_dependencies, symbolic_dependencies
-from ftvib.model import Beam, paper_beam
+from ftvib.model.beam import Beam, paper_beam
 
 
 def test_symbolic_dependencies_from_derivation() -> None:

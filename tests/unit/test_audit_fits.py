@@ -20,9 +20,9 @@ from ftvib.audit.cases import LoadCases, at_cases, cases_of
 from ftvib.audit.explain import column_verdicts, numeral, one_digit_edits
 from ftvib.audit.fits import fit_columns, fit_parameter
 from ftvib.audit.minimise import golden_section
-from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
-from ftvib.model import Beam, paper_beam
-from ftvib.units import KP
+from ftvib.model.beam import Beam, paper_beam
+from ftvib.model.units import KP
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, load_table1
 
 
 def synthetic(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:

@@ -22,10 +22,10 @@ from ftvib.audit.consistency import check_consistency
 from ftvib.audit.dependencies import numeric_dependencies, symbolic_dependencies
 from ftvib.audit.explain import column_verdicts
 from ftvib.audit.fits import fit_columns
-from ftvib.audit.printed import COLUMNS, PrintedTable, load_table1
 from ftvib.audit.tablemodel import response_model
 from ftvib.audit.variants import VARIANTS, compute_variant
-from ftvib.model import Beam, paper_beam
+from ftvib.model.beam import Beam, paper_beam
+from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, load_table1
 
 MODEL = response_model(modes=4)
 

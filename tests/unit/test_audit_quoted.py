@@ -12,9 +12,9 @@ import pytest
 from ftvib.audit.claims import _range_free
 from ftvib.audit.context import ClaimContext
 from ftvib.audit.freqstudy import FrequencyStudy
-from ftvib.audit.printed import load_table1
 from ftvib.audit.quoted import changes_at, match_first
-from ftvib.model import paper_beam
+from ftvib.model.beam import paper_beam
+from ftvib.paper.printed_table1 import load_table1
 
 BEAM = paper_beam()
 

@@ -4,7 +4,7 @@ Coverage: ``config --show`` prints TOML that reads back as the paper's bridge; `
 --check`` prints the beam in SI and technical units (text and JSON); ``cache path`` and
 ``cache clear`` act on ``FTVIB_CACHE_DIR`` and refuse ``/`` and the home folder; bad input
 files give exit status 2, exactly one line on stderr, no traceback and nothing on stdout,
-both in-process (``ftvib.cli.main``) and as a subprocess (``python -m ftvib``).
+both in-process (``ftvib.cli.main.main``) and as a subprocess (``python -m ftvib``).
 """
 
 from __future__ import annotations
@@ -17,10 +17,10 @@ from pathlib import Path
 
 import pytest
 
-import ftvib.commands.cache as cache_command
-from ftvib.cli import main
-from ftvib.config import default_config_text, load_config
-from ftvib.model import paper_beam
+import ftvib.cli.cache as cache_command
+from ftvib.cli.main import main
+from ftvib.input.config import default_config_text, load_config
+from ftvib.model.beam import paper_beam
 
 
 def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 from cli_tools import run
 
-from ftvib.config import default_config_text
+from ftvib.input.config import default_config_text
 
 LOADS = """
 [loads]

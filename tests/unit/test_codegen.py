@@ -17,8 +17,8 @@ import pytest
 
 from ftvib.codegen import kernel, kernel_path
 from ftvib.codegen.specs import SPECS
-from ftvib.model import paper_beam
-from ftvib.modes import beam_args
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import paper_beam
 
 BEAM = beam_args(paper_beam())
 
@@ -78,8 +78,8 @@ def test_generated_source_states_argument_order() -> None:
 def test_warm_cache_does_not_import_sympy() -> None:
     kernel("omega2_coupled")  # make sure it is cached
     code = (
-        "import sys; from ftvib.codegen import kernel; from ftvib.model import paper_beam;"
-        "from ftvib.modes import beam_args; kernel('omega2_coupled')(1, beam_args(paper_beam()));"
+        "import sys; from ftvib.codegen import kernel; from ftvib.model.beam import paper_beam;"
+        "from ftvib.free.sine_modes import beam_args; kernel('omega2_coupled')(1, beam_args(paper_beam()));"
         "print('sympy' in sys.modules)"
     )
     out = subprocess.run(

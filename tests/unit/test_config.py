@@ -1,4 +1,4 @@
-"""Unit tests of :mod:`ftvib.config`: TOML input files.
+"""Unit tests of :mod:`ftvib.input.config`: TOML input files.
 
 Coverage: the embedded default is the paper's bridge (Sec. 3.1) exactly, bit for bit, both
 directly and after ``config --show`` text is written to a file and read back;
@@ -16,7 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ftvib.config import (
+from ftvib.input.config import (
     DEFAULT_TITLE,
     MAX_FILE_BYTES,
     Config,
@@ -25,8 +25,8 @@ from ftvib.config import (
     load_config,
     parse_config,
 )
-from ftvib.errors import InputError
-from ftvib.model import BEAM_FIELDS, Beam, paper_beam
+from ftvib.model.beam import BEAM_FIELDS, Beam, paper_beam
+from ftvib.model.errors import InputError
 
 GOOD_LINES = {
     "span": '"50 m"',

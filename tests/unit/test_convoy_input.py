@@ -15,9 +15,9 @@ from pathlib import Path
 import pytest
 from cli_tools import run
 
-from ftvib.config import default_config_text, parse_config
-from ftvib.convoy_config import packaged_presets
-from ftvib.errors import InputError
+from ftvib.input.config import default_config_text, parse_config
+from ftvib.input.loads import packaged_presets
+from ftvib.model.errors import InputError
 
 KIP, FT = 4448.2216152605, 0.3048
 

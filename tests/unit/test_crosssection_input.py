@@ -7,7 +7,7 @@ overlapping and degenerate plates are refused with the field named; every kind o
 ``ftvib section`` prints text and JSON, refuses a file without ``[section]`` and says how
 to install sectionproperties when ``--check`` cannot run; the mass formulas and the
 neglected-coupling estimate (which at ``d = 0`` gives the frequencies of
-:func:`ftvib.modes.coupled_modes`).
+:func:`ftvib.free.sine_modes.coupled_modes`).
 """
 
 from __future__ import annotations
@@ -19,14 +19,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import ftvib.crosssection.fe_check as fe_check
-from ftvib.cli import main
-from ftvib.config import parse_config
+import ftvib.checks.section_fe as fe_check
+from ftvib.cli.main import main
 from ftvib.crosssection import ExtraMass, Plate, shapes, thin_walled_properties
 from ftvib.crosssection.mass import frequency_shift, mass_properties
-from ftvib.errors import InputError
-from ftvib.model import paper_beam
-from ftvib.modes import coupled_modes
+from ftvib.free.sine_modes import coupled_modes
+from ftvib.input.config import parse_config
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
 
 BEAM = '[beam]\nspan = "30 m"\nE = "210 GPa"\nG = "81 GPa"\n'
 GIRDER = """[section]

@@ -1,4 +1,4 @@
-"""Unit tests of :mod:`ftvib.damping`: the ``[damping]`` table, the ratios per mode, the CLI.
+"""Unit tests of :mod:`ftvib.forced.damping`: the ``[damping]`` table, the ratios per mode, the CLI.
 
 Coverage: every form of the table (ratio as number or percentage, Rayleigh pairs in Hz and
 rad/s, per-mode lists over a common ratio or over Rayleigh); coupled modes ranked by
@@ -15,10 +15,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ftvib.cli import main
-from ftvib.config import parse_config
-from ftvib.damping import Damping, damping_option, parse_damping
-from ftvib.errors import InputError
+from ftvib.cli.main import main
+from ftvib.forced.damping import Damping
+from ftvib.input.config import parse_config
+from ftvib.input.damping import damping_option, parse_damping
+from ftvib.model.errors import InputError
 
 CONFIG_HEAD = Path(__file__).parents[2].joinpath("ftvib", "data", "paper_bridge.toml").read_text()
 

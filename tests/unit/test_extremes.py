@@ -1,4 +1,4 @@
-"""Unit tests of :func:`ftvib.extremes.refine` on functions with known extremes.
+"""Unit tests of :func:`ftvib.forced.extremes.refine` on functions with known extremes.
 
 Coverage: an interior maximum and minimum found to rounding from a coarse grid; the result
 does not depend on the grid; boundary extremes are kept at the end of the window; a
@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ftvib.extremes import refine
+from ftvib.forced.extremes import refine
 
 OM = np.array([1.0, 1.7, 2.9])
 AMP = np.array([1.0, 0.3, 0.1])

@@ -1,4 +1,4 @@
-"""Unit tests of the Hermite elements and the FE driver's bookkeeping (:mod:`ftvib.fem`).
+"""Unit tests of the Hermite elements and the FE driver's bookkeeping (:mod:`ftvib.checks.beam_fe`).
 
 Coverage: shape functions (interpolation of cubics, nodal values), element matrices
 (symmetry, definiteness, rigid-body null space, exact integrals of polynomials), dof ordering
@@ -11,9 +11,8 @@ import numpy as np
 import pytest
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.errors import InputError
-from ftvib.fem import FemResult, fem_extremes, fem_matrices, fem_response, fem_static
-from ftvib.fem_assembly import (
+from ftvib.checks.beam_fe import FemResult, fem_extremes, fem_matrices, fem_response, fem_static
+from ftvib.checks.fe_assembly import (
     bending_stiffness,
     consistent_mass,
     constrained_dofs,
@@ -22,6 +21,7 @@ from ftvib.fem_assembly import (
     interpolation_rows,
     slope_matrix,
 )
+from ftvib.model.errors import InputError
 
 H = 1.7  # an element length that is not 1, so that h-scaling errors show
 

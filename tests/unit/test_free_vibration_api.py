@@ -3,7 +3,7 @@
 Coverage: option validation (``count``, ``digits``, ``method``), digit strings, canonical
 order of the characteristic roots, the phase-normalised determinant changing sign at a
 root, the phase count, the Fig. 3 ranges and ``hold="CS"``, the sweep's JSON/CSV writers
-and that ``import ftvib.frequencies`` / ``ftvib.determinant`` does not import SymPy.
+and that ``import ftvib.free.frequencies`` / ``ftvib.free.determinant`` does not import SymPy.
 """
 
 from __future__ import annotations
@@ -16,19 +16,20 @@ import mpmath
 import numpy as np
 import pytest
 
-from ftvib.determinant import characteristic_roots, mp_beam, normalised_determinant, phase_count
-from ftvib.errors import InputError
-from ftvib.frequencies import coupled_frequencies, format_digits, vertical_frequencies
-from ftvib.model import paper_beam
-from ftvib.modes import beam_args
-from ftvib.parametric import (
+from ftvib.free.determinant.matrix import characteristic_roots, mp_beam, normalised_determinant
+from ftvib.free.determinant.roots import phase_count
+from ftvib.free.frequencies import coupled_frequencies, format_digits, vertical_frequencies
+from ftvib.free.parametric import (
     FIG3_PARAMETERS,
     default_range,
     fig3_study,
     study_to_json,
     sweep,
 )
-from ftvib.units import KP
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
 
 
 @pytest.mark.parametrize("count", [0, -1, 1001, 2.0, True, "3"])
@@ -138,8 +139,8 @@ def test_sweep_csv_has_a_row_per_value() -> None:
 
 def test_import_does_not_load_sympy() -> None:
     code = (
-        "import sys, ftvib.frequencies, ftvib.determinant, ftvib.parametric, "
-        "ftvib.orthogonality, ftvib.commands.frequencies, ftvib.commands.sweep; "
+        "import sys, ftvib.free.frequencies, ftvib.free.determinant, ftvib.free.parametric, "
+        "ftvib.free.orthogonality, ftvib.cli.frequencies, ftvib.cli.sweep; "
         "print('sympy' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

@@ -17,10 +17,10 @@ from pathlib import Path
 import mpmath
 import pytest
 
-from ftvib.cli import main
-from ftvib.config import beam_to_toml
-from ftvib.model import paper_beam
-from ftvib.units import KP
+from ftvib.cli.main import main
+from ftvib.input.config import beam_to_toml
+from ftvib.model.beam import paper_beam
+from ftvib.model.units import KP
 
 
 def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

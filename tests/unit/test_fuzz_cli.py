@@ -1,6 +1,6 @@
 """Hostile input to every CLI command and option: a valid result or one clean error line.
 
-The contract (:mod:`ftvib.cli`): exit status 0 with a result, or exit status 2 with exactly
+The contract (:mod:`ftvib.cli.main`): exit status 0 with a result, or exit status 2 with exactly
 one line on stderr, ``ftvib: error: <field>: <problem>``, nothing on stdout and no
 traceback; never a warning, never a traceback, never another status.
 
@@ -14,7 +14,7 @@ traceback; never a warning, never a traceback, never another status.
   of options and values per command, plus stray tokens.
 * a few subprocess runs of ``python -m ftvib`` (the real entry point, real argv bytes).
 
-Everything runs in-process through :func:`ftvib.cli.main` in a scratch folder, with the
+Everything runs in-process through :func:`ftvib.cli.main.main` in a scratch folder, with the
 session-wide kernel cache (``cache clear`` gets a private cache).  Runtime is bounded: the
 valid values are small (a few modes, counts and steps); the 8x8 determinant gets a small
 ``--count``/``--digits``; ``report`` is fuzzed through its argument errors only (a valid
@@ -38,8 +38,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from physical import examples
 
-from ftvib.cli import build_parser, main
-from ftvib.config import default_config_text
+from ftvib.cli.main import build_parser, main
+from ftvib.input.config import default_config_text
 
 #: A cheap valid invocation of each command (fuzzed options are appended: the last wins).
 BASE: dict[str, list[str]] = {

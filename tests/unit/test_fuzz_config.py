@@ -2,17 +2,17 @@
 
 Properties (hypothesis, fixed seed, bounded):
 
-* :func:`ftvib.units.parse_quantity` on arbitrary text, and on text built from a grammar of
+* :func:`ftvib.model.units.parse_quantity` on arbitrary text, and on text built from a grammar of
   numbers (finite, huge, tiny, non-finite, malformed) and unit expressions (known units,
   powers, products, arithmetic, unknown names), returns a finite float or raises
   :class:`InputError` naming the field, quickly (pint evaluates arithmetic: an exponent
   tower must not hang);
-* :func:`ftvib.config.parse_config` on mutated input files (a value replaced by hostile
+* :func:`ftvib.input.config.parse_config` on mutated input files (a value replaced by hostile
   text, keys added, removed, renamed or retyped, tables added, text spliced) and on
-  arbitrary text, and :func:`ftvib.config.load_config` on arbitrary bytes, return a config
+  arbitrary text, and :func:`ftvib.input.config.load_config` on arbitrary bytes, return a config
   or raise :class:`InputError`;
 * every config that loads gives frequencies that are finite and positive, or an
-  :class:`InputError` (the guards of :mod:`ftvib.guarded`): absurd magnitudes are never
+  :class:`InputError` (the guards of :mod:`ftvib.free.closed_form`): absurd magnitudes are never
   turned into NaN, inf or 0.
 """
 
@@ -28,11 +28,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from physical import examples
 
-from ftvib.config import default_config_text, load_config, parse_config
-from ftvib.errors import InputError
-from ftvib.frequencies import coupled_frequencies, vertical_frequencies
-from ftvib.model import BEAM_FIELDS
-from ftvib.units import DIMENSIONS, parse_quantity
+from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
+from ftvib.input.config import default_config_text, load_config, parse_config
+from ftvib.model.beam import BEAM_FIELDS
+from ftvib.model.errors import InputError
+from ftvib.model.units import DIMENSIONS, parse_quantity
 
 KINDS = sorted(DIMENSIONS)
 

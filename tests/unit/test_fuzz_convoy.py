@@ -2,9 +2,9 @@
 
 Properties (hypothesis, fixed seed via the ``ci`` profile, bounded):
 
-* :func:`ftvib.convoy.parse_loads` on tables built from valid and invalid keys and hostile
+* :func:`ftvib.input.loads.parse_loads` on tables built from valid and invalid keys and hostile
   values (bare numbers, wrong units, non-finite and huge quantities, wrong TOML types)
-  returns a :class:`ftvib.convoy.Convoy` or raises :class:`InputError` whose field starts
+  returns a :class:`ftvib.loads.axles.Convoy` or raises :class:`InputError` whose field starts
   with ``loads``;
 * every parsed convoy has axles with finite loads > 0 and offsets >= 0, the front axle at
   offset 0, and its response at midspan (8 half-wave numbers) is finite or refused with an
@@ -19,9 +19,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ftvib import paper_beam
-from ftvib.convoy import Convoy, parse_loads
-from ftvib.convoy_response import convoy_response
-from ftvib.errors import InputError
+from ftvib.input.loads import parse_loads
+from ftvib.loads.axles import Convoy
+from ftvib.loads.response import convoy_response
+from ftvib.model.errors import InputError
 
 quantity = st.one_of(
     st.sampled_from(["110 kN", "1.2 m", "0 m", "20 m/s", "-3 m", "1e300 m", "nan m", "5 s", "kN"]),

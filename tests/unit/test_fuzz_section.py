@@ -3,7 +3,7 @@
 Properties (hypothesis, fixed seed, bounded): a shape table with one value replaced by
 hostile text or a TOML value of another type, and random plate sets (mirrored or not,
 any magnitudes) either load, with finite properties and ``Beam`` fields, or raise
-:class:`~ftvib.errors.InputError` naming a ``section`` field.
+:class:`~ftvib.model.errors.InputError` naming a ``section`` field.
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from physical import examples
 
-from ftvib.config import parse_config
-from ftvib.errors import InputError
+from ftvib.input.config import parse_config
+from ftvib.model.errors import InputError
 
 BEAM = '[beam]\nspan = "30 m"\nE = "210 GPa"\nG = "81 GPa"\n'
 KEYS = {

@@ -1,4 +1,4 @@
-"""Unit tests of :mod:`ftvib.influence` (data for the paper's Figs. 4-12).
+"""Unit tests of :mod:`ftvib.forced.influence` (data for the paper's Figs. 4-12).
 
 Coverage: the figure cases transcribe the captions (loads, eccentricities, speeds, plotted
 responses, line styles); the ``own`` abscissa runs each load over the span; the ``slowest``
@@ -11,11 +11,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ftvib.errors import InputError
-from ftvib.influence import LINESTYLES, influence_lines, paper_figure_cases
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.response import moving_load_response
-from ftvib.units import KP
+from ftvib.forced.influence import LINESTYLES, influence_lines, paper_figure_cases
+from ftvib.forced.response import moving_load_response
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
 
 
 def test_figure_cases_from_captions() -> None:

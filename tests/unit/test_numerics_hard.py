@@ -5,7 +5,7 @@ References: the same formulas evaluated in mpmath at 40 digits (the kernels' mpm
 
 Coverage:
 
-* the closed form (Eqs. 7, 11, mode vectors) inside the envelope of :mod:`ftvib.guarded`,
+* the closed form (Eqs. 7, 11, mode vectors) inside the envelope of :mod:`ftvib.free.closed_form`,
   corners included and ``n`` up to 1e6, agrees with mpmath to 1e-12 *without* the mpmath
   fallback; arbitrary inputs over 600 decades are either exact or refused with
   :class:`InputError` (never NaN, inf, 0 or a wrong finite number);
@@ -18,7 +18,7 @@ Coverage:
   overflows for the unused basis;
 * exact resonance and speeds within 1e-12 of it: accurate, and continuous across it;
 * speeds far above the critical one: accurate up to 1e6 m/s, refused (rounding noise)
-  beyond the bound of :mod:`ftvib.rounding`;
+  beyond the bound of :mod:`ftvib.forced.error_bound`;
 * long free-vibration tails and very slow loads: accurate, refused where the phase
   ``omega t`` is noise; the rounding bound is never below the actual error.
 """
@@ -38,16 +38,16 @@ from mpref import mp_history
 from physical import beams, examples, log_uniform
 from sections import plate_girder
 
-import ftvib.guarded as guarded
+import ftvib.free.closed_form as guarded
 from ftvib.codegen import kernel
-from ftvib.determinant import UnresolvedError, find_roots
-from ftvib.errors import InputError
-from ftvib.frequencies import coupled_frequencies
-from ftvib.model import Beam, MovingLoad, paper_beam
-from ftvib.modes import beam_args, coupled_modes, vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.rounding import MAX_RELATIVE_ROUNDING, rounding_bounds
-from ftvib.series import modal_series
+from ftvib.forced.error_bound import MAX_RELATIVE_ROUNDING, rounding_bounds
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.series import modal_series
+from ftvib.free.determinant.roots import UnresolvedError, find_roots
+from ftvib.free.frequencies import coupled_frequencies
+from ftvib.free.sine_modes import beam_args, coupled_modes, vertical_omegas
+from ftvib.model.beam import Beam, MovingLoad, paper_beam
+from ftvib.model.errors import InputError
 
 KP = 9.80665
 TINY = float(np.finfo(float).tiny)
@@ -142,7 +142,7 @@ def envelope_beams(draw: st.DrawFn) -> Beam:
 @settings(max_examples=examples(150))
 @given(envelope_beams(), st.sampled_from([1.0, 2.0, 7.0, 1e3, 1e5, 1e6]))
 def test_inside_the_envelope_doubles_are_exact_without_fallback(beam: Beam, n: float) -> None:
-    """The claim of ftvib.guarded: inside the envelope the double-precision kernels (no
+    """The claim of ftvib.free.closed_form: inside the envelope the double-precision kernels (no
     mpmath fallback) agree with mpmath to 1e-12."""
     with (
         mock.patch.object(guarded, "_fallback_coupled", side_effect=AssertionError("fallback")),
@@ -319,7 +319,7 @@ def check_history(
     beam: Beam, load: MovingLoad, modes: int, t_after: float = 0.0, tol: float = 1e-12
 ) -> None:
     """The double history agrees with the mpmath series to ``tol`` of each quantity's
-    largest value, and the actual error is below the bound of ftvib.rounding."""
+    largest value, and the actual error is below the bound of ftvib.forced.error_bound."""
     resp = moving_load_response(beam, load, modes=modes, t_after_exit=t_after)
     idx = np.linspace(0, resp.t.size - 1, 21).astype(int)
     ref = mp_history(beam, load, resp.x, modes, resp.t[idx].tolist())
@@ -399,7 +399,7 @@ def test_histories_too_long_for_doubles_are_refused(speed: float, t_after: float
     st.sampled_from([0.0, 3.0]),
 )
 def test_rounding_bound_covers_the_actual_error(beam: Beam, speed: float, t_after: float) -> None:
-    """The a-priori bound of ftvib.rounding is never below the actual error (any beam)."""
+    """The a-priori bound of ftvib.forced.error_bound is never below the actual error (any beam)."""
     try:
         check_history(beam, MovingLoad(P_PAPER, 0.7, speed), 8, t_after, tol=1e-6)
     except InputError as exc:

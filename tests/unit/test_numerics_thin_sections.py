@@ -4,7 +4,7 @@ A tee's warping constant is only its secondary (through-thickness) warping, so `
 zM^2 Jz``: the modal stiffness ``K22 = (l/2) k^2 (E CM k^2 + E Jz zM^2 k^2 + G Jd)`` is
 dominated by a term that the coupling ``K12^2 / K11`` cancels exactly.  Forming ``det K =
 K11 K22 - K12^2`` in doubles lost up to ``log10(zM^2 Jz / CM)`` digits (measured: 13.2 digits
-left for the tee below, 12.0 for the thin tee); :mod:`ftvib.static` now uses the derived
+left for the tee below, 12.0 for the thin tee); :mod:`ftvib.forced.static` now uses the derived
 ``K^-1 (0, 1) = (-zM, 1) / S`` with ``S = (l/2) k^2 (E CM k^2 + G Jd)`` (kernel
 ``torque_flex``).  The sections come from :mod:`ftvib.crosssection` (plates in m).  The
 references are the generated kernels' mpmath backend at 40-50 digits (:mod:`mpref` for the
@@ -22,13 +22,13 @@ from mpref import mp_history
 from ftvib.codegen import kernel
 from ftvib.crosssection import section_input, shapes
 from ftvib.derivation.results import load
-from ftvib.frequencies import coupled_frequencies
-from ftvib.model import Beam, MovingLoad
-from ftvib.modes import beam_args, coupled_modes
-from ftvib.response import moving_load_response
-from ftvib.rounding import rounding_bounds
-from ftvib.series import modal_series
-from ftvib.static import _coefficients, static_response
+from ftvib.forced.error_bound import rounding_bounds
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.series import modal_series
+from ftvib.forced.static import _coefficients, static_response
+from ftvib.free.frequencies import coupled_frequencies
+from ftvib.free.sine_modes import beam_args, coupled_modes
+from ftvib.model.beam import Beam, MovingLoad
 
 
 def _beam(shape: str, plates: list, span: float = 20.0) -> Beam:
@@ -161,7 +161,7 @@ def test_moving_load_response_against_mpmath(name: str, speed: float) -> None:
         got, want = getattr(resp, q)[idx], np.array(ref[q])
         err = np.max(np.abs(got - want))
         # 1e-12 of the largest value, as tests/unit/test_numerics_hard.py (measured at most
-        # 5e-15), and within the a-priori bound of ftvib.rounding.
+        # 5e-15), and within the a-priori bound of ftvib.forced.error_bound.
         assert err <= 1e-12 * np.max(np.abs(want)), q
         assert err <= bound[q][0] * (load.P if q == "w" else load.e * load.P), q
 

@@ -2,7 +2,7 @@
 
 Coverage:
 
-* :func:`ftvib.derivation.store.atomic_write_text` / ``_bytes``: a failure in the rename,
+* :func:`ftvib.cache.atomic_write_text` / ``_bytes``: a failure in the rename,
   in the middle of writing (an unencodable character), or an interrupt (Ctrl-C) leaves the
   previous file byte for byte and no temporary file; the new file has the usual mode;
 * every CLI option that writes a file (``--csv`` of ``sweep``, ``response``,
@@ -32,13 +32,14 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from ftvib.cli import main
+from ftvib import cache as store
+from ftvib.cache import atomic_write_bytes, atomic_write_text
+from ftvib.cli.main import main
 from ftvib.codegen import cache as kcache
 from ftvib.codegen import kernel, kernel_path
-from ftvib.derivation import results, store
-from ftvib.derivation.store import atomic_write_bytes, atomic_write_text
-from ftvib.model import paper_beam
-from ftvib.modes import beam_args
+from ftvib.derivation import results
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import paper_beam
 
 BEAM = beam_args(paper_beam())
 OLD = "previous output\n"

@@ -35,14 +35,14 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from physical import beams, examples, loads, log_uniform
 
-from ftvib.config import beam_to_toml, parse_config
-from ftvib.fem import fem_response, fem_static
-from ftvib.frequencies import coupled_frequencies, vertical_frequencies
-from ftvib.model import BEAM_FIELDS, Beam, MovingLoad
-from ftvib.modes import coupled_modes, vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.static import static_response
-from ftvib.units import KP, SI_UNITS, registry
+from ftvib.checks.beam_fe import fem_response, fem_static
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.static import static_response
+from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
+from ftvib.free.sine_modes import coupled_modes, vertical_omegas
+from ftvib.input.config import beam_to_toml, parse_config
+from ftvib.model.beam import BEAM_FIELDS, Beam, MovingLoad
+from ftvib.model.units import KP, SI_UNITS, registry
 
 MODES = 8  # half-wave numbers: enough for the properties, fast
 #: A vehicle's eccentricity: 0, or 1 cm to 3 m either side (tinier values give results near
@@ -73,7 +73,7 @@ def test_response_is_linear_in_P(beam: Beam, load: MovingLoad, alpha: float) -> 
         # 1e-12: one extra rounding per sample (P times the unit-load history).
         assert close(getattr(scaled, q), alpha * getattr(base, q)), q
         # The maximum of alpha q is alpha times the max (alpha > 0) or min (alpha < 0) of q;
-        # 1e-9: both extremes are refined to about that (ftvib.extremes).
+        # 1e-9: both extremes are refined to about that (ftvib.forced.extremes).
         source = base.extremes[q]["max" if alpha > 0 else "min"].value
         scale = max(abs(base.extremes[q]["max"].value), abs(base.extremes[q]["min"].value))
         assert abs(scaled.extremes[q]["max"].value - alpha * source) <= 1e-9 * abs(alpha) * scale

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from ftvib.config import load_config
+from ftvib.input.config import load_config
 from ftvib.reports.content import check
 from ftvib.reports.content.base import ReportData
 

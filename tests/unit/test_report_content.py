@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from ftvib import cli
+from ftvib.cli import main as cli
 from ftvib.derivation import symbols as dsym
 from ftvib.reports import ContextError, normalize_context, render_html, render_tex
 from ftvib.reports import command as cmd
@@ -277,7 +277,7 @@ def test_section_json_round_trip_keeps_tuples_and_figures() -> None:
 
 
 def test_worker_builds_a_section_like_this_process() -> None:
-    from ftvib.config import load_config
+    from ftvib.input.config import load_config
     from ftvib.reports.content import build_section, worker
     from ftvib.reports.content.base import ReportData
     from ftvib.reports.content.store import section_to_json
@@ -296,7 +296,7 @@ def test_a_failing_section_says_so_and_the_command_exits_1(
 ) -> None:  # type: ignore[no-untyped-def]
     import types
 
-    import ftvib.reports.content as content
+    import ftvib.reports.content.sections as sections
 
     broken = types.ModuleType("broken")
     broken.TITLE = "Broken"  # type: ignore[attr-defined]
@@ -306,8 +306,8 @@ def test_a_failing_section_says_so_and_the_command_exits_1(
 
     broken.build = build  # type: ignore[attr-defined]
     with monkeypatch.context() as m:
-        m.setattr(content.importlib, "import_module", lambda name: broken)
-        failed = content.build_section("broken", None)  # type: ignore[arg-type]
+        m.setitem(sections.MODULES, "broken", broken)
+        failed = sections.build_section("broken", None)  # type: ignore[arg-type]
     assert failed.title == "Broken"
     assert failed.failures and failed.failures[0].startswith("ZeroDivisionError: division by zero")
     assert "could not be computed" in failed.blocks[0]["text"]

@@ -3,7 +3,7 @@ figures are built (regression of the section's structure, numbers checked elsewh
 
 from __future__ import annotations
 
-from ftvib.config import default_config_text, parse_config
+from ftvib.input.config import default_config_text, parse_config
 from ftvib.reports.content import active_sections
 from ftvib.reports.content import convoy as section
 from ftvib.reports.content.base import ReportData

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import ftvib.reports.content.crosssection as content
-from ftvib.config import load_config
+from ftvib.input.config import load_config
 from ftvib.reports.content import active_sections
 from ftvib.reports.content.base import ReportData
 from ftvib.reports.content.store import section_from_json, section_to_json

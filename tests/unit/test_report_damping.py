@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ftvib.config import parse_config
+from ftvib.input.config import parse_config
 from ftvib.reports.content import damping
 from ftvib.reports.content.base import ReportData
 

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from ftvib.errors import InputError
+from ftvib.model.errors import InputError
 from ftvib.reports import (
     MARKER,
     ContextError,

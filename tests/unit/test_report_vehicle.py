@@ -3,7 +3,7 @@
 Coverage: the section is active only with a ``[vehicle]`` table; it builds without
 failures for a small case (3 half-wave numbers), with the vehicle-data and extremes tables,
 two figures, a summary line, and the damping note when ``[damping]`` is present (checked
-through a stand-in :class:`ftvib.damping.Damping`, since ``[damping]`` is another feature);
+through a stand-in :class:`ftvib.forced.damping.Damping`, since ``[damping]`` is another feature);
 the section renders to HTML; with damping, the text says that the moving force compared
 is the damped closed form.
 """
@@ -14,8 +14,8 @@ import dataclasses
 
 from vehicle_tools import table
 
-from ftvib.config import parse_config
-from ftvib.damping import Damping
+from ftvib.forced.damping import Damping
+from ftvib.input.config import parse_config
 from ftvib.reports import render_html
 from ftvib.reports.content import active_sections
 from ftvib.reports.content import vehicle as section

@@ -1,7 +1,7 @@
-"""Unit tests of :mod:`ftvib.series` (the modal terms of Eqs. 17-19).
+"""Unit tests of :mod:`ftvib.forced.series` (the modal terms of Eqs. 17-19).
 
 Coverage: the coupled amplitudes from the kernel ``amp_coupled`` (which uses ``r``) equal the
-generalized-mass form with the normalised shapes of :func:`ftvib.modes.coupled_modes`
+generalized-mass form with the normalised shapes of :func:`ftvib.free.sine_modes.coupled_modes`
 (``M = (l/2)(m v_part^2 + ThetaM theta_part^2)``, forcing ``e P theta_part``); the vertical
 amplitude is ``2 / (m l omega)``; modes with a node at the section are dropped; for
 ``zM = 0`` the pure lateral modes are dropped; the analytic rates equal numerical
@@ -15,10 +15,10 @@ import math
 import numpy as np
 import pytest
 
-from ftvib.errors import InputError
-from ftvib.model import paper_beam
-from ftvib.modes import coupled_modes, vertical_omegas
-from ftvib.series import check_modes, check_section, family_sum, modal_series
+from ftvib.forced.series import check_modes, check_section, family_sum, modal_series
+from ftvib.free.sine_modes import coupled_modes, vertical_omegas
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
 
 
 def test_coupled_amplitudes_match_generalized_mass_form() -> None:
@@ -92,8 +92,8 @@ def test_input_checks() -> None:
 
 
 def test_response_at_a_support_is_zero() -> None:
-    from ftvib.model import MovingLoad
-    from ftvib.response import moving_load_response
+    from ftvib.forced.response import moving_load_response
+    from ftvib.model.beam import MovingLoad
 
     r = moving_load_response(paper_beam(), MovingLoad(1e4, 1.0, 20.0), x=0.0, n_times=11)
     assert np.all(r.w == 0) and np.all(r.v == 0) and np.all(r.theta == 0)

@@ -1,4 +1,4 @@
-"""Unit tests of :mod:`ftvib.units`: the kilopond and the "<number> <unit>" grammar.
+"""Unit tests of :mod:`ftvib.model.units`: the kilopond and the "<number> <unit>" grammar.
 
 Coverage: 1 kp = 9.80665 N exactly (definition of the kilogram-force, CGPM 1901); the
 paper's technical units (kp/m^2, kp/cm^2, kp s^2/m^2, kp s^2) against hand conversions;
@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import pytest
 
-from ftvib.errors import InputError
-from ftvib.units import KP, parse_quantity, registry
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP, parse_quantity, registry
 
 
 def test_kp_is_exactly_9_80665_newton() -> None:

@@ -18,11 +18,12 @@ import pytest
 from cli_tools import run
 from vehicle_tools import table
 
-from ftvib.config import parse_config
-from ftvib.damping import Damping
-from ftvib.errors import InputError
-from ftvib.model import paper_beam
-from ftvib.vehicle import SprungVehicle, VehicleInput, parse_vehicle
+from ftvib.forced.damping import Damping
+from ftvib.input.config import parse_config
+from ftvib.input.vehicle import parse_vehicle
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
+from ftvib.vehicle import SprungVehicle, VehicleInput
 from ftvib.vehicle.equations import CoupledSystem, bridge_modes
 from ftvib.vehicle.integrate import ContactLossWarning, OutsideModelWarning, vehicle_response
 

@@ -18,9 +18,9 @@ from pathlib import Path
 import pytest
 from vehicle_tools import table
 
-from ftvib.cli import main
-from ftvib.errors import InputError
-from ftvib.model import paper_beam
+from ftvib.cli.main import main
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
 from ftvib.vehicle import SprungVehicle
 from ftvib.vehicle.cost import MAX_SAMPLES, WORK_BUDGET, check_samples, choose_method
 from ftvib.vehicle.integrate import OutsideModelWarning, VehicleWarning, vehicle_response

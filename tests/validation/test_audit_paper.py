@@ -15,7 +15,7 @@ from __future__ import annotations
 import pytest
 
 from ftvib.audit import AuditReport, run_audit
-from ftvib.model import paper_beam
+from ftvib.model.beam import paper_beam
 
 # The whole audit runs once for this module (about 15 s on 2 cores).
 pytestmark = pytest.mark.slow

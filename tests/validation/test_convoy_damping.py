@@ -4,7 +4,7 @@ The damped modal equations ``q'' + 2 zeta omega q' + omega^2 q = Q(t)`` are stil
 the load, so the convoy is still the superposition in time of one load's (now damped)
 closed form (docs/convoy.md, docs/damping.md).  Checked here:
 
-* a one-axle damped convoy is exactly the damped :func:`ftvib.response.moving_load_response`
+* a one-axle damped convoy is exactly the damped :func:`ftvib.forced.response.moving_load_response`
   (the same series, grid and refinement): the limit back to one load, with a common ratio
   and with Rayleigh damping;
 * two coincident axles ``P`` under damping are one damped load ``2 P``;
@@ -22,11 +22,11 @@ import numpy as np
 import pytest
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.convoy import Axle, Convoy
-from ftvib.convoy_response import convoy_history, convoy_response
-from ftvib.convoy_sweep import convoy_speed_sweep
-from ftvib.damping import Damping
-from ftvib.response import moving_load_response
+from ftvib.forced.damping import Damping
+from ftvib.forced.response import moving_load_response
+from ftvib.loads.axles import Axle, Convoy
+from ftvib.loads.response import convoy_history, convoy_response
+from ftvib.loads.speed_sweep import convoy_speed_sweep
 
 BEAM = paper_beam()
 Q = ("w", "v", "theta")

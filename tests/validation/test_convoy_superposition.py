@@ -3,10 +3,10 @@
 Coverage (issue 8 item 3):
 
 * (a) coincident axles ``P1``, ``P2`` are one load ``P1 + P2`` (linearity of Eq. 16);
-* (b) a one-axle convoy is exactly :func:`ftvib.response.moving_load_response` (the limit
+* (b) a one-axle convoy is exactly :func:`ftvib.forced.response.moving_load_response` (the limit
   back to the paper's model);
 * (c) speed -> 0: the response tends to the quasi-static superposition of the static
-  influence lines (:mod:`ftvib.static`), inside a rigorous bound derived below;
+  influence lines (:mod:`ftvib.forced.static`), inside a rigorous bound derived below;
 * (d) a train of ``N`` equal loads at spacing ``d``: the free vibration of mode ``n`` after
   the train is the single-load residual times ``|sin(N phi) / sin(phi)|``,
   ``phi = omega_n d / (2 c)``; hence resonance (build-up ``N``) at
@@ -31,11 +31,11 @@ import numpy as np
 import pytest
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.convoy import Axle, Convoy, train
-from ftvib.convoy_response import convoy_history, convoy_response, series_for
-from ftvib.convoy_sweep import convoy_static
-from ftvib.modes import vertical_omegas
-from ftvib.response import moving_load_response
+from ftvib.forced.response import moving_load_response
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.loads.axles import Axle, Convoy, train
+from ftvib.loads.response import convoy_history, convoy_response, series_for
+from ftvib.loads.speed_sweep import convoy_static
 
 BEAM = paper_beam()
 Q = ("w", "v", "theta")
@@ -100,7 +100,7 @@ def _quasi_static_bound(convoy: Convoy, c: float, modes: int) -> dict[str, float
 def test_slow_convoy_tends_to_quasi_static_superposition() -> None:
     """(c) ``c -> 0``: the dynamic histories approach ``sum_j P_j eta(s - d_j)``.
 
-    The quasi-static reference is the static series (:func:`ftvib.static.static_response`)
+    The quasi-static reference is the static series (:func:`ftvib.forced.static.static_response`)
     with as many sine terms as the dynamic series has half-wave numbers, which is exactly
     the quasi-static limit of the same modal series (``K^-1`` of each ``n`` is the sum of
     its two coupled modes' static parts), so the only difference is the dynamic one,

@@ -31,10 +31,10 @@ import math
 
 import pytest
 
-from ftvib.config import parse_config
 from ftvib.crosssection import closed_form, section_input, shapes, thin_walled_properties
 from ftvib.crosssection.plates import SectionProperties
-from ftvib.frequencies import coupled_frequencies
+from ftvib.free.frequencies import coupled_frequencies
+from ftvib.input.config import parse_config
 
 #: Rounding only: the plate sums and the closed forms are the same algebra in another order.
 ROUNDING = 1e-12
@@ -99,7 +99,7 @@ def test_every_shape_against_sectionproperties(name: str) -> None:
     CM 1.0 % (U).  All are of order t/b (the overlap of the plates at the junctions is
     counted twice by the centre-line model); 2 % bounds them with margin."""
     pytest.importorskip("sectionproperties")
-    from ftvib.crosssection.fe_check import compare
+    from ftvib.checks.section_fe import compare
 
     for c in compare(thin_walled_properties(FE_CASES[name](1.0))):
         assert abs(c.rel) < 0.02, c
@@ -112,7 +112,7 @@ def test_difference_shrinks_with_thickness(name: str) -> None:
     all secondary warping; 2.2-fold for the tee's zM, M being at the junction), and all are
     below 1 % (measured at most 0.25 %)."""
     pytest.importorskip("sectionproperties")
-    from ftvib.crosssection.fe_check import compare
+    from ftvib.checks.section_fe import compare
 
     thick = {c.name: c.rel for c in compare(thin_walled_properties(FE_CASES[name](1.0)))}
     thin = {c.name: c.rel for c in compare(thin_walled_properties(FE_CASES[name](0.25)))}
@@ -190,7 +190,7 @@ def test_mass_centre_at_the_shear_centre_uncouples_the_motion() -> None:
     of S this needs the cross term ``m d`` with ``d = zM`` (same sign convention), so it
     checks the sign of :func:`~ftvib.crosssection.mass.frequency_shift`."""
     from ftvib.crosssection.mass import frequency_shift
-    from ftvib.model import paper_beam
+    from ftvib.model.beam import paper_beam
 
     beam = paper_beam()
     theta_G = 0.3 * beam.ThetaM

@@ -20,7 +20,15 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from ftvib.derivation import audit, boundary, elimination, forced, modal, motion, printed
+from ftvib.derivation import (
+    boundary,
+    compare_printed,
+    elimination,
+    forced,
+    modal,
+    motion,
+    paper_equations,
+)
 from ftvib.derivation.symbols import (
     Omega,
     c,
@@ -53,34 +61,34 @@ EXPECTED_STATUS = {
 
 @pytest.mark.parametrize("label", list(EXPECTED_STATUS))
 def test_printed_equation_status(label: str) -> None:
-    (entry,) = audit.audit_equations((label,))
+    (entry,) = compare_printed.audit_equations((label,))
     assert entry.status == EXPECTED_STATUS[label], entry.note
 
 
 def test_audit_detects_an_altered_coefficient(monkeypatch: pytest.MonkeyPatch) -> None:
     """A wrong gamma in the 'printed' Eq. (10) must be reported, naming the coefficient."""
-    original = printed.eq10
+    original = paper_equations.eq10
 
     def altered() -> dict[str, sp.Expr]:
         co = original()
         co["gamma"] = co["gamma"] * 2
         return co
 
-    monkeypatch.setattr(printed, "eq10", altered)
-    (entry,) = audit.audit_equations(("10",))
+    monkeypatch.setattr(paper_equations, "eq10", altered)
+    (entry,) = compare_printed.audit_equations(("10",))
     assert entry.status == "differs"
     assert "gamma" in entry.note
 
 
 def test_audit_detects_an_altered_equation_of_motion(monkeypatch: pytest.MonkeyPatch) -> None:
-    original = printed.eq5
+    original = paper_equations.eq5
 
     def altered() -> list[sp.Eq]:
         eqs = original()
         return [eqs[0], eqs[1], sp.Eq(eqs[2].lhs + theta, 0)]
 
-    monkeypatch.setattr(printed, "eq5", altered)
-    (entry,) = audit.audit_equations(("5",))
+    monkeypatch.setattr(paper_equations, "eq5", altered)
+    (entry,) = compare_printed.audit_equations(("5",))
     assert entry.status == "differs"
 
 
@@ -92,7 +100,7 @@ def test_zM_zero_decouples_lateral_and_torsion() -> None:
 
 def test_coefficients_match_the_printed_list_exactly() -> None:
     co = elimination.coefficients()
-    for name, expr in printed.eq10().items():
+    for name, expr in paper_equations.eq10().items():
         assert sp.simplify(co[name] - expr) == 0, name
 
 

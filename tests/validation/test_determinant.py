@@ -7,7 +7,7 @@ determinant (Eqs. 12-13); for the simply supported beam the exact modes are
 routes share only the derivation of Eqs. (8)-(11), so their agreement checks the
 determinant assembly, the root finding and the closed form against each other.
 
-Beams: the paper's bridge (Sec. 3.1, :func:`ftvib.model.paper_beam`) and two sections
+Beams: the paper's bridge (Sec. 3.1, :func:`ftvib.model.beam.paper_beam`) and two sections
 whose properties are computed from their dimensions in :mod:`sections` (a monosymmetric
 plate girder, Trahair 1993; a channel used as a U-girder, AISC Design Guide 9).
 
@@ -26,11 +26,12 @@ import numpy as np
 import pytest
 from sections import plate_girder, u_girder
 
-from ftvib.determinant import characteristic_roots, find_roots, mp_beam, normalised_determinant
-from ftvib.errors import InputError
-from ftvib.frequencies import coupled_frequencies
-from ftvib.mode_shapes import accept, energy_branch, null_mode
-from ftvib.model import paper_beam
+from ftvib.free.determinant.matrix import characteristic_roots, mp_beam, normalised_determinant
+from ftvib.free.determinant.modes import accept, energy_branch, null_mode
+from ftvib.free.determinant.roots import find_roots
+from ftvib.free.frequencies import coupled_frequencies
+from ftvib.model.beam import paper_beam
+from ftvib.model.errors import InputError
 
 BEAMS = {"paper_bridge": paper_beam, "plate_girder": plate_girder, "u_girder": u_girder}
 
@@ -87,7 +88,7 @@ def test_accepted_modes_pass_the_documented_test(solved) -> None:
     _, modes, _ = solved
     for mode in modes:
         assert accept(mode)
-        assert mode.shape_ratio > 0.1  # a sine: about 0.5-1 (see ftvib.mode_shapes)
+        assert mode.shape_ratio > 0.1  # a sine: about 0.5-1 (see ftvib.free.determinant.modes)
 
 
 def test_degenerate_null_vector_is_rejected() -> None:

@@ -1,4 +1,4 @@
-"""Validation of the finite-element/Newmark check (:mod:`ftvib.fem`) against closed forms.
+"""Validation of the finite-element/Newmark check (:mod:`ftvib.checks.beam_fe`) against closed forms.
 
 Sources
 -------
@@ -17,7 +17,7 @@ Sources
   the span).  For ``(v, theta)`` the same expansion over the coupled sine modes (the modal
   solution of Eq. 16 with the exact mode shapes of a uniform beam).
 
-The sine series appear only here, as references; :mod:`ftvib.fem` uses none of them.
+The sine series appear only here, as references; :mod:`ftvib.checks.beam_fe` uses none of them.
 
 Coverage: static bending, static non-uniform torsion (warping- and Saint-Venant-dominated),
 lateral coupling ``v = -zM theta`` in statics, the lowest vertical and coupled frequencies,
@@ -35,9 +35,9 @@ import scipy.linalg
 import scipy.optimize
 
 from ftvib import MovingLoad, paper_beam
-from ftvib.fem import fem_extremes, fem_matrices, fem_response, fem_static
-from ftvib.model import Beam
-from ftvib.units import KP
+from ftvib.checks.beam_fe import fem_extremes, fem_matrices, fem_response, fem_static
+from ftvib.model.beam import Beam
+from ftvib.model.units import KP
 
 P_PAPER = 1500.0 * KP  # the paper's light load, 1500 kp (Table 1)
 

@@ -1,4 +1,4 @@
-"""The modal closed form (:mod:`ftvib.response`) against the finite-element model (:mod:`ftvib.fem`).
+"""The modal closed form (:mod:`ftvib.forced.response`) against the finite-element model (:mod:`ftvib.checks.beam_fe`).
 
 Issue 4 item 7: an independent second method -- Hermite-cubic thin-walled beam elements for
 ``w``, ``v`` and ``theta`` with warping and consistent mass, integrated with Newmark's
@@ -17,12 +17,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.response import moving_load_response
-from ftvib.table1 import compute_table1
-from ftvib.units import KP
+from ftvib.forced.response import moving_load_response
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.units import KP
+from ftvib.paper.table1 import compute_table1
 
-fem = pytest.importorskip("ftvib.fem")
+fem = pytest.importorskip("ftvib.checks.beam_fe")
 
 
 def test_table1_cases_agree_within_one_percent() -> None:

@@ -34,12 +34,12 @@ from hypothesis import strategies as st
 from sections import plate_girder, u_girder
 
 from ftvib.codegen import kernel
-from ftvib.determinant import find_roots
-from ftvib.frequencies import coupled_frequencies, vertical_frequencies
-from ftvib.model import Beam, paper_beam
-from ftvib.modes import beam_args, coupled_modes
-from ftvib.orthogonality import orthogonality_matrix, sine_modes
-from ftvib.parametric import fig3_study, ranked_coupled_batch
+from ftvib.free.determinant.roots import find_roots
+from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
+from ftvib.free.orthogonality import orthogonality_matrix, sine_modes
+from ftvib.free.parametric import fig3_study, ranked_coupled_batch
+from ftvib.free.sine_modes import beam_args, coupled_modes
+from ftvib.model.beam import Beam, paper_beam
 
 BEAMS = {"paper_bridge": paper_beam, "plate_girder": plate_girder, "u_girder": u_girder}
 

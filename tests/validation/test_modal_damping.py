@@ -4,7 +4,7 @@ Sources: Chopra, *Dynamics of Structures*, 4th ed. (2012): the damped free vibra
 as ``exp(-zeta omega t)`` with the logarithmic decrement ``2 pi zeta / sqrt(1 - zeta^2)``
 per damped period (Ch. 2), Rayleigh damping ``zeta = a / (2 omega) + b omega / 2`` fitted
 to two ratios (Ch. 11, Part B; chapter-level, equation numbers not checked); the damped
-modal equation integrated by ``scipy.integrate.solve_ivp``; the finite-element model of :mod:`ftvib.fem` with ``C = a M +
+modal equation integrated by ``scipy.integrate.solve_ivp``; the finite-element model of :mod:`ftvib.checks.beam_fe` with ``C = a M +
 b K`` (exactly modal Rayleigh damping); the paper's undamped model (Michaltsos et al., J.
 Sound Vib. 280 (2005) 479-494, Eqs. 17-19) as the limit.
 
@@ -23,13 +23,13 @@ import numpy as np
 import pytest
 
 from ftvib.codegen import kernel
-from ftvib.damping import Damping
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.modes import vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.series import family_sum, modal_series
-from ftvib.speed_sweep import speed_sweep
-from ftvib.units import KP
+from ftvib.forced.damping import Damping
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.series import family_sum, modal_series
+from ftvib.forced.speed_sweep import speed_sweep
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.units import KP
 
 LOAD = MovingLoad(1500 * KP, 1.0, 25.0)
 
@@ -145,7 +145,7 @@ def test_damping_never_increases_free_phase_energy() -> None:
 
 def test_closed_form_against_damped_finite_elements() -> None:
     """The FE model with ``C = a M + b K`` has exactly the closed form's modal ratios."""
-    from ftvib import fem
+    from ftvib.checks import beam_fe as fem
 
     beam = paper_beam()
     omega_1 = vertical_omegas(beam, 1)[0]
@@ -175,8 +175,8 @@ def test_rayleigh_with_overdamped_upper_modes_against_finite_elements() -> None:
     Same FE model and Rayleigh ``C = a M + b K`` as above; the closed form now keeps the
     modes with ``zeta >= 1`` (:mod:`ftvib.derivation.overdamped`).
     """
-    from ftvib import fem
-    from ftvib.modes import coupled_modes
+    from ftvib.checks import beam_fe as fem
+    from ftvib.free.sine_modes import coupled_modes
 
     beam = paper_beam()
     omega_1 = vertical_omegas(beam, 1)[0]

@@ -1,4 +1,4 @@
-"""Validation of the moving-load response (:mod:`ftvib.response`, paper Eqs. 16-19).
+"""Validation of the moving-load response (:mod:`ftvib.forced.response`, paper Eqs. 16-19).
 
 Sources
 -------
@@ -41,11 +41,11 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.modes import coupled_modes, vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.series import family_sum, modal_series
-from ftvib.units import KP
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.series import family_sum, modal_series
+from ftvib.free.sine_modes import coupled_modes, vertical_omegas
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.units import KP
 
 P = 1500.0 * KP
 

@@ -1,4 +1,4 @@
-"""Validation of the speed sweep (:mod:`ftvib.speed_sweep`).
+"""Validation of the speed sweep (:mod:`ftvib.forced.speed_sweep`).
 
 Sources: the static references of ``test_static_series.py`` (``P l^3 / (48 E Jy)`` and the
 fork-supported torsion closed form); Fryba 1972, Sec. 1.3: the moving force's amplification
@@ -17,12 +17,12 @@ import math
 import numpy as np
 import pytest
 
-from ftvib.errors import InputError
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.modes import vertical_omegas
-from ftvib.response import moving_load_response
-from ftvib.speed_sweep import _peaks, speed_sweep
-from ftvib.units import KP
+from ftvib.forced.response import moving_load_response
+from ftvib.forced.speed_sweep import _peaks, speed_sweep
+from ftvib.free.sine_modes import vertical_omegas
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.errors import InputError
+from ftvib.model.units import KP
 
 P = 1500 * KP
 

@@ -1,4 +1,4 @@
-"""Validation of the static reference (:mod:`ftvib.static`) against closed-form statics.
+"""Validation of the static reference (:mod:`ftvib.forced.static`) against closed-form statics.
 
 Sources
 -------
@@ -31,8 +31,8 @@ import math
 
 import pytest
 
-from ftvib.model import paper_beam
-from ftvib.static import static_extremes, static_response
+from ftvib.forced.static import static_extremes, static_response
+from ftvib.model.beam import paper_beam
 
 P = 1.0e5  # N
 E_ECC = 1.5  # m

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import pytest
 
-from ftvib.model import MovingLoad, paper_beam
-from ftvib.response import moving_load_response
-from ftvib.table1 import compute_table1, printed_table1
-from ftvib.units import KP
+from ftvib.forced.response import moving_load_response
+from ftvib.model.beam import MovingLoad, paper_beam
+from ftvib.model.units import KP
+from ftvib.paper.table1 import compute_table1, printed_table1
 
 
 def test_printed_table_is_complete() -> None:

@@ -5,7 +5,7 @@ Coverage:
 * limit to the paper's model: the response per unit weight of a vehicle of negligible mass
   (``Mv / (m l) = 1e-12``; the code's load is its weight ``(Mv + mw) g``, compared with the
   moving force ``P = (Mv + mw) g``) is the moving-force closed form of Eqs. (17)-(19)
-  (:func:`ftvib.response.moving_load_response`; on a modally damped beam its damped closed
+  (:func:`ftvib.forced.response.moving_load_response`; on a modally damped beam its damped closed
   form, docs/damping.md) to the integration tolerance, for ``w``,
   ``v`` and ``theta`` (which checks the sign and size of the eccentric coupling); the
   deviation from the moving force is first order in the mass ratio; the same with a rigid
@@ -33,9 +33,9 @@ import numpy as np
 import pytest
 from scipy.integrate import cumulative_simpson
 
-from ftvib.damping import Damping
-from ftvib.model import Beam, MovingLoad, paper_beam
-from ftvib.response import moving_load_response
+from ftvib.forced.damping import Damping
+from ftvib.forced.response import moving_load_response
+from ftvib.model.beam import Beam, MovingLoad, paper_beam
 from ftvib.vehicle.equations import CoupledSystem, bridge_modes
 from ftvib.vehicle.integrate import VehicleResponse, vehicle_response
 from ftvib.vehicle.model import SprungVehicle
@@ -115,7 +115,7 @@ BEAM_DAMPING = {
 def test_negligible_mass_on_a_damped_beam_gives_the_damped_closed_form(name: str) -> None:
     """Damped beam: a vehicle of Mv / (m l) = 1e-12 returns the damped moving-force closed form.
 
-    The reference is :func:`ftvib.response.moving_load_response` with the same damping (the
+    The reference is :func:`ftvib.forced.response.moving_load_response` with the same damping (the
     damped Duhamel closed form, docs/damping.md); :func:`ftvib.vehicle.compare.compare` must
     compare with exactly that.
     """

@@ -1,0 +1,126 @@
+"""``ftvib convoy --sweep``: the convoy's extremes and dynamic amplification over speeds.
+
+The computation is :func:`ftvib.loads.speed_sweep.convoy_speed_sweep` (the superposition of the
+paper's Eqs. 17-19 over the axles, at each speed; the quasi-static reference superposes the
+static influence lines).  The JSON output follows ``ftvib speed-sweep --json`` where it
+applies (``section, modes, t_after_exit, speeds, w, v, theta, static, amplification,
+resonant_speeds, peaks, damping``), with the convoy's ``axles`` and ``length`` instead of
+``P`` and ``e``, and ``inputs`` naming where each input came from.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ftvib.cli.moving_options import origins_line, print_json, write_csv
+from ftvib.forced.damping import describe
+from ftvib.forced.response import damping_summary
+
+#: The quantities and their units.
+UNITS = {"w": "m", "v": "m", "theta": "rad"}
+
+
+def sweep_json(
+    sw: Any, convoy: Any, x: float, N: int, t_after: float, peaks: dict, res: list
+) -> dict:
+    """The JSON record of a convoy sweep (SI units: N, m, rad, s)."""
+    return {
+        "axles": convoy.describe(),
+        "length": convoy.length,
+        "section": x,
+        "modes": N,
+        "t_after_exit": t_after,
+        "speeds": sw.speeds.tolist(),
+        **{q: {k: v.tolist() for k, v in sw.extremes[q].items()} for q in UNITS},
+        "static": sw.static,
+        "amplification": {
+            q: (None if a is None else a.tolist()) for q, a in sw.amplification.items()
+        },
+        "resonant_speeds": res,
+        "peaks": peaks,
+        "damping": damping_summary(sw.damping),
+    }
+
+
+def run_sweep(
+    args: argparse.Namespace,
+    cfg: Any,
+    convoy: Any,
+    speeds: tuple[float, float, int],
+    x: float | None,
+    N: int,
+    t_after: float,
+    damping: Any,
+    origins: dict[str, str],
+) -> int:
+    """Run the convoy sweep of ``convoy`` on ``cfg.beam`` and print it (text or JSON)."""
+    import numpy as np
+
+    from ftvib.forced.series import check_section
+    from ftvib.forced.speed_sweep import _peaks, resonant_speeds
+    from ftvib.loads.speed_sweep import convoy_speed_sweep
+
+    c0, c1, steps = speeds
+    beam = cfg.beam
+    xs = check_section(beam, x)
+    sw = convoy_speed_sweep(
+        beam,
+        convoy,
+        np.linspace(c0, c1, steps),
+        x=xs,
+        modes=N,
+        t_after_exit=t_after,
+        damping=damping,
+    )
+    peaks: dict[str, list[dict]] = {}
+    for q in UNITS:
+        amp = sw.amplification[q]
+        peaks[q] = [] if amp is None else _peaks(sw.speeds, amp)
+    res = resonant_speeds(beam, N, c1)
+    if args.csv:
+        cols: list = [sw.speeds]
+        head = ["speed_m_s"]
+        for q, u in UNITS.items():
+            amp = sw.amplification[q]
+            cols += [
+                sw.extremes[q]["max"],
+                sw.extremes[q]["min"],
+                amp if amp is not None else np.full(steps, "", dtype=object),
+            ]
+            head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
+        write_csv(args.csv, head, cols)
+    if args.json:
+        out = sweep_json(sw, convoy, xs, N, t_after, peaks, res)
+        out["inputs"] = {"config": cfg.source_name, **origins}
+        print_json(out)
+        return 0
+    print(origins_line(cfg, origins))
+    print(
+        f"Convoy speed sweep: {len(convoy.axles)} axles, length {convoy.length:g} m; section "
+        f"x = {xs:g} m; {steps} speeds {c0:g}..{c1:g} m/s; modes n = 1..{N}; "
+        f"{describe(sw.damping)}"
+    )
+    print(
+        "Quasi-static envelope: "
+        + ", ".join(
+            f"{q} {sw.static[q]['min']:.5g}..{sw.static[q]['max']:.5g} {u}"
+            for q, u in UNITS.items()
+        )
+    )
+    for q in UNITS:
+        a = sw.amplification[q]
+        if a is None:
+            print(f"{q}: quasi-static response is zero; no amplification")
+            continue
+        i = int(np.argmax(a))
+        text = (
+            ", ".join(f"{p['speed']:.4g} m/s ({p['amplification']:.4f})" for p in peaks[q])
+            or "none"
+        )
+        print(f"{q}: largest amplification {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; peaks: {text}")
+    print(
+        "Resonant speeds of one axle (n pi c / l = omega_n): "
+        + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in res)
+    )
+    return 0

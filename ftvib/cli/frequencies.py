@@ -1,0 +1,165 @@
+"""``ftvib frequencies``: vertical and coupled natural frequencies of the beam.
+
+Prints the first ``--count`` vertical bending frequencies ``omega_kn`` (Eq. 7) and the
+first ``--count`` coupled lateral-torsional frequencies ``omega_sigma`` ranked by omega
+over all ``n`` and both branches, from the closed form (Eq. 11 with sine modes) or from
+the roots of the 8x8 boundary-condition determinant (Eqs. 12-13), with ``--digits``
+significant digits computed in mpmath.
+
+``--json`` prints exactly::
+
+    {"vertical": [{"n": 1, "omega": <rad/s>}, ...],
+     "coupled": [{"rank": 1, "n": 1, "branch": "lateral|torsional", "omega": <rad/s>,
+                  "omega_digits": "<D significant digits>",
+                  "lateral_per_rotation": <m/rad>}, ...]}
+
+with ``count`` entries in each list; ``lateral_per_rotation`` is ``null`` for a pure
+lateral mode of a beam with ``zM = 0`` (no rotation).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from typing import Any
+
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    beam_from_args,
+    print_json,
+)
+from ftvib.model.errors import InputError
+
+#: Defaults of the options.
+DEFAULT_COUNT = 10
+DEFAULT_DIGITS = 30
+DEFAULT_METHOD = "closed-form"
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``frequencies`` parser."""
+    p = sub.add_parser(
+        "frequencies",
+        help="vertical and coupled lateral-torsional natural frequencies",
+        description=__doc__.splitlines()[0].split(": ", 1)[1],
+    )
+    p.add_argument(
+        "--count",
+        default=str(DEFAULT_COUNT),
+        metavar="K",
+        help=f"number of modes in each table (default {DEFAULT_COUNT})",
+    )
+    p.add_argument(
+        "--method",
+        default=DEFAULT_METHOD,
+        metavar="METHOD",
+        help="coupled frequencies from 'closed-form' (Eq. 11, sine modes) or 'determinant' "
+        f"(roots of the 8x8 determinant, Eqs. 12-13; needs zM != 0); default {DEFAULT_METHOD}",
+    )
+    p.add_argument(
+        "--digits",
+        default=str(DEFAULT_DIGITS),
+        metavar="D",
+        help=f"significant digits of omega_digits, computed with mpmath (default {DEFAULT_DIGITS})",
+    )
+    add_config_argument(p)
+    add_json_argument(p)
+    p.set_defaults(func=run)
+
+
+def parse_int(text: str, field: str) -> int:
+    """An integer option, or :class:`InputError` naming ``field``."""
+    try:
+        return int(text.strip())
+    except ValueError:
+        raise InputError(field, f"expected an integer, got {text!r}") from None
+
+
+def run(args: argparse.Namespace) -> int:
+    """Compute and print the tables; return 0."""
+    from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
+    from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
+    from ftvib.free.frequencies import (
+        MAX_COUNT,
+        MAX_DIGITS,
+        METHODS,
+        check_count,
+        check_digits,
+        coupled_frequencies,
+        vertical_frequencies,
+    )
+
+    if args.method not in METHODS:
+        raise InputError(
+            "--method", f"unknown method {args.method!r}; choose {' or '.join(METHODS)}"
+        )
+    det = args.method == "determinant"
+    count = check_count(
+        parse_int(args.count, "--count"), "--count", DET_MAX_COUNT if det else MAX_COUNT
+    )
+    digits = check_digits(
+        parse_int(args.digits, "--digits"), "--digits", DET_MAX_DIGITS if det else MAX_DIGITS
+    )
+    beam = beam_from_args(args)
+    vertical = vertical_frequencies(beam, count)
+    coupled = coupled_frequencies(beam, count, digits, args.method)
+    if args.json:
+        print_json(
+            {
+                "vertical": [{"n": v.n, "omega": v.omega} for v in vertical],
+                "coupled": [
+                    {
+                        "rank": c.rank,
+                        "n": c.n,
+                        "branch": c.branch,
+                        "omega": c.omega,
+                        "omega_digits": c.omega_digits,
+                        "lateral_per_rotation": _finite_or_none(c.lateral_per_rotation),
+                    }
+                    for c in coupled
+                ],
+            }
+        )
+    else:
+        sys.stdout.write(_as_text(vertical, coupled, args.method, digits))
+    return 0
+
+
+def _finite_or_none(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
+def _as_text(vertical: list[Any], coupled: list[Any], method: str, digits: int) -> str:
+    two_pi = 2.0 * math.pi
+    lines = [
+        "Vertical bending frequencies omega_kn, Eq. (7)",
+        f"{'n':>4}  {'omega [rad/s]':>16}  {'f [Hz]':>12}  {'T [s]':>12}",
+    ]
+    for v in vertical:
+        lines.append(
+            f"{v.n:>4}  {v.omega:>16.10g}  {v.omega / two_pi:>12.6g}  {two_pi / v.omega:>12.6g}"
+        )
+    route = (
+        "closed form, Eq. (11) with sin(n pi x/l)"
+        if method == "closed-form"
+        else "roots of the 8x8 determinant, Eqs. (12)-(13)"
+    )
+    width = max(len("omega [rad/s]"), *(len(c.omega_digits) for c in coupled))
+    lines += [
+        "",
+        f"Coupled lateral-torsional frequencies omega_sigma ({route}), ranked over all n and both branches",
+        f"omega to {digits} significant digits; Z/Psi = lateral deflection of S per unit rotation",
+        f"{'rank':>4}  {'n':>4}  {'branch':<9}  {'omega [rad/s]':>{width}}  {'f [Hz]':>12}  {'Z/Psi [m/rad]':>14}",
+    ]
+    for c in coupled:
+        ratio = (
+            f"{c.lateral_per_rotation:>14.6g}"
+            if math.isfinite(c.lateral_per_rotation)
+            else f"{'inf':>14}"
+        )
+        lines.append(
+            f"{c.rank:>4}  {c.n:>4}  {c.branch:<9}  {c.omega_digits:>{width}}  {c.omega / two_pi:>12.6g}  {ratio}"
+        )
+    return "\n".join(lines) + "\n"

@@ -1,1 +1,0 @@
-"""Sub-commands of the ``ftvib`` CLI, one module each (see :mod:`ftvib.cli`)."""

@@ -1,0 +1,177 @@
+"""Extremes of sampled analytic time functions, refined so that they do not depend on the grid.
+
+The response histories of :mod:`ftvib.forced.series` are sums of closed-form functions of time whose
+derivatives are also closed forms (the ``duhamel_rate`` kernels).  An extreme is found in two
+steps: on a dense grid the largest few discrete local maxima and the two end points of the
+window are taken as candidates; from each candidate the zero of the analytic derivative
+uphill of it is bracketed (probing one grid step away, doubling the step until the
+derivative changes sign) and found by the Illinois variant of regula falsi (Dowell & Jarratt, *BIT* 11 (1971)
+168-174), which keeps the root bracketed and converges superlinearly.  The largest refined
+value is the maximum.  When the probing reaches an end of the time window first, the extreme
+is on the boundary and the end point is kept.
+
+Everything is vectorised over rows (loads) and candidates.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+#: Number of grid local maxima (per row) refined as candidates for the global maximum.
+N_CANDIDATES = 3
+
+#: Relative bracket width at which the root search stops.
+_XTOL = 1e-9  # times the initial bracket width
+
+_MAX_ITER = 60
+
+#: Doublings of the probe step when bracketing the zero of the derivative.
+_MAX_EXPAND = 12
+
+Fn = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+def _candidates(f: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (S, k + 2) of both end points and the k largest local maxima, and validity."""
+    S, T = f.shape
+    mask = np.zeros_like(f, dtype=bool)
+    if T > 2:
+        mask[:, 1:-1] = (f[:, 1:-1] >= f[:, :-2]) & (f[:, 1:-1] >= f[:, 2:])
+    score = np.where(mask, f, -np.inf)
+    k = min(k, T)
+    idx = np.argpartition(-score, k - 1, axis=1)[:, :k]
+    valid = np.isfinite(np.take_along_axis(score, idx, axis=1))
+    ends = np.broadcast_to(np.array([0, T - 1]), (S, 2))
+    return np.concatenate([ends, idx], axis=1), np.concatenate(
+        [np.ones((S, 2), bool), valid], axis=1
+    )
+
+
+def _illinois(a, b, ga, gb, g: Fn, tol: np.ndarray) -> np.ndarray:
+    """Zeros of ``g`` in brackets ``a < b`` with ``g(a) > 0 > g(b)`` (flat arrays).
+
+    Only the brackets not yet narrower than ``tol`` are evaluated in each step.
+    """
+    idx = np.arange(a.size)
+    root = 0.5 * (a + b)
+    side = np.zeros_like(a)
+    for _ in range(_MAX_ITER):
+        if idx.size == 0:
+            break
+        xn = np.clip((a * gb - b * ga) / (gb - ga), a, b)
+        gx = g(idx, xn)
+        hit = gx == 0
+        root_left = gx < 0  # the zero is in [a, xn]
+        b = np.where(root_left, xn, b)
+        gb = np.where(root_left, gx, gb)
+        a = np.where(root_left, a, xn)
+        ga = np.where(root_left, ga, gx)
+        # Illinois: halve the value at an end kept twice in a row.
+        ga = np.where(root_left & (side == 1), ga / 2, ga)
+        gb = np.where(~root_left & (side == -1), gb / 2, gb)
+        side = np.where(root_left, 1.0, -1.0)
+        root[idx] = np.where(hit, xn, 0.5 * (a + b))
+        keep = ~hit & (b - a > tol[idx])
+        idx, a, b, ga, gb, side = idx[keep], a[keep], b[keep], ga[keep], gb[keep], side[keep]
+    return root
+
+
+def refine(
+    t: np.ndarray,
+    f: np.ndarray,
+    value: Fn,
+    rate: Fn,
+    *,
+    n_candidates: int = N_CANDIDATES,
+) -> dict[str, np.ndarray]:
+    """Maximum and minimum of each row of ``f(t)``, refined on the analytic function.
+
+    Parameters
+    ----------
+    t : ndarray, shape (S, T)
+        Increasing sample times per row.
+    f : ndarray, shape (S, T)
+        Samples of ``f(t)`` (or of an approximation to it) used only to locate the
+        candidates; their values are recomputed with ``value``.
+    value, rate : callable
+        ``value(rows, tq)`` and ``rate(rows, tq)`` evaluate ``f`` and ``df/dt`` of rows
+        ``rows`` (int array) at times ``tq`` (same shape), returning an array of that shape.
+    n_candidates : int
+        Grid local maxima refined per row and per sense.
+
+    Returns
+    -------
+    dict
+        ``max``, ``t_max``, ``min``, ``t_min``: arrays of shape (S,).
+    """
+    S, T = t.shape
+    i_max, ok_max = _candidates(f, n_candidates)  # f only locates the candidates
+    i_min, ok_min = _candidates(-f, n_candidates)
+    K = i_max.shape[1]
+    idx = np.concatenate([i_max, i_min], axis=1).ravel()
+    ok = np.concatenate([ok_max, ok_min], axis=1).ravel()
+    rows = np.repeat(np.arange(S), 2 * K)
+    sign = np.tile(np.concatenate([np.ones(K), -np.ones(K)]), S)
+    t_i = t[rows, idx]
+    f_i = value(rows, t_i)
+    g_i = sign * rate(rows, t_i)
+    t_lo, t_hi = t[rows, 0], t[rows, -1]
+    h = 0.5 * (t[rows, np.minimum(idx + 1, T - 1)] - t[rows, np.maximum(idx - 1, 0)])
+    # Bracket the zero of g = sign * f' uphill of the candidate: probe t_i + d h 2^j
+    # (d the uphill direction) until g changes sign; a probe clipped to the window's end
+    # without a sign change means the extreme is on the boundary.
+    d = np.sign(g_i)
+    a, ga = t_i.copy(), g_i.copy()  # last point with the sign of g_i
+    b, gb = t_i.copy(), g_i.copy()
+    x = t_i.copy()
+    found = np.zeros(idx.size, dtype=bool)
+    pending = np.flatnonzero(ok & (d != 0))
+    for _ in range(_MAX_EXPAND):
+        if pending.size == 0:
+            break
+        probe = np.clip(a[pending] + d[pending] * h[pending], t_lo[pending], t_hi[pending])
+        gp = sign[pending] * rate(rows[pending], probe)
+        crossed = d[pending] * gp < 0
+        at_end = ~crossed & ((probe == t_lo[pending]) | (probe == t_hi[pending]))
+        moved = ~crossed & ~at_end
+        b[pending[crossed]], gb[pending[crossed]] = probe[crossed], gp[crossed]
+        x[pending[at_end]] = probe[at_end]
+        a[pending[moved]], ga[pending[moved]] = probe[moved], gp[moved]
+        found[pending[crossed]] = True
+        h[pending] *= 2.0
+        pending = pending[moved]
+    sel = np.flatnonzero(found)
+    if sel.size:
+        up = d[sel] > 0  # order each bracket as lo < hi with g(lo) > 0 > g(hi)
+        lo = np.where(up, a[sel], b[sel])
+        hi = np.where(up, b[sel], a[sel])
+        glo = np.where(up, ga[sel], gb[sel])
+        ghi = np.where(up, gb[sel], ga[sel])
+        tol = _XTOL * (hi - lo)
+
+        def g(j: np.ndarray, tq: np.ndarray) -> np.ndarray:
+            return sign[sel[j]] * rate(rows[sel[j]], tq)
+
+        x[sel] = _illinois(lo, hi, glo, ghi, g, tol)
+    fx = value(rows, x)
+    better = sign * fx >= sign * f_i
+    x = np.where(better, x, t_i).reshape(S, 2 * K)
+    fx = np.where(better, fx, f_i).reshape(S, 2 * K)
+    score = np.where(ok.reshape(S, 2 * K), sign.reshape(S, 2 * K) * fx, -np.inf)
+    # The best candidate; among equal values (e.g. a response that is zero throughout) the
+    # earliest.
+    best = []
+    for part in (slice(0, K), slice(K, 2 * K)):
+        sc, xx = score[:, part], x[:, part]
+        tie = sc == sc.max(axis=1, keepdims=True)
+        best.append(part.start + np.argmin(np.where(tie, xx, np.inf), axis=1))
+    best_max, best_min = best
+    r = np.arange(S)
+    return {
+        "max": fx[r, best_max],
+        "t_max": x[r, best_max],
+        "min": fx[r, best_min],
+        "t_min": x[r, best_min],
+    }

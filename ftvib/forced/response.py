@@ -1,0 +1,404 @@
+"""Forced vibration under the eccentric moving load: Eqs. (16)-(19) by modal superposition.
+
+A constant force ``P`` with eccentricity ``e`` (torque ``e P`` about the shear centre,
+Eq. 16c) crosses the simply supported span at constant speed ``c``.  The response at a
+section ``x`` is the modal sum of :mod:`ftvib.forced.series` over ``n = 1..N`` (one vertical and
+two coupled lateral-torsional modes per ``n``), with the closed-form Duhamel integrals of
+Eq. (19) during the passage (``0 <= t <= t_e = l / c``) and the closed-form free vibration
+afterwards.  The resonant case ``n pi c / l = omega`` needs no special treatment: the
+kernels use the form of Duhamel's integral without the removable singularity
+(:func:`ftvib.derivation.forced.duhamel_stable`).
+
+Extremes are located on a dense grid and refined on the analytic time functions
+(:mod:`ftvib.forced.extremes`), so they do not depend on the grid.  The truncation error is
+estimated as the change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
+
+Modal viscous damping (beyond the paper) is optional: ``damping=`` a
+:class:`ftvib.forced.damping.Damping` uses the damped closed forms of
+:mod:`ftvib.derivation.damped` for every mode with a ratio > 0; without it (the default)
+the results are the paper's undamped model, bit for bit.
+
+Not covered: the mass and suspension of the vehicle, second-order terms.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ftvib.forced.damping import Damping
+from ftvib.forced.error_bound import check_rounding
+from ftvib.forced.extremes import Fn, refine
+from ftvib.forced.series import (
+    DEFAULT_MODES,
+    ModalSeries,
+    check_modes,
+    check_section,
+    evaluate,
+    family_sum,
+    modal_series,
+)
+from ftvib.model.beam import Beam, MovingLoad
+from ftvib.model.errors import InputError
+
+#: The responses, their family of modes and their unit.
+QUANTITIES: dict[str, tuple[str, str]] = {"w": ("w", "m"), "v": ("c", "m"), "theta": ("c", "rad")}
+
+#: Relative change from N/2 to N modes above which the truncation estimate warns.
+TRUNCATION_TOLERANCE = 0.01
+
+#: Samples per period of the fastest n = 1 mode used by the automatic time grid.
+SAMPLES_PER_PERIOD = 16
+
+#: Bounds of the automatic number of samples during the passage.
+MIN_TIMES, MAX_TIMES = 201, 20001
+
+#: Fewest samples of a passage in a :class:`Response` history (for plots and CSV output).
+HISTORY_TIMES = 1001
+
+#: Half-wave numbers of the series that locates the extreme candidates on the grid of a
+#: batch (the refinement then uses all modes); higher modes shift a hump by far less than a
+#: grid step.
+GRID_MODES = 8
+
+#: Largest number of samples in the free-vibration phase.
+MAX_FREE_TIMES = 200_000
+
+
+@dataclass(frozen=True)
+class Extreme:
+    """One extreme of a response history.
+
+    Attributes
+    ----------
+    value : float
+        The extreme (m or rad).
+    t : float
+        Time in s.
+    x_load : float
+        Load position ``c t`` in m (``> l`` once the load has left the span).
+    phase : str
+        ``"passage"`` (load on the span) or ``"free"`` (after it left).
+    """
+
+    value: float
+    t: float
+    x_load: float
+    phase: str
+
+
+@dataclass(frozen=True)
+class Response:
+    """Response at a section to one passage of the load.
+
+    Attributes
+    ----------
+    beam : Beam
+    load : MovingLoad
+    x : float
+        Section in m.
+    modes : int
+        Half-wave numbers ``n = 1..modes`` included (3 modes each).
+    t_after_exit : float
+        Free-vibration time computed after the load left, s.
+    t, x_load : ndarray
+        Sample times (s) and load positions ``c t`` (m).
+    w, v, theta : ndarray
+        Vertical deflection (m), lateral deflection of the centroid (m), rotation (rad).
+    phase : ndarray of str
+        ``"passage"`` or ``"free"`` per sample.
+    extremes : dict
+        ``extremes[q][kind]`` is an :class:`Extreme` for ``q`` in ``w, v, theta`` and
+        ``kind`` in ``max, min`` (refined, not the sampled values).
+    truncation_estimate : dict
+        ``{q: {kind: {"absolute", "relative", "warning"}}}`` plus ``compared_modes``,
+        ``tolerance`` and ``warning`` (any); see :func:`truncation_estimate`.
+    damping : Damping or None
+        The modal damping used (``None``: undamped, the paper's model).
+    """
+
+    beam: Beam
+    load: MovingLoad
+    x: float
+    modes: int
+    t_after_exit: float
+    t: np.ndarray
+    x_load: np.ndarray
+    w: np.ndarray
+    v: np.ndarray
+    theta: np.ndarray
+    phase: np.ndarray
+    extremes: dict[str, dict[str, Extreme]]
+    truncation_estimate: dict = field(default_factory=dict)
+    damping: Damping | None = None
+
+    def summary(self) -> dict:
+        """The JSON summary of ``ftvib response --json`` (SI units: m, rad, s)."""
+        out: dict = {}
+        for q in QUANTITIES:
+            entry: dict = {}
+            for kind in ("max", "min"):
+                ex = self.extremes[q][kind]
+                entry[kind] = ex.value
+                entry[f"t_at_{kind}"] = ex.t
+                entry[f"x_load_at_{kind}"] = ex.x_load
+                entry[f"phase_at_{kind}"] = ex.phase
+            out[q] = {k: entry[k] for k in _SUMMARY_ORDER}
+        out["modes"] = self.modes
+        out["truncation_estimate"] = self.truncation_estimate
+        out["damping"] = damping_summary(self.damping)
+        return out
+
+
+def damping_summary(damping: Damping | None) -> dict:
+    """JSON record of the damping used: ``{"model": "undamped"}`` or the ratios."""
+    if damping is None or damping.undamped:
+        return {"model": "undamped"}
+    return {"model": "modal", **damping.as_dict()}
+
+
+_SUMMARY_ORDER = (
+    "max",
+    "min",
+    "t_at_max",
+    "x_load_at_max",
+    "phase_at_max",
+    "t_at_min",
+    "x_load_at_min",
+    "phase_at_min",
+)
+
+
+def check_times(n_times: object, field: str = "n_times") -> int | None:
+    """``None`` (automatic) or an int >= 3."""
+    if n_times is None:
+        return None
+    if isinstance(n_times, bool) or not isinstance(n_times, (int, np.integer)) or n_times < 3:
+        raise InputError(field, f"must be an integer >= 3 (got {n_times!r})")
+    return int(n_times)
+
+
+def check_after_exit(t_after_exit: object, field: str = "t_after_exit") -> float:
+    """A finite time >= 0 in s."""
+    if isinstance(t_after_exit, bool) or not isinstance(t_after_exit, (int, float, np.floating)):
+        raise InputError(field, "must be a time in s")
+    if not math.isfinite(t_after_exit) or t_after_exit < 0:
+        raise InputError(field, "must be a finite time >= 0 s")
+    return float(t_after_exit)
+
+
+def auto_times(series: ModalSeries, t_e: float) -> int:
+    """Samples during the passage: ``SAMPLES_PER_PERIOD`` per period of the fastest n = 1 mode.
+
+    Bounded by :data:`MIN_TIMES` and :data:`MAX_TIMES`.  The grid only has to put a sample
+    near the global extreme; the value is refined on the analytic function.
+    """
+    first = np.concatenate([series.omega_w[series.n_w == 1], series.omega_c[series.n_c == 1]])
+    omega = float(first.max()) if first.size else float(max(series.omega_w.max(initial=0), 1.0))
+    n = math.ceil(SAMPLES_PER_PERIOD * t_e * omega / (2 * math.pi)) + 1
+    return int(min(max(n, MIN_TIMES), MAX_TIMES))
+
+
+def time_grid(span: float, c: np.ndarray, n_pass: int, t_after_exit: float) -> np.ndarray:
+    """Times (S, T): ``n_pass`` samples on ``[0, t_e]`` per speed, then the free phase.
+
+    The free phase ``(t_e, t_e + t_after_exit]`` is sampled with the passage's step of the
+    fastest row (at most :data:`MAX_FREE_TIMES` samples).
+    """
+    t_e = span / np.asarray(c, dtype=float)
+    tau = np.linspace(0.0, 1.0, n_pass)
+    t = t_e[:, None] * tau[None, :]
+    if t_after_exit > 0:
+        dt = float(t_e.min()) / (n_pass - 1)
+        n_free = int(min(max(math.ceil(t_after_exit / dt), 1), MAX_FREE_TIMES))
+        extra = t_e[:, None] + t_after_exit * np.arange(1, n_free + 1)[None, :] / n_free
+        t = np.concatenate([t, extra], axis=1)
+    return t
+
+
+def batch_extremes(
+    series: ModalSeries,
+    P: ArrayLike,
+    e: ArrayLike,
+    c: ArrayLike,
+    t: np.ndarray,
+    truncations: list[int],
+    grid: np.ndarray | None = None,
+) -> dict[tuple[str, int], dict[str, np.ndarray]]:
+    """Refined extremes of ``w, v, theta`` for a batch of loads, at several truncations.
+
+    Parameters
+    ----------
+    series : ModalSeries
+        Modal terms at the section.
+    P, e, c : ndarray, shape (S,)
+        Force (N), eccentricity (m) and speed (m/s) of each load.
+    t : ndarray, shape (S, T)
+        Sample grid per load.
+    truncations : list of int
+        Values of ``N`` (half-wave numbers kept), e.g. ``[N, N // 2]``.
+    grid : ndarray, optional
+        :func:`ftvib.forced.series.evaluate` of ``(series, c, t, truncations)`` if already computed;
+        otherwise the candidates are located with the series truncated at
+        ``min(N, GRID_MODES)`` (the refinement and the values use all ``N``).
+
+    Returns
+    -------
+    dict
+        ``(q, N) -> {"max", "t_max", "min", "t_min"}`` arrays of shape (S,).
+    """
+    P, e, c = (np.asarray(a, dtype=float) for a in (P, e, c))
+    out: dict[tuple[str, int], dict[str, np.ndarray]] = {}
+    if grid is None:
+        grid = evaluate(series, c, t, [min(n, GRID_MODES) for n in truncations])
+    scale = {"w": P, "v": e * P, "theta": e * P}
+    for i, n in enumerate(truncations):
+        weights = dict(zip(("w", "v", "theta"), series.weights(n), strict=True))
+        for j, q in enumerate(QUANTITIES):
+            fam = QUANTITIES[q][0]
+            a = weights[q][None, :]
+            s = scale[q]
+
+            value, rate = _track(series, fam, a, s, c)
+            out[(q, n)] = refine(t, s[:, None] * grid[i, j], value, rate)
+    return out
+
+
+def _track(
+    series: ModalSeries, fam: str, a: np.ndarray, s: np.ndarray, c: np.ndarray
+) -> tuple[Fn, Fn]:
+    """``value(rows, tq)`` and ``rate(rows, tq)`` of one quantity for :func:`refine`."""
+
+    def value(rows: np.ndarray, tq: np.ndarray) -> np.ndarray:
+        return s[rows] * family_sum(series, fam, a, c[rows], tq[:, None])[0, :, 0]
+
+    def rate(rows: np.ndarray, tq: np.ndarray) -> np.ndarray:
+        return s[rows] * family_sum(series, fam, a, c[rows], tq[:, None], rate=True)[0, :, 0]
+
+    return value, rate
+
+
+def truncation_estimate(
+    full: dict[str, dict[str, float]],
+    half: dict[str, dict[str, float]],
+    compared: tuple[int, int],
+    tolerance: float = TRUNCATION_TOLERANCE,
+) -> dict:
+    """Change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
+
+    ``relative`` is ``|absolute|`` over the larger magnitude of the quantity's max and min
+    with ``N`` modes (so a min near zero does not blow up), and 0 for a quantity that is
+    identically zero; ``warning`` is ``relative > tolerance``.
+    """
+    out: dict = {"compared_modes": list(compared), "tolerance": tolerance}
+    any_warn = False
+    for q in QUANTITIES:
+        scale = max(abs(full[q]["max"]), abs(full[q]["min"]))
+        entry = {}
+        for kind in ("max", "min"):
+            absolute = full[q][kind] - half[q][kind]
+            rel = abs(absolute) / scale if scale > 0 else 0.0
+            warn = bool(rel > tolerance)
+            any_warn |= warn
+            entry[kind] = {"absolute": absolute, "relative": rel, "warning": warn}
+        out[q] = entry
+    out["warning"] = any_warn
+    return out
+
+
+def moving_load_response(
+    beam: Beam,
+    load: MovingLoad,
+    *,
+    x: float | None = None,
+    modes: int = DEFAULT_MODES,
+    n_times: int | None = None,
+    t_after_exit: float = 0.0,
+    damping: Damping | None = None,
+) -> Response:
+    """Response ``w, v, theta`` at section ``x`` to one passage of the load (Eqs. 17-19).
+
+    Parameters
+    ----------
+    beam : Beam
+        The beam (SI units).
+    load : MovingLoad
+        ``P`` (N), ``e`` (m), ``speed`` (m/s).
+    x : float, optional
+        Section in m, in ``[0, l]``; default midspan.
+    modes : int, optional
+        Half-wave numbers ``n = 1..modes`` (each one vertical and two coupled modes); the
+        default :data:`ftvib.forced.series.DEFAULT_MODES` = 32 converges the deflections to about
+        1e-5 (see the truncation estimate).
+    n_times : int, optional
+        Samples during the passage (default the larger of :data:`HISTORY_TIMES` and
+        :func:`auto_times`); the free phase is sampled with the same step.  The extremes
+        do not depend on it (they are refined on the analytic functions).
+    t_after_exit : float, optional
+        Free vibration to compute after the load left the span, in s.
+    damping : Damping, optional
+        Modal damping ratios; default undamped (the paper's model).
+
+    Returns
+    -------
+    Response
+    """
+    N = check_modes(modes)
+    xs = check_section(beam, x)
+    n_times = check_times(n_times)
+    t_after = check_after_exit(t_after_exit)
+    if not isinstance(load, MovingLoad):
+        raise InputError("load", "must be a MovingLoad")
+    series = modal_series(beam, N, xs, damping)
+    c = np.array([load.speed])
+    t_e = beam.span / load.speed
+    n_pass = n_times if n_times is not None else max(HISTORY_TIMES, auto_times(series, t_e))
+    t = time_grid(beam.span, c, n_pass, t_after)
+    truncs = [N, N // 2]
+    grid = evaluate(series, c, t, truncs)
+    ext = batch_extremes(series, [load.P], [load.e], c, t, truncs, grid=grid)
+    extremes: dict[str, dict[str, Extreme]] = {}
+    values: dict[int, dict[str, dict[str, float]]] = {}
+    for q in QUANTITIES:
+        extremes[q] = {}
+        for n in truncs:
+            values.setdefault(n, {})[q] = {k: float(ext[(q, n)][k][0]) for k in ("max", "min")}
+        for kind in ("max", "min"):
+            tq = float(ext[(q, N)][f"t_{kind}"][0])
+            extremes[q][kind] = Extreme(
+                value=float(ext[(q, N)][kind][0]),
+                t=tq,
+                x_load=load.speed * tq,
+                phase="passage" if tq <= t_e else "free",
+            )
+    check_rounding(
+        series,
+        np.array([load.P]),
+        np.array([load.e]),
+        c,
+        t[:, -1],
+        {
+            q: np.array([max(abs(values[N][q]["max"]), abs(values[N][q]["min"]))])
+            for q in QUANTITIES
+        },
+    )
+    tt = t[0]
+    return Response(
+        beam=beam,
+        load=load,
+        x=xs,
+        modes=N,
+        t_after_exit=t_after,
+        t=tt,
+        x_load=load.speed * tt,
+        w=load.P * grid[0, 0, 0],
+        v=load.e * load.P * grid[0, 1, 0],
+        theta=load.e * load.P * grid[0, 2, 0],
+        phase=np.where(tt <= t_e, "passage", "free"),
+        extremes=extremes,
+        truncation_estimate=truncation_estimate(values[N], values[N // 2], (N // 2, N)),
+        damping=series.damping,
+    )

@@ -1,0 +1,138 @@
+"""The 8x8 boundary-condition matrix of Eqs. (9)-(13) at a trial omega, and its determinant.
+
+For a trial ``omega`` the characteristic equation (11),
+``alpha rho^8 + beta rho^6 + gamma rho^4 + delta rho^2 + epsilon = 0`` with the
+coefficients (10), is a quartic in ``s = rho^2``; its four roots give the eight
+``rho_j = -+sqrt(s)``, the general solution of Eq. (9) is
+``thetabar = sum_j k_j exp(rho_j (x - x0_j))`` (Eq. 13 in exponential form) and the eight
+boundary conditions (12) give ``M(omega) k = 0``.  The coupled frequencies are the
+``omega > 0`` at which ``M`` is singular with a non-trivial mode (see
+:mod:`ftvib.free.determinant.modes` for the acceptance test).  Everything numeric comes from the
+generated kernels ``charpoly`` and ``bc_column`` (:mod:`ftvib.codegen`).
+
+Scaling.  A column uses the basis ``exp(rho x)`` (``x0 = 0``) if ``Re rho <= 0`` and
+``exp(rho (x - l))`` (``x0 = l``) if ``Re rho > 0``, so no entry grows like
+``exp(|rho| l)``; rows are then scaled to unit max-norm and columns to unit 2-norm.
+These scalings are positive and continuous in ``omega``, so they move no root.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import mpmath
+
+from ftvib.codegen import kernel
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
+
+
+def check_beam(beam: Beam) -> None:
+    """Refuse a beam the determinant route cannot treat (``zM = 0``).
+
+    Raises
+    ------
+    InputError
+        If ``beam.zM == 0``: Eq. (8) divides by ``zM`` (lateral bending and torsion
+        decouple; use the closed form).
+    """
+    if beam.zM == 0.0:
+        raise InputError(
+            "beam.zM",
+            "must be non-zero for the determinant method (Eq. 8 divides by zM); "
+            "use the closed form for zM = 0",
+        )
+
+
+def mp_beam(beam: Beam) -> tuple[Any, ...]:
+    """The packed beam tuple as mpmath numbers (the floats' exact binary values)."""
+    return tuple(mpmath.mpf(v) for v in beam_args(beam))
+
+
+# ------------------------------------------------------------------ roots of Eq. (11)
+
+
+def _snap_tolerance() -> Any:
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
+
+
+def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
+    """The eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
+
+    Parameters
+    ----------
+    omega
+        Circular frequency (rad/s), an mpmath number (current precision is used).
+    B
+        Packed beam tuple as mpmath numbers (:func:`mp_beam`).
+    """
+    coeffs = kernel("charpoly", "mpmath")(omega, B)
+    s_roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
+    tol = _snap_tolerance()
+    snapped = []
+    for s in s_roots:
+        s = mpmath.mpc(s)
+        snapped.append(mpmath.mpf(s.real) if abs(s.imag) <= tol * abs(s) else s)
+    snapped.sort(key=lambda z: (mpmath.re(z), mpmath.im(z)))
+    rho: list[Any] = []
+    for s in snapped:
+        if isinstance(s, mpmath.mpf) and s < 0:
+            k = mpmath.sqrt(-s)
+            rho += [mpmath.mpc(0, -k), mpmath.mpc(0, k)]
+        else:
+            r = mpmath.sqrt(s)
+            rho += [-r, r]
+    return rho
+
+
+def basis_origin(rho: Any, span: Any) -> Any:
+    """``x0`` of the scaled basis ``exp(rho (x - x0))``: ``l`` if ``Re rho > 0`` else 0."""
+    return span if mpmath.re(rho) > 0 else 0
+
+
+def boundary_matrix(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> Any:
+    """The 8x8 matrix of Eqs. (12)-(13) in the scaled basis (mpmath, not equilibrated).
+
+    Column ``j`` holds the eight boundary operators (``theta, theta'', v, v''`` at 0, then
+    at ``l``) applied to ``exp(rho_j (x - x0_j))`` (kernel ``bc_column``).
+    """
+    if rho is None:
+        rho = characteristic_roots(omega, B)
+    col = kernel("bc_column", "mpmath")
+    M = mpmath.matrix(8, 8)
+    for j, r in enumerate(rho):
+        entries = col(r, omega, B)
+        part = entries[8:] if mpmath.re(r) > 0 else entries[:8]
+        for i in range(8):
+            M[i, j] = part[i]
+    return M
+
+
+def equilibrate(M: Any) -> tuple[Any, list[Any]]:
+    """Scale rows to unit max-norm, then columns to unit 2-norm; return ``(M', col_scale)``.
+
+    ``M' = R M C^-1`` with ``C = diag(col_scale)``: a null vector ``k'`` of ``M'`` gives
+    ``k = C^-1 k'`` for ``M``.
+    """
+    A = M.copy()
+    for i in range(A.rows):
+        s = max(abs(A[i, j]) for j in range(A.cols))
+        for j in range(A.cols):
+            A[i, j] /= s
+    scale = []
+    for j in range(A.cols):
+        s = mpmath.sqrt(mpmath.fsum(abs(A[i, j]) ** 2 for i in range(A.rows)))
+        scale.append(s)
+        for i in range(A.rows):
+            A[i, j] /= s
+    return A, scale
+
+
+def normalised_determinant(omega: Any, B: Sequence[Any]) -> Any:
+    """Real, phase-normalised determinant ``Re(det(M') / i^N)`` (mpmath); see module notes."""
+    rho = characteristic_roots(omega, B)
+    A, _ = equilibrate(boundary_matrix(omega, B, rho))
+    n_neg = sum(1 for r in rho if mpmath.re(r) == 0 and mpmath.im(r) > 0)
+    return mpmath.re(mpmath.det(A) / mpmath.mpc(0, 1) ** n_neg)

@@ -1,0 +1,219 @@
+"""Frequency tables: vertical ``omega_kn`` (Eq. 7) and coupled ``omega_sigma`` (Eq. 11).
+
+Two routes for the coupled lateral-torsional frequencies:
+
+``closed-form``
+    For the simply supported beam ``thetabar = sin(n pi x / l)`` satisfies the boundary
+    conditions (12), and Eq. (11) at ``rho = i n pi / l`` is a quadratic in ``omega^2``
+    per ``n`` (kernel ``omega2_coupled``; :mod:`ftvib.free.sine_modes`).
+``determinant``
+    The roots in ``omega`` of the 8x8 boundary-condition determinant of Eqs. (12)-(13)
+    (:mod:`ftvib.free.determinant`), which does not assume the mode shape; needs ``zM != 0``.
+
+Both are ranked by ``omega`` over all ``n`` and both branches.  With ``digits`` the
+frequencies are also computed with mpmath (kernels' ``mpmath`` backend at
+``digits + 10`` decimal digits) and given as decimal strings with ``digits`` significant
+digits, and the float ``omega`` is the double nearest to the mpmath value (without
+``digits``: the double-precision kernel's value).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import mpmath
+
+from ftvib.codegen import kernel
+from ftvib.free.determinant.modes import energy_branch
+from ftvib.free.determinant.roots import DEFAULT_DIGITS, find_roots
+from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
+from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
+from ftvib.free.sine_modes import beam_args, coupled_modes, vertical_omegas
+from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
+from ftvib.model.validate import check_int
+
+#: The two routes to the coupled frequencies.
+METHODS = ("closed-form", "determinant")
+
+#: Largest number of modes per table.
+MAX_COUNT = 1000
+
+#: Largest number of significant digits for the closed form.
+MAX_DIGITS = 1000
+
+#: Guard digits: mpmath works at ``digits + GUARD_DIGITS`` decimal digits.
+GUARD_DIGITS = 10
+
+
+@dataclass(frozen=True)
+class VerticalFrequency:
+    """One vertical bending frequency, Eq. (7): ``n`` and ``omega`` (rad/s)."""
+
+    n: int
+    omega: float
+    omega_digits: str | None = None
+
+
+@dataclass(frozen=True)
+class CoupledFrequency:
+    """One coupled lateral-torsional mode, ranked by ``omega`` over all ``n`` and branches.
+
+    Attributes
+    ----------
+    rank : int
+        1 for the lowest.
+    n : int
+        Half-wave number of the mode shape ``sin(n pi x / l)``.
+    branch : str
+        ``"lateral"`` or ``"torsional"`` (where the mode's kinetic energy mostly is).
+    omega : float
+        Circular frequency (rad/s), double precision.
+    omega_digits : str or None
+        ``omega`` with the requested significant digits (mpmath), or None.
+    lateral_per_rotation : float
+        ``Z_n / Psi_n`` (m/rad); infinite for a pure lateral mode (``zM = 0``).
+    """
+
+    rank: int
+    n: int
+    branch: str
+    omega: float
+    omega_digits: str | None
+    lateral_per_rotation: float
+
+
+def check_count(count: object, field: str = "count", limit: int = MAX_COUNT) -> int:
+    """Validate a number of modes (1..``limit``)."""
+    return check_int(count, field, 1, limit)
+
+
+def check_digits(digits: object, field: str = "digits", limit: int = MAX_DIGITS) -> int:
+    """Validate a number of significant digits (1..``limit``)."""
+    return check_int(digits, field, 1, limit)
+
+
+def format_digits(value: object, digits: int) -> str:
+    """``value`` (an mpmath number) as a fixed-point decimal string with ``digits``
+    significant digits (trailing zeros kept)."""
+    return mpmath.nstr(
+        value, digits, strip_zeros=False, min_fixed=-mpmath.inf, max_fixed=mpmath.inf
+    )
+
+
+def vertical_frequencies(
+    beam: Beam, count: int, digits: int | None = None
+) -> list[VerticalFrequency]:
+    """The first ``count`` vertical frequencies ``omega_kn``, Eq. (7).
+
+    Parameters
+    ----------
+    beam
+        The beam.
+    count
+        Number of modes (``n = 1..count``).
+    digits
+        If given, also compute each with mpmath to this many significant digits.
+    """
+    check_count(count)
+    omegas = vertical_omegas(beam, count)
+    strings: list[str | None] = [None] * count
+    if digits is not None:
+        check_digits(digits)
+        k = kernel("omega_k2", "mpmath")
+        with mpmath.workdps(digits + GUARD_DIGITS):
+            B = tuple(mpmath.mpf(v) for v in beam_args(beam))
+            strings = [format_digits(mpmath.sqrt(k(n, B)), digits) for n in range(1, count + 1)]
+    return [
+        VerticalFrequency(n=n, omega=float(w), omega_digits=s)
+        for n, w, s in zip(range(1, count + 1), omegas, strings, strict=True)
+    ]
+
+
+def coupled_frequencies(
+    beam: Beam, count: int, digits: int | None = None, method: str = "closed-form"
+) -> list[CoupledFrequency]:
+    """The ``count`` lowest coupled frequencies ``omega_sigma``, ranked over all ``n`` and
+    both branches.
+
+    Parameters
+    ----------
+    beam
+        The beam.
+    count
+        Number of modes.
+    digits
+        Significant digits of ``omega_digits`` (closed form: None skips mpmath; the
+        determinant always works in mpmath, default 30).
+    method
+        ``"closed-form"`` or ``"determinant"``.
+
+    Raises
+    ------
+    InputError
+        For a bad ``count``, ``digits`` or ``method``, or ``zM = 0`` with the determinant.
+    """
+    if method == "closed-form":
+        return _closed_form(beam, check_count(count), digits)
+    if method == "determinant":
+        return _determinant(beam, count, digits)
+    raise InputError("method", f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+
+
+def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFrequency]:
+    # The count lowest modes have n <= count (the lower branch increases with n and
+    # lies below the upper one), so n = 1..count + 2 holds them with a margin for ties.
+    modes = coupled_modes(beam, count + 2)
+    cand = sorted((float(modes.omega[i, j]), i, j) for i in range(len(modes.n)) for j in range(2))[
+        : count + 2
+    ]
+    strings: dict[tuple[int, int], str] = {}
+    exact: dict[tuple[int, int], Any] = {}
+    if digits is not None:
+        check_digits(digits)
+        k = kernel("omega2_coupled", "mpmath")
+        with mpmath.workdps(digits + GUARD_DIGITS):
+            B = tuple(mpmath.mpf(v) for v in beam_args(beam))
+            exact = {(i, j): mpmath.sqrt(k(int(modes.n[i]), B)[j]) for _, i, j in cand}
+            cand.sort(key=lambda c: exact[(c[1], c[2])])
+            strings = {key: format_digits(v, digits) for key, v in exact.items()}
+    out = []
+    for rank, (w, i, j) in enumerate(cand[:count], start=1):
+        out.append(
+            CoupledFrequency(
+                rank=rank,
+                n=int(modes.n[i]),
+                branch=modes.branch(i, j),
+                omega=float(exact[(i, j)]) if digits is not None else w,
+                omega_digits=strings.get((i, j)),
+                lateral_per_rotation=float(modes.r[i, j]),
+            )
+        )
+    return out
+
+
+def _determinant(beam: Beam, count: int, digits: int | None) -> list[CoupledFrequency]:
+    check_count(count, limit=DET_MAX_COUNT)
+    digits = DEFAULT_DIGITS if digits is None else check_digits(digits, limit=DET_MAX_DIGITS)
+    modes = find_roots(beam, count, digits)
+    out = []
+    for rank, mode in enumerate(modes, start=1):
+        branch, ratio = energy_branch(mode, beam)
+        out.append(
+            CoupledFrequency(
+                rank=rank,
+                n=mode.n,
+                branch=branch,
+                omega=float(mode.omega),
+                omega_digits=format_digits(mode.omega, digits),
+                lateral_per_rotation=ratio,
+            )
+        )
+    return out
+
+
+def frequency_hz(omega: float) -> float:
+    """``f = omega / (2 pi)`` in Hz."""
+    return omega / (2.0 * math.pi)

@@ -1,0 +1,128 @@
+"""Record (or check) the SHA-256 of every command's output, to show a refactoring changed nothing.
+
+Runs each command of the README with ``--json`` (text where a command has no JSON) on the
+paper's bridge and on ``examples/bridge_all_features.toml``, and writes the HTML and TeX
+report for both inputs; prints one ``sha256  name`` line per output.
+
+Usage (from the checkout, with ftvib installed)::
+
+    python tests/behaviour/record.py > before.txt     # on the old tree
+    python tests/behaviour/record.py --check before.txt  # on the new tree: exit 1 on a change
+
+This is a regression record of the code's own outputs, not a validation: a change of an
+output on purpose (a fixed bug, a new report section) changes its hash, and the record is
+taken again.  SHA-256 digests inside the outputs (the derivation's cache key hashes its
+source files) are masked.  It takes about two minutes on two cores (two cold reports).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+ALL = str(ROOT / "examples" / "bridge_all_features.toml")
+SECTION = str(ROOT / "examples" / "plate_girder_section.toml")
+
+MOVING = ["--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"]
+COMMANDS: dict[str, list[str]] = {
+    "config-show": ["config", "--show"],
+    "config-check": ["config", "--check", ALL, "--json"],
+    "frequencies": ["frequencies", "--json"],
+    "frequencies-det": ["frequencies", "--method", "determinant", "--count", "4", "--json"],
+    "sweep": ["sweep", "--parameter", "Jd", "--steps", "3", "--json"],
+    "response": ["response", *MOVING, "--json"],
+    "response-all": ["response", "--config", ALL, *MOVING, "--json"],
+    "table1": ["table1", "--json"],
+    "speed-sweep": [
+        "speed-sweep",
+        *MOVING[:4],
+        "--from",
+        "10 m/s",
+        "--to",
+        "100 m/s",
+        "--steps",
+        "5",
+        "--json",
+    ],
+    "convoy": ["convoy", "--config", ALL, "--json"],
+    "convoy-preset": [
+        "convoy",
+        "--preset",
+        "lm1-tandem",
+        "--e",
+        "1 m",
+        "--speed",
+        "20 m/s",
+        "--damping",
+        "0.02",
+        "--json",
+    ],
+    "vehicle": ["vehicle", "--config", ALL, "--modes", "4", "--json"],
+    "audit": ["audit", "--json"],
+    "derive": ["derive", "--json"],
+    "section": ["section", "--config", SECTION, "--json"],
+}
+
+
+#: SHA-256 digests in an output (the derivation's cache key hashes the derivation's source
+#: files, so it changes with any edit of them by design): masked before hashing.
+_SHA256 = re.compile(rb"\b[0-9a-f]{64}\b")
+
+
+def _digest(data: bytes) -> str:
+    return hashlib.sha256(_SHA256.sub(b"<sha256>", data)).hexdigest()
+
+
+def record() -> dict[str, str]:
+    """Run every case; return ``{name: sha256}``."""
+    out: dict[str, str] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, FTVIB_CACHE_DIR=str(Path(tmp) / "cache"))
+        for name, argv in COMMANDS.items():
+            run = subprocess.run(["ftvib", *argv], capture_output=True, env=env, cwd=tmp)
+            if run.returncode != 0:
+                sys.exit(f"{name}: exit {run.returncode}: {run.stderr.decode()[-300:]}")
+            out[name] = _digest(run.stdout)
+        for label, config in (("default", []), ("all", ["--config", ALL])):
+            rep = Path(tmp) / f"report-{label}"
+            argv = ["ftvib", "report", *config, "--out", str(rep), "--format", "html,tex"]
+            run = subprocess.run(argv, capture_output=True, env=env, cwd=tmp)
+            if run.returncode != 0:
+                sys.exit(f"report {label}: exit {run.returncode}: {run.stderr.decode()[-300:]}")
+            for suffix in ("html", "tex"):
+                text = (rep / f"report.{suffix}").read_bytes()
+                # the report names its output folder and cache: make them location-free
+                text = text.replace(tmp.encode(), b"<tmp>")
+                out[f"report-{label}.{suffix}"] = _digest(text)
+    return out
+
+
+def main() -> int:
+    """Print the record, or compare it with a saved one."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", metavar="FILE", help="compare with a saved record")
+    args = parser.parse_args()
+    now = record()
+    if not args.check:
+        for name, digest in now.items():
+            print(f"{digest}  {name}")
+        return 0
+    saved = dict(
+        reversed(line.split()) for line in Path(args.check).read_text().splitlines() if line
+    )
+    changed = [n for n in sorted(set(saved) | set(now)) if saved.get(n) != now.get(n)]
+    for name in changed:
+        print(f"changed: {name}")
+    print(f"{len(now) - len(changed)} of {len(now)} outputs identical")
+    return 1 if changed else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
