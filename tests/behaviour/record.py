@@ -12,7 +12,8 @@ Usage (from the checkout, with ftvib installed)::
 This is a regression record of the code's own outputs, not a validation: a change of an
 output on purpose (a fixed bug, a new report section) changes its hash, and the record is
 taken again.  SHA-256 digests inside the outputs (the derivation's cache key hashes its
-source files) are masked.  It takes about two minutes on two cores (two cold reports).
+source files) and names of the package's modules (a moved module is not a change of
+behaviour) are masked.  It takes about two minutes on two cores (two cold reports).
 """
 
 from __future__ import annotations
@@ -74,10 +75,15 @@ COMMANDS: dict[str, list[str]] = {
 #: SHA-256 digests in an output (the derivation's cache key hashes the derivation's source
 #: files, so it changes with any edit of them by design): masked before hashing.
 _SHA256 = re.compile(rb"\b[0-9a-f]{64}\b")
+#: Names of the package's modules and files in an output (a text that points the reader to
+#: the code, e.g. "as in ftvib.free.parametric"): masked, so that moving a module is not a
+#: change of behaviour.
+_MODULE = re.compile(rb"\bftvib(?:[./][A-Za-z_][A-Za-z0-9_]*)+(?:\.py)?")
 
 
 def _digest(data: bytes) -> str:
-    return hashlib.sha256(_SHA256.sub(b"<sha256>", data)).hexdigest()
+    data = _MODULE.sub(b"<module>", _SHA256.sub(b"<sha256>", data))
+    return hashlib.sha256(data).hexdigest()
 
 
 def record() -> dict[str, str]:
