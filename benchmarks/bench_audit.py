@@ -1,6 +1,6 @@
 """Timing of the whole reproducibility audit (:func:`ftvib.audit.run_audit`) for the paper's bridge.
 
-Target (issue 6): under 60 s on this machine (2 cores).  The baseline is one
+Target: under 60 s on this machine (2 cores).  The baseline is one
 :func:`ftvib.paper.table1.compute_table1` call (the 18 cases of Table 1 for one beam); the audit
 costs a few hundred such evaluations (the single-input fits dominate), so the ratio says
 how many Table 1 evaluations the audit is worth.  The kernels and the derivation are

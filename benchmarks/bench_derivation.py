@@ -7,7 +7,7 @@ is a second process that reads it back (import included).  Baseline in the same 
 process that only imports SymPy, so the ratios say how much of each is SymPy's start-up.
 Also times the kernel generation of :mod:`ftvib.codegen` (cold) and a warm kernel import.
 
-Goals (issue 2): cold under 20 s, cached under 1 s on the 2-core machine.
+Goals: cold under 20 s, cached under 1 s on the 2-core machine.
 
 Writes ``benchmarks/results/derivation.json``.  Run with ``python benchmarks/bench_derivation.py``.
 """

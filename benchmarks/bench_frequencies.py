@@ -1,4 +1,4 @@
-"""Benchmark of the free-vibration solvers (issue 3); writes ``benchmarks/results/frequencies.json``.
+"""Benchmark of the free-vibration solvers; writes ``benchmarks/results/frequencies.json``.
 
 Measured, each as the best of several repeats with a warm kernel cache (the one-off kernel
 generation, ~20 s in a fresh cache, is excluded):

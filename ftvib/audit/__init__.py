@@ -1,4 +1,4 @@
-"""Reproducibility audit of the paper (issue 6): printed inputs, Table 1 and claims.
+"""Reproducibility audit of the paper: printed inputs, Table 1 and claims.
 
 Five steps, one module each, all evaluated against this project's computation (never the
 other way round: nothing is tuned to the paper):

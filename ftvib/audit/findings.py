@@ -1,6 +1,6 @@
 """The whole audit: :func:`run_audit` runs the five steps and returns an :class:`AuditReport`.
 
-Steps (issue 6): (1) internal consistency of the printed Table 1
+Steps: (1) internal consistency of the printed Table 1
 (:mod:`~ftvib.audit.consistency`), (2) the inputs each column depends on
 (:mod:`~ftvib.audit.dependencies`), (3) single-input fits (:mod:`~ftvib.audit.fits`),
 (4) the paper's claims (:mod:`~ftvib.audit.claims`), (5) model variants
@@ -79,7 +79,7 @@ class AuditReport:
     seconds: dict[str, float] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
-        """The ``ftvib audit --json`` document (exactly the shape of issue 6)."""
+        """The ``ftvib audit --json`` document (its shape is fixed: tests/unit/test_audit_cli.py)."""
         return {
             "consistency": [
                 {

@@ -2,7 +2,7 @@
 
 Runs :func:`ftvib.audit.run_audit` for the beam of ``--config`` (default the paper's
 bridge) and prints the five parts (consistency, dependencies, fits, claims, variants) as
-text, or with ``--json`` the document of issue 6.
+text, or with ``--json`` the audit document (:meth:`ftvib.audit.findings.AuditReport.to_json`).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Cross-section properties of thin-walled open monosymmetric sections from their geometry.
 
-Issue 8, item 1: a ``[section]`` table (:mod:`~ftvib.input.section`) replaces the
+A ``[section]`` table (:mod:`~ftvib.input.section`) replaces the
 ``Jy, Jz, Jd, CM, zM, m, ThetaM`` of ``[beam]`` (the paper's Sec. 2.1 symbols) by values
 computed from the plates of the section.
 

@@ -1,4 +1,4 @@
-"""Modal damping ratios for the damped Duhamel solutions (issue 8, item 2; beyond the paper).
+"""Modal damping ratios for the damped Duhamel solutions (beyond the paper).
 
 Each mode of the series of Eq. (17) gets a viscous damping ratio ``zeta`` (fraction of
 critical damping); the modal equations (18) become ``q'' + 2 zeta omega q' + omega^2 q =

@@ -85,7 +85,7 @@ class Config:
     source_name : str
         Where the text came from: a file path or :data:`DEFAULT_NAME`.
     section, damping, loads, vehicle : object or None
-        The optional tables of issue 8, each parsed by its own module
+        The optional tables beyond the paper, each parsed by its own module
         (:func:`ftvib.input.section.parse_section`, :func:`ftvib.input.damping.parse_damping`,
         :func:`ftvib.input.loads.parse_loads`, :func:`ftvib.input.vehicle.parse_vehicle`, which returns a
         :class:`ftvib.vehicle.VehicleInput`).

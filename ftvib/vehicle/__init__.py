@@ -1,4 +1,4 @@
-"""A sprung-mass vehicle riding over the modal beam (vehicle-bridge interaction, issue 8 item 4).
+"""A sprung-mass vehicle riding over the modal beam (vehicle-bridge interaction).
 
 The paper (Sec. 2.2, end) notes that a mass-spring vehicle has no analytical solution; here
 the coupled equations of the modal beam (Eqs. 17-18 with the contact force instead of ``P``)

@@ -1,4 +1,4 @@
-"""Report section "Audit of the paper": printed equations, Table 1, claims (issue 6).
+"""Report section "Audit of the paper": printed equations, Table 1, claims.
 
 No equation of the paper is implemented here.  The equation audit is the derivation's
 (:mod:`ftvib.derivation.compare_printed`: each printed equation against the derived one by symbolic

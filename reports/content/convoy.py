@@ -1,4 +1,4 @@
-"""Report section for the input's ``[loads]`` table: a convoy of axles (issue 8, item 3).
+"""Report section for the input's ``[loads]`` table: a convoy of axles.
 
 No equation of the paper is implemented here: the response is the superposition in time
 of the paper's single-load solution (Eqs. 17-19), computed by :mod:`ftvib.loads.response`

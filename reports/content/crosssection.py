@@ -1,4 +1,4 @@
-"""Report section "The cross-section from its geometry" (issue 8, the ``[section]`` table).
+"""Report section "The cross-section from its geometry" (the ``[section]`` table).
 
 No equation of the paper is implemented here.  The section's plates, its thin-walled
 properties (:mod:`ftvib.crosssection.plates`), their comparison with a finite-element

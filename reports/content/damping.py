@@ -1,4 +1,4 @@
-"""Report section "Damping" (issue 8 item 2; beyond the paper), shown when [damping] is given.
+"""Report section "Damping" (beyond the paper), shown when [damping] is given.
 
 The paper's model is undamped.  With a ``[damping]`` table every mode of Eq. (17) gets a
 viscous modal ratio and the closed form of Eq. (19) its damped counterpart

@@ -1,7 +1,7 @@
 """examples/paper_bridge.py shows what its docstring says.
 
 Validation against the paper (Michaltsos et al. 2005, Sec. 3.1 inputs, Table 1) and the
-project's own findings (issue 3: determinant = closed form; issue 6: w about 20 % low).
+project's own findings (determinant = closed form; the audit: w about 20 % low).
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ def test_determinant_agrees_with_closed_form_to_30_digits(result: dict) -> None:
 
 
 def test_table1_w_low_v_theta_close(result: dict) -> None:
-    # Issue 6's findings with the default inputs: w is 17-24 % below print, v within 3 %,
+    # The audit's findings with the default inputs: w is 17-24 % below print, v within 3 %,
     # theta within 4 % except the misprinted entry (0.01560 for 0.01650, +7.9 %).
     w = result["w_deviation"]
     assert all(-0.25 < d < -0.15 for d in w)

@@ -1,4 +1,4 @@
-"""``ftvib audit``: the JSON document has exactly the shape of issue 6; the text has the five
+"""``ftvib audit``: the JSON document has exactly its documented shape; the text has the five
 sections and a summary; a bad ``--config`` exits 2 with one line.
 
 The report is built once with a synthetic table model (defined here, regression-free) so

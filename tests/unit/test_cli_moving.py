@@ -1,6 +1,6 @@
 """Unit tests of the ``response``, ``table1`` and ``speed-sweep`` commands.
 
-Coverage: the JSON shapes of issue 4 item 8 (exact keys); the CSV history is written and
+Coverage: the documented JSON shapes (exact keys); the CSV history is written and
 reads back; text output runs; bad input (bare number, wrong unit, speed <= 0, ``--at``
 outside the span, ``--modes 0``, negative ``--after-exit``, ``--to <= --from``, a missing
 ``--config`` file) exits with status 2 and exactly one line on stderr, nothing on stdout.

@@ -1,4 +1,4 @@
-"""Unit tests of the features working together on the command line (issue 8, wiring).
+"""Unit tests of the features working together on the command line.
 
 Coverage: ``ftvib convoy`` honours the config's ``[damping]`` and ``--damping`` (which
 overrides it, ``0`` forcing the undamped model), records the damping in its JSON like

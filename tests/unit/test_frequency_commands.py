@@ -1,6 +1,6 @@
 """Unit tests of ``ftvib frequencies`` and ``ftvib sweep``.
 
-Coverage: the ``--json`` shape of ``frequencies`` exactly as issue 3 item 7 writes it
+Coverage: the documented ``--json`` shape of ``frequencies`` exactly
 (keys, order, ``count`` entries, ranks, digit strings), the readable tables with units, the
 determinant method agreeing with the closed form, ``--config`` with ``zM = 0``
 (``lateral_per_rotation`` null; determinant refused), ``sweep`` JSON and CSV, and every

@@ -1,4 +1,4 @@
-"""Validation of the damped convoy response (issue 8 items 2 + 3 together).
+"""Validation of the damped convoy response (damping and convoys together).
 
 The damped modal equations ``q'' + 2 zeta omega q' + omega^2 q = Q(t)`` are still linear in
 the load, so the convoy is still the superposition in time of one load's (now damped)

@@ -1,6 +1,6 @@
 """Validation of the convoy response (superposition of the paper's Eqs. 17-19 in time).
 
-Coverage (issue 8 item 3):
+Coverage:
 
 * (a) coincident axles ``P1``, ``P2`` are one load ``P1 + P2`` (linearity of Eq. 16);
 * (b) a one-axle convoy is exactly :func:`ftvib.forced.response.moving_load_response` (the limit

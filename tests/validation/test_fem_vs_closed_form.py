@@ -1,6 +1,6 @@
 """The modal closed form (:mod:`ftvib.forced.response`) against the finite-element model (:mod:`ftvib.checks.beam_fe`).
 
-Issue 4 item 7: an independent second method -- Hermite-cubic thin-walled beam elements for
+An independent second method -- Hermite-cubic thin-walled beam elements for
 ``w``, ``v`` and ``theta`` with warping and consistent mass, integrated with Newmark's
 average-acceleration method (Newmark, *J. Eng. Mech. Div. ASCE* 85 (1959) 67-94) -- must agree
 with the closed form on the paper's cases within 1 % on the extremes, more closely as the
@@ -33,7 +33,7 @@ def test_table1_cases_agree_within_one_percent() -> None:
         for q, key in (("w", "max_w"), ("v", "min_v"), ("theta", "max_theta")):
             dev = abs(f[key] / r.computed[q] - 1)
             worst = max(worst, dev)
-            # Issue 4's criterion.  (Measured: below 1e-4 for every case.)
+            # The acceptance criterion of the FE check.  (Measured: below 1e-4 for every case.)
             assert dev < 0.01, (r.P_kp, r.e, r.speed, q, dev)
     # The FE discretisation error at this resolution is ~1e-4 (see the convergence test);
     # 1e-3 is a tenfold margin that still catches a wrong amplitude or frequency.

@@ -1,4 +1,4 @@
-"""Validation of modal damping in the moving-load response (issue 8 item 2).
+"""Validation of modal damping in the moving-load response.
 
 Sources: Chopra, *Dynamics of Structures*, 4th ed. (2012): the damped free vibration decays
 as ``exp(-zeta omega t)`` with the logarithmic decrement ``2 pi zeta / sqrt(1 - zeta^2)``

@@ -181,7 +181,7 @@ def rigid_light_vehicle(ratio: float) -> VehicleResponse:
 
 
 def test_rigid_suspension_light_vehicle_gives_the_moving_force() -> None:
-    """Issue 8: rigid suspension and small mass -> the moving-force closed form (Eqs. 17-19).
+    """Rigid suspension and small mass -> the moving-force closed form (Eqs. 17-19).
 
     ``omega_v = 5.2e5 rad/s``: 1.3e6 rad of explicit work, beyond the budget, so the
     default method switches to BDF (:mod:`ftvib.vehicle.cost`).  A rigid suspension makes
