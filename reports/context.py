@@ -4,8 +4,8 @@ No equation of the paper is implemented here.  A *context* is a plain dict::
 
     {
         "title": str,                       # plain text (escaped, no math)
-        "authors_note": str | None,         # text with $...$ inline math
-        "abstract": str | None,             # text with $...$ inline math
+        "authors_note": Text | None,        # text (see below)
+        "abstract": Text | None,            # text
         "sections": [{"id": str, "title": str, "blocks": [block, ...]}, ...],
         "figures": [Figure, ...] | {name: Figure},
         "figure_start": int,                # optional number of the first figure (default 1)
@@ -15,11 +15,16 @@ No equation of the paper is implemented here.  A *context* is a plain dict::
             "input_name": str,              # optional, e.g. "bridge.toml"
             "input_text": str,
             "input_sha256": str,            # computed from input_text (UTF-8) when missing
-            "notes": [str],                 # optional, text with inline math
+            "notes": [Text],                # optional, texts
         },
     }
 
-Blocks (``kind`` first; "text" fields allow ``$...$`` inline math, "plain" fields do not):
+A "text" field is a :data:`~ftvib.reports.texttools.Text`: a ``str`` is the code's markup
+and may hold ``$...$`` inline math; user text (from the input or the command line) is
+:func:`~ftvib.reports.texttools.plain` and never becomes math; a list mixes both.  A
+"plain" field is printed as it is (a ``str`` or a :class:`~ftvib.reports.texttools.Plain`).
+
+Blocks (``kind`` first):
 
 * ``{"kind": "paragraph", "text"}``
 * ``{"kind": "subheading", "text"}`` (plain), numbered ``<section>.<n>``
@@ -51,7 +56,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from ftvib.reports.figures import Figure
-from ftvib.reports.texttools import slugify
+from ftvib.reports.texttools import Text, is_plain, slugify, text_length, text_parts
 
 #: Audit statuses with their own badge colour; any other string gets the neutral badge.
 STATUS_CLASSES: dict[str, str] = {
@@ -96,6 +101,9 @@ class ContextError(ValueError):
 
 
 def _text(value: Any, where: str) -> str:
+    """A plain field: a ``str`` or user text, printed as it is."""
+    if is_plain(value):
+        return value["plain"]
     if not isinstance(value, str):
         raise ContextError(f"{where}: expected a string, got {type(value).__name__}")
     return value
@@ -105,6 +113,19 @@ def _opt_text(value: Any, where: str) -> str | None:
     return None if value is None else _text(value, where)
 
 
+def _rich(value: Any, where: str) -> Text:
+    """A text field: the code's markup, user text, or a list of both."""
+    if isinstance(value, str) or is_plain(value):
+        return value
+    if isinstance(value, list | tuple) and text_parts(value) is not None:
+        return list(value)
+    raise ContextError(f"{where}: expected a text, got {type(value).__name__}")
+
+
+def _opt_rich(value: Any, where: str) -> Text | None:
+    return None if value is None else _rich(value, where)
+
+
 def _cell(value: Any, where: str) -> dict[str, Any]:
     if value is None:
         return {"kind": "empty"}
@@ -112,9 +133,9 @@ def _cell(value: Any, where: str) -> dict[str, Any]:
         return {"kind": "text", "value": "yes" if value else "no"}
     if isinstance(value, int | float):
         return {"kind": "num", "value": value}
-    if isinstance(value, str):
-        return {"kind": "text", "value": value}
-    raise ContextError(f"{where}: table cell must be a number, a string or None")
+    if isinstance(value, str | dict | list | tuple):
+        return {"kind": "text", "value": _rich(value, where)}
+    raise ContextError(f"{where}: table cell must be a number, a text or None")
 
 
 class _Numbering:
@@ -140,7 +161,7 @@ def _block(
         raise ContextError(f"{where}: a block is a dict with a 'kind'")
     kind = b["kind"]
     if kind == "paragraph":
-        return {"kind": kind, "text": _text(b.get("text"), f"{where}.text")}
+        return {"kind": kind, "text": _rich(b.get("text"), f"{where}.text")}
     if kind == "subheading":
         state["sub"] += 1
         number = f"{sec_no}.{state['sub']}"
@@ -161,7 +182,7 @@ def _block(
             "label": label,
             "status": status,
             "status_class": STATUS_CLASSES.get((status or "").strip().lower(), "other"),
-            "note": _opt_text(b.get("note"), f"{where}.note"),
+            "note": _opt_rich(b.get("note"), f"{where}.note"),
             "html_id": ident,
             "tex_label": ident.replace("eq-", "eq:", 1),
         }
@@ -170,7 +191,7 @@ def _block(
         rows = b.get("rows")
         if not isinstance(columns, list | tuple) or not columns:
             raise ContextError(f"{where}.columns: a non-empty list of column headings")
-        cols = [_text(c, f"{where}.columns[{j}]") for j, c in enumerate(columns)]
+        cols = [_rich(c, f"{where}.columns[{j}]") for j, c in enumerate(columns)]
         if not isinstance(rows, list | tuple):
             raise ContextError(f"{where}.rows: a list of rows")
         cells = []
@@ -194,19 +215,19 @@ def _block(
             raise ContextError(f"{where}.size: one of {', '.join(_TABLE_SIZES)}")
         long = b.get("long")
         if long is None:
-            chars = sum(len(c["value"]) for r in cells for c in r if c["kind"] == "text")
+            chars = sum(text_length(c["value"]) for r in cells for c in r if c["kind"] == "text")
             long = len(cells) > LONG_TABLE_ROWS or chars > LONG_TABLE_CHARS
         if not isinstance(long, bool):
             raise ContextError(f"{where}.long: true or false")
         notes = b.get("notes") or []
-        notes = [notes] if isinstance(notes, str) else list(notes)
+        notes = [notes] if isinstance(notes, str | dict) else list(notes)
         digits = b.get("digits", 4)
         if not isinstance(digits, int) or isinstance(digits, bool) or digits < 1:
             raise ContextError(f"{where}.digits: a positive integer")
         num.tables += 1
         return {
             "kind": kind,
-            "caption": _text(b.get("caption", ""), f"{where}.caption"),
+            "caption": _rich(b.get("caption", ""), f"{where}.caption"),
             "columns": cols,
             "rows": cells,
             "align": align,
@@ -214,7 +235,7 @@ def _block(
             "tex_spec": "".join(_tex_column(a) for a in align),
             "size": size,
             "long": long,
-            "notes": [_text(n, f"{where}.notes") for n in notes],
+            "notes": [_rich(n, f"{where}.notes") for n in notes],
             "digits": digits,
             "number": num.tables,
             "html_id": num.unique(f"tab-{num.tables}"),
@@ -229,7 +250,7 @@ def _block(
         return {
             "kind": kind,
             "name": name,
-            "caption": _text(figs[name].caption if caption is None else caption, where),
+            "caption": _rich(figs[name].caption if caption is None else caption, where),
             "number": num.figures,
             "html_id": num.unique("fig-" + slugify(name)),
             "tex_label": "fig:" + slugify(name),
@@ -242,7 +263,7 @@ def _block(
             raise ContextError(f"{where}.items: a list of strings")
         return {
             "kind": kind,
-            "items": [_text(it, f"{where}.items[{i}]") for i, it in enumerate(items)],
+            "items": [_rich(it, f"{where}.items[{i}]") for i, it in enumerate(items)],
             "ordered": bool(b.get("ordered", False)),
         }
     if kind == "code":
@@ -281,14 +302,14 @@ def _appendix(value: Any) -> dict[str, Any] | None:
     if sha is None and text is not None:
         sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
     notes = value.get("notes") or []
-    notes = [notes] if isinstance(notes, str) else list(notes)
+    notes = [notes] if isinstance(notes, str | dict) else list(notes)
     return {
         "versions": [(str(k), str(v)) for k, v in versions.items()],
         "command": _opt_text(value.get("command"), "appendix.command"),
         "input_name": _opt_text(value.get("input_name"), "appendix.input_name"),
         "input_text": text,
         "input_sha256": sha,
-        "notes": [_text(n, "appendix.notes") for n in notes],
+        "notes": [_rich(n, "appendix.notes") for n in notes],
     }
 
 
@@ -339,8 +360,8 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
     used = {b["name"] for s in sections for b in s["blocks"] if b["kind"] == "figure"}
     return {
         "title": _text(context.get("title"), "title"),
-        "authors_note": _opt_text(context.get("authors_note"), "authors_note"),
-        "abstract": _opt_text(context.get("abstract"), "abstract"),
+        "authors_note": _opt_rich(context.get("authors_note"), "authors_note"),
+        "abstract": _opt_rich(context.get("abstract"), "abstract"),
         "sections": sections,
         "figure_start": start,
         "figures": {k: v for k, v in figs.items() if k in used},

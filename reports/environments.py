@@ -8,8 +8,10 @@ occur in TeX source: blocks ``((* ... *))``, variables ``((( ... )))``, comments
 filter.  As a safety net, a plain ``str`` printed without a filter is escaped anyway (the
 environment's ``finalize``), and filters return :class:`TexSafe` so nothing is escaped twice.
 
-Filters in both environments: ``inline`` (text with ``$...$`` math), ``num(x, digits=4)``,
-``plain`` (text without math markers).  HTML only: ``mathml(latex, display=False)``.  LaTeX
+User text is data.  Filters in both environments: ``inline`` (a
+:data:`~ftvib.reports.texttools.Text`: ``$...$`` math in the code's markup becomes math,
+user text (:class:`~ftvib.reports.texttools.Plain`) and everything else is escaped),
+``num(x, digits=4)``, ``plain`` (the characters of a text, without math markers).  HTML only: ``mathml(latex, display=False)``.  LaTeX
 only: ``tex`` (escape), ``texmath`` (math source), ``texcode`` (verbatim lines).
 """
 
@@ -24,12 +26,14 @@ from markupsafe import Markup, escape
 
 from ftvib.reports.mathml import to_mathml
 from ftvib.reports.texttools import (
+    Text,
     format_number,
+    is_plain,
     plain_text,
-    split_inline,
     tex_code_line,
     tex_escape,
     tex_math,
+    text_segments,
 )
 
 
@@ -49,10 +53,10 @@ def read_css() -> str:
 # -- HTML filters -----------------------------------------------------------------------------
 
 
-def html_inline(text: str) -> Markup:
-    """Escape ``text`` for HTML, converting ``$...$`` segments to inline MathML."""
+def html_inline(text: Text) -> Markup:
+    """Escape ``text`` for HTML, converting the code's ``$...$`` segments to inline MathML."""
     parts = []
-    for kind, value in split_inline(text):
+    for kind, value in text_segments(text):
         parts.append(Markup(to_mathml(value)) if kind == "math" else escape(value))
     return Markup("").join(parts)
 
@@ -71,16 +75,18 @@ def html_mathml(latex: str, display: bool = False) -> Markup:
 
 
 def tex_filter(text: Any) -> TexSafe:
-    """Escape plain text for LaTeX."""
-    return text if isinstance(text, TexSafe) else TexSafe(tex_escape(str(text)))
+    """Escape plain text (a ``str`` or user text) for LaTeX."""
+    if isinstance(text, TexSafe):
+        return text
+    return TexSafe(tex_escape(text["plain"] if is_plain(text) else str(text)))
 
 
-def tex_inline(text: str) -> TexSafe:
-    """Escape ``text`` for LaTeX, keeping ``$...$`` segments as math."""
+def tex_inline(text: Text) -> TexSafe:
+    """Escape ``text`` for LaTeX, keeping the code's ``$...$`` segments as math."""
     return TexSafe(
         "".join(
             "$" + tex_math(value) + "$" if kind == "math" else tex_escape(value)
-            for kind, value in split_inline(text)
+            for kind, value in text_segments(text)
         )
     )
 
@@ -124,6 +130,8 @@ def _tex_finalize(value: Any) -> Any:
         return str(value)
     if value is None:
         raise TypeError("refusing to print None into LaTeX")
+    if not isinstance(value, str | float):
+        raise TypeError(f"refusing to print a {type(value).__name__} into LaTeX unfiltered")
     return tex_escape(str(value))
 
 

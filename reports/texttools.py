@@ -1,9 +1,17 @@
 """Text helpers shared by the HTML and LaTeX renderers: escaping, inline math, numbers, ids.
 
-No equation of the paper is implemented here; this module only turns user-supplied strings
-into safe HTML or LaTeX.
+No equation of the paper is implemented here; this module only turns strings into safe HTML
+or LaTeX.
 
-* :func:`split_inline` cuts plain text into text and ``$...$`` math segments.
+The type of a text says who wrote it.  A ``str`` in a text field of the report context is
+*markup written by the code*: text with ``$...$`` inline math.  Text from the input file or
+the command line (a mass name, the config path, an error message quoting them) is
+:class:`Plain`, made by :func:`plain`: it is never cut into math, so ``$\\input{...}$`` in it
+is printed as those characters.  A text field holds one of them or a list mixing both
+(:data:`Text`); :func:`text_segments` is the one reader of that type.
+
+* :func:`plain` marks user text; :func:`text_segments` cuts a :data:`Text` into text and
+  math segments (:func:`split_inline` for the code's markup).
 * :func:`tex_escape` escapes LaTeX's special characters (``# $ % & ~ _ ^ \\ { }``) and maps
   common non-ASCII characters to commands that pdfLaTeX with ``inputenc``/``T1`` knows.
 * :func:`tex_math` prepares a LaTeX math string for a math environment (Unicode -> commands).
@@ -17,7 +25,8 @@ from __future__ import annotations
 import math
 import re
 import unicodedata
-from typing import Literal
+from collections.abc import Sequence
+from typing import Any, Literal, TypedDict, TypeGuard
 
 #: LaTeX's special characters in text mode and their escapes.
 _TEX_SPECIALS: dict[str, str] = {
@@ -237,14 +246,87 @@ def _closing_dollar(text: str, start: int) -> int | None:
     return None
 
 
-def plain_text(text: str) -> str:
-    """Return ``text`` with inline math markers removed (for ``alt`` attributes)."""
-    return "".join(value for _, value in split_inline(text))
+class Plain(TypedDict):
+    """Text from the input or the command line: literal characters, never markup.
+
+    A dict rather than a ``str`` subclass, so that it stays what it is through the JSON of
+    the section cache and of the second process.
+    """
+
+    plain: str
 
 
-def escape_dollars(text: str) -> str:
-    """Protect every ``$`` in ``text`` so that :func:`split_inline` keeps it literal."""
-    return str(text).replace("$", r"\$")
+#: A text field of the report context: the code's markup (``str``), user text
+#: (:class:`Plain`), or a sequence mixing both.
+Text = str | Plain | Sequence[str | Plain]
+
+
+def plain(text: object) -> Plain:
+    """Mark ``text`` (from the input or the command line) as literal text."""
+    return {"plain": str(text)}
+
+
+def is_plain(value: object) -> TypeGuard[Plain]:
+    """Whether ``value`` is user text made by :func:`plain`."""
+    return isinstance(value, dict) and set(value) == {"plain"} and isinstance(value["plain"], str)
+
+
+def text_parts(value: Any) -> list[str | Plain] | None:
+    """The parts of a :data:`Text`, or ``None`` if ``value`` is not one."""
+    parts = list(value) if isinstance(value, list | tuple) else [value]
+    if all(isinstance(p, str) or is_plain(p) for p in parts):
+        return parts
+    return None
+
+
+def text_segments(text: Text) -> list[tuple[str, str]]:
+    """Cut a :data:`Text` into ``("text", ...)`` and ``("math", ...)`` segments.
+
+    The code's markup is split by :func:`split_inline`; user text (:class:`Plain`) is one
+    text segment whatever it holds.  Adjacent text segments are merged.
+    """
+    parts = text_parts(text)
+    if parts is None:
+        raise TypeError(f"not a report text: {type(text).__name__}")
+    out: list[tuple[str, str]] = []
+    for part in parts:
+        pieces = [("text", part["plain"])] if is_plain(part) else split_inline(str(part))
+        for kind, value in pieces:
+            if not value:
+                continue
+            if kind == "text" and out and out[-1][0] == "text":
+                out[-1] = ("text", out[-1][1] + value)
+            else:
+                out.append((kind, value))
+    return out
+
+
+def concat(*texts: Text) -> Text:
+    """One :data:`Text` made of ``texts`` in order (adjacent markup joined; a ``str`` if
+    none of them holds user text)."""
+    out: list[str | Plain] = []
+    for t in texts:
+        parts = text_parts(t)
+        if parts is None:
+            raise TypeError(f"not a report text: {type(t).__name__}")
+        for part in parts:
+            if isinstance(part, str) and out and isinstance(out[-1], str):
+                out[-1] += part
+            else:
+                out.append(part)
+    if all(isinstance(p, str) for p in out):
+        return "".join(p for p in out if isinstance(p, str))
+    return out
+
+
+def plain_text(text: Text) -> str:
+    """``text`` with inline math markers removed (for ``alt`` attributes and summaries)."""
+    return "".join(value for _, value in text_segments(text))
+
+
+def text_length(text: Text) -> int:
+    """Number of characters ``text`` prints (markers removed)."""
+    return len(plain_text(text))
 
 
 _SLUG_BAD = re.compile(r"[^a-z0-9]+")

@@ -30,6 +30,7 @@ from ftvib.reports import figcache
 from ftvib.reports.content import appendix, store, worker
 from ftvib.reports.content.base import ReportData, Section
 from ftvib.reports.content.sections import SECTION_BUILDERS, build_section
+from ftvib.reports.texttools import Text, concat
 
 #: Sections beyond the paper, built only when the input has the named :class:`Config` field.
 OPTIONAL_SECTIONS: dict[str, str] = {
@@ -159,7 +160,7 @@ def build_context(
     return BuiltReport(context=context, missing=missing, data=data, failures=failures)
 
 
-def _abstract(sections: list[Section]) -> str:
+def _abstract(sections: list[Section]) -> Text:
     text = (
         "This report re-derives symbolically the flexural-torsional vibration of a simply "
         "supported thin-walled beam with a monosymmetric open section under an eccentric "
@@ -168,4 +169,5 @@ def _abstract(sections: list[Section]) -> str:
         "of Table 1 and Figs. 4-12, checks the closed form against a finite-element time "
         "integration, and audits the paper's printed equations, numbers and conclusions."
     )
-    return " ".join([text, *(line for s in sections for line in s.summary)])
+    lines = [line for s in sections for line in s.summary]
+    return concat(text, *(concat(" ", line) for line in lines)) if lines else text

@@ -21,7 +21,7 @@ from typing import Any
 from ftvib.input.config import Config
 from ftvib.model.beam import Beam
 from ftvib.reports.figures import Figure
-from ftvib.reports.texttools import split_inline
+from ftvib.reports.texttools import Text, split_inline
 
 #: Significant digits of computed values in tables.
 DIGITS = 4
@@ -37,8 +37,8 @@ class Section:
     figures: list[Figure] = field(default_factory=list)
     #: Parts that could not be computed in this build (module names), for the summary.
     missing: list[str] = field(default_factory=list)
-    #: Findings for the abstract (text with inline math), one sentence each.
-    summary: list[str] = field(default_factory=list)
+    #: Findings for the abstract (texts), one sentence each.
+    summary: list[Text] = field(default_factory=list)
     #: Errors that stopped the section (plain text), empty when it was computed.
     failures: list[str] = field(default_factory=list)
 
@@ -46,8 +46,8 @@ class Section:
         """Append a block ``{"kind": kind, **fields}``."""
         self.blocks.append({"kind": kind, **fields})
 
-    def para(self, text: str) -> None:
-        """Append a paragraph (text with ``$...$`` inline math)."""
+    def para(self, text: Text) -> None:
+        """Append a paragraph: the code's markup (``$...$`` inline math) and user text."""
         self.add("paragraph", text=text)
 
     def sub(self, text: str) -> None:

@@ -21,6 +21,7 @@ from ftvib.model.units import SI_UNITS
 from ftvib.reports.content.base import ReportData, Section, percent, sci, unit_text
 from ftvib.reports.content.inputs import SHORT_NAMES, symbol_latex
 from ftvib.reports.figcache import spec_figure
+from ftvib.reports.texttools import plain
 
 #: The section's title.
 TITLE = "Beyond the paper: the cross-section from its geometry"
@@ -43,7 +44,7 @@ def _geometry_table(sec: Section, s: SectionInput) -> None:
         rows: list[list[Any]] = []
         for key, meaning in SHAPE_KEYS[s.shape].items():
             rows.append([key.replace("_", " "), meaning, _mm(s.dimensions[key])])
-        rows += [[k, "option", str(v)] for k, v in s.dimensions.items() if isinstance(v, str)]
+        rows += [[k, "option", plain(v)] for k, v in s.dimensions.items() if isinstance(v, str)]
         sec.add(
             "table",
             caption=f"Dimensions of the section (shape {s.shape!r} of the input).",
@@ -116,7 +117,7 @@ def _mass_text(sec: Section, data: ReportData, s: SectionInput) -> None:
     m = s.mass
     rows = [["steel", sci(m.steel_m, 5), sci(s.props.zS, 4), "0", sci(m.steel_ThetaM, 5)]]
     for x in s.extras:
-        rows.append([x.name, sci(x.mass, 5), sci(x.z, 4), f"$\\pm${sci(x.y, 4)}" if x.y else "0",
+        rows.append([plain(x.name), sci(x.mass, 5), sci(x.z, 4), f"$\\pm${sci(x.y, 4)}" if x.y else "0",
                      sci(x.polar, 5)])  # fmt: skip
     sec.add(
         "table",
@@ -240,7 +241,7 @@ def build(data: ReportData) -> Section:
         )
     for w in s.warnings:
         if "mass centre" not in w:
-            sec.para(f"Warning: {w}.")
+            sec.para(["Warning: ", plain(w), "."])
     _mass_text(sec, data, s)
     sec.figure(_figure(s))
     return sec

@@ -13,6 +13,7 @@ from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
 from ftvib.model.units import SI_UNITS, registry
 from ftvib.reports.content.base import ReportData, Section, sci, unit_text
 from ftvib.reports.content.mathfmt import paper_latex
+from ftvib.reports.texttools import Text, concat, plain
 
 #: The load cases of the paper's Sec. 3.2: (P in kp, speeds in m/s); e = 1 and 2 m each.
 PAPER_LOADS: tuple[tuple[float, tuple[float, ...]], ...] = (
@@ -57,17 +58,20 @@ def build(data: ReportData) -> Section:
     """The input section: beam table, derived C_S, load cases."""
     beam = data.beam
     sec = Section("inputs", TITLE)
-    source = (
+    source: Text = (
         "the embedded default (the paper's bridge)"
         if data.config.source_name.startswith("<default")
-        else f"the input file {data.config.source_name}"
+        else ["the input file ", plain(data.config.source_name)]
     )
     sec.para(
-        "The beam is simply supported with fork supports (Fig. 1 of the paper): $w$ is the "
-        "vertical deflection, $v$ the lateral deflection of the centroid $S$ and $\\vartheta$ "
-        "the rotation of the cross-section; the shear centre $M$ lies at the signed distance "
-        f"$z_M$ from $S$.  Its data are read from {source} "
-        "(reproduced with its SHA-256 hash in Appendix A)."
+        concat(
+            "The beam is simply supported with fork supports (Fig. 1 of the paper): $w$ is the "
+            "vertical deflection, $v$ the lateral deflection of the centroid $S$ and "
+            "$\\vartheta$ the rotation of the cross-section; the shear centre $M$ lies at the "
+            "signed distance $z_M$ from $S$.  Its data are read from ",
+            source,
+            " (reproduced with its SHA-256 hash in Appendix A).",
+        )
     )
     differs = [f for f in BEAM_NAMES if getattr(beam, f) != getattr(paper_beam(), f)]
     rows = []

@@ -27,7 +27,7 @@ from ftvib.reports.content import (
     vehicle,
 )
 from ftvib.reports.content.base import ReportData, Section
-from ftvib.reports.texttools import escape_dollars
+from ftvib.reports.texttools import plain
 
 #: The numbered sections in report order: name -> module with ``TITLE`` and ``build(data)``.
 MODULES: dict[str, ModuleType] = {
@@ -71,8 +71,10 @@ def failed_section(name: str, title: str, exc: BaseException) -> Section:
     sec = Section(name, title)
     sec.failures.append(text)
     sec.para(
-        "This section could not be computed for this input: "
-        + escape_dollars(text)
-        + ".  The rest of the report is unaffected; please report this error."
+        [
+            "This section could not be computed for this input: ",
+            plain(text),
+            ".  The rest of the report is unaffected; please report this error.",
+        ]
     )
     return sec

@@ -14,14 +14,16 @@ import pytest
 
 from ftvib.reports.mathml import MathConversionError, to_mathml
 from ftvib.reports.texttools import (
-    escape_dollars,
+    concat,
     format_number,
+    plain,
     plain_text,
     slugify,
     split_inline,
     tex_code_line,
     tex_escape,
     tex_math,
+    text_segments,
 )
 
 
@@ -87,9 +89,19 @@ def test_split_inline(text: str, segments: list[tuple[str, str]]) -> None:
     assert split_inline(text) == segments
 
 
-def test_plain_text_and_escape_dollars() -> None:
+def test_plain_text_and_user_text_segments() -> None:
+    """Markup is cut into math; user text (plain) is one text segment, whatever it holds."""
     assert plain_text(r"$\omega_1$ (rad/s)") == r"\omega_1 (rad/s)"
-    assert split_inline(escape_dollars("$x$")) == [("text", "$x$")]
+    raw = "a\\$\\input{x}$ \\"
+    user = plain(raw)
+    assert text_segments(user) == [("text", raw)]
+    assert text_segments(["$x$ of ", user, " $y$"]) == [
+        ("math", "x"),
+        ("text", " of " + raw + " "),
+        ("math", "y"),
+    ]
+    assert concat("a ", "$b$") == "a $b$"
+    assert concat("a", user) == ["a", user]
 
 
 @pytest.mark.parametrize(
