@@ -3,8 +3,12 @@
 No equation of the paper is implemented here.  The command reads the input
 (``--config``, default the paper's bridge), builds the report context
 (:func:`ftvib.reports.content.build_context`) and writes it with
-:func:`ftvib.reports.write_report` into ``--out`` (default ``report/``), atomically.
-Progress goes to stderr, one line per step with the elapsed time.
+:func:`ftvib.reports.write_report` into ``--out`` (default ``report/``), atomically; an
+unusable ``--out`` is refused before anything is computed.
+
+Progress goes to stderr, one line per step with the elapsed time: as it happens when stderr
+is a terminal, else all at the end of a successful run, so that a failing run prints only
+its one error line.  ``--quiet`` drops them.
 
 Formats: ``--format`` takes a comma-separated subset of ``html,tex,pdf``; the default is
 ``html,tex`` plus ``pdf`` when latexmk and pdflatex are installed.  An explicit ``pdf``
@@ -43,6 +47,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=DEFAULT_OUT,
         help=f"report directory (default: {DEFAULT_OUT}/); replaced as a whole when complete",
     )
+    p.add_argument("--quiet", action="store_true", help="print no progress lines (errors only)")
     p.add_argument(
         "--format",
         metavar="LIST",
@@ -76,16 +81,47 @@ def parse_formats(text: str | None) -> tuple[list[str], bool]:
 
 
 class Progress:
-    """Writes ``ftvib report: [  12.3 s] <step>`` lines to a stream."""
+    """Writes ``ftvib report: [  12.3 s] <step>`` lines to a stream.
 
-    def __init__(self, stream=None) -> None:  # type: ignore[no-untyped-def]
+    Parameters
+    ----------
+    stream
+        Where the lines go (default ``sys.stderr``).
+    live
+        Write each line at once; otherwise keep them until :meth:`flush` (default: live
+        when ``stream`` is a terminal).
+    quiet
+        Drop every line.
+    """
+
+    def __init__(self, stream=None, live: bool | None = None, quiet: bool = False) -> None:  # type: ignore[no-untyped-def]
         self.stream = stream if stream is not None else sys.stderr
+        self.live = _is_tty(self.stream) if live is None else live
+        self.quiet = quiet
+        self.kept: list[str] = []
         self.t0 = time.perf_counter()
 
     def __call__(self, message: str) -> None:
+        if self.quiet:
+            return
         elapsed = time.perf_counter() - self.t0
-        self.stream.write(f"ftvib report: [{elapsed:6.1f} s] {message}\n")
-        self.stream.flush()
+        self.kept.append(f"ftvib report: [{elapsed:6.1f} s] {message}\n")
+        if self.live:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the lines kept so far."""
+        if self.kept:
+            self.stream.write("".join(self.kept))
+            self.stream.flush()
+            self.kept.clear()
+
+
+def _is_tty(stream) -> bool:  # type: ignore[no-untyped-def]
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):
+        return False
 
 
 def build_report(
@@ -102,10 +138,11 @@ def build_report(
     """
     from ftvib.input.config import load_config
     from ftvib.reports.content import build_context
-    from ftvib.reports.output import check_formats, write_report
+    from ftvib.reports.output import check_formats, check_out_dir, write_report
 
     say = progress or (lambda _m: None)
-    check_formats(formats)  # fail on a bad --format before the computation
+    check_formats(formats)  # fail on a bad --format or --out before the computation
+    check_out_dir(out)
     config = load_config(config_path)
     built = build_context(config, say, formats=formats)
     for module in built.missing:
@@ -122,7 +159,7 @@ def run(args: argparse.Namespace) -> int:
     from ftvib.model.errors import InputError
 
     formats, explicit = parse_formats(args.format)
-    progress = Progress()
+    progress = Progress(quiet=args.quiet)
     lacking = missing_latex() if "pdf" in formats else []
     if lacking and explicit:
         formats = [f for f in formats if f != "pdf"]
@@ -138,9 +175,11 @@ def run(args: argparse.Namespace) -> int:
         )
     if failures:
         names = sorted({f.split(":", 1)[0] for f in failures})
+        progress.kept.clear()
         sys.stderr.write(
             f"ftvib: error: report: written, but section(s) {', '.join(names)} failed "
             "(the report says why)\n"
         )
         return 1
+    progress.flush()
     return 0

@@ -6,15 +6,27 @@ The report is rendered into a temporary directory beside ``out_dir`` and renamed
 only when every requested format is complete, so an existing report survives a failed run.
 A directory is only ever replaced if it is empty or carries the marker file
 :data:`MARKER` that this module writes (it will not delete a directory it did not make).
+
+The temporary directory and the backup of the replaced report are hidden siblings named
+after the process that made them, ``.<out>.tmp-<pid>-<hex>`` and ``.<out>.old-<pid>-<hex>``.
+A run killed before it could remove them (``kill -9``) leaves them behind; the next run into
+the same directory removes those of processes that no longer exist (and puts a backup back
+in place if the kill came between the two renames of the swap).
+
+The PDF is reproducible: pdfTeX gets a fixed date (``SOURCE_DATE_EPOCH``,
+``FORCE_SOURCE_DATE``), and the template omits the info dates and sets an empty trailer id.
 """
 
 from __future__ import annotations
 
 import os
+import re
 import secrets
 import shutil
 import signal
+import stat
 import subprocess
+import time
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -74,7 +86,26 @@ def latex_available() -> bool:
     return shutil.which("latexmk") is not None and shutil.which("pdflatex") is not None
 
 
-def _check_out_dir(out_dir: Path) -> None:
+def _owned(path: Path) -> bool:
+    try:
+        return path.lstat().st_uid == os.geteuid()
+    except OSError:
+        return False
+
+
+def check_out_dir(out: Path | str) -> Path:
+    """Refuse an unusable report directory ``out``; return its absolute path.
+
+    Called before anything is computed.  Missing parent directories are created.
+
+    Raises
+    ------
+    ftvib.model.errors.InputError
+        ``--out``: a symbolic link or a file, a non-empty directory ftvib did not write, a
+        report directory that cannot be removed (another user's, read-only), or a parent
+        in which this user cannot create a directory.
+    """
+    out_dir = Path(out).absolute()
     if out_dir.is_symlink():
         raise InputError("--out", f"{out_dir} is a symbolic link; give the directory itself")
     if out_dir.exists() and not out_dir.is_dir():
@@ -85,6 +116,8 @@ def _check_out_dir(out_dir: Path) -> None:
             f"{out_dir} is a non-empty directory that ftvib did not write (no {MARKER}); "
             "refusing to replace it, choose a new directory",
         )
+    if out_dir.is_dir() and not os.access(out_dir, os.W_OK | os.X_OK) and not _owned(out_dir):
+        raise InputError("--out", f"cannot replace {out_dir}: it is not writable by this user")
     parent = out_dir.parent
     try:
         parent.mkdir(parents=True, exist_ok=True)
@@ -92,12 +125,86 @@ def _check_out_dir(out_dir: Path) -> None:
         raise InputError("--out", f"cannot create {parent}: {exc.strerror or exc}") from exc
     if not os.access(parent, os.W_OK | os.X_OK):
         raise InputError("--out", f"cannot write in {parent}")
+    return out_dir
+
+
+#: A temporary sibling: ``.<out>.<tag>-<pid>-<hex>`` (``.<out>.<tag>-<hex>`` before pids).
+_SIBLING = re.compile(r"^\.(?P<out>.+)\.(?P<tag>tmp|old)-(?:(?P<pid>[0-9]+)-)?[0-9a-f]{8}$")
+#: Age after which a sibling without a pid (written by an older ftvib) counts as stale, s.
+LEGACY_STALE_S = 86400.0
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` exists (another user's counts)."""
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _stale(path: Path, pid: str | None) -> bool:
+    if pid is not None:
+        return not _alive(int(pid))
+    try:
+        return time.time() - path.lstat().st_mtime > LEGACY_STALE_S
+    except OSError:
+        return False
+
+
+def remove_tree(path: Path) -> None:
+    """Delete ``path`` (a directory this user owns), also where it was made read-only."""
+
+    def make_writable(func, failed, _exc) -> None:  # type: ignore[no-untyped-def]
+        target = Path(failed)
+        for p in (target.parent, target):
+            try:
+                if p.is_dir() and not p.is_symlink():
+                    os.chmod(p, stat.S_IMODE(p.lstat().st_mode) | stat.S_IRWXU)
+            except OSError:
+                pass
+        if target.exists() or target.is_symlink():
+            func(failed)
+
+    shutil.rmtree(path, onerror=make_writable)
+
+
+def remove_stale(out_dir: Path) -> list[Path]:
+    """Remove the temporary siblings of ``out_dir`` whose process is gone; return them.
+
+    A stale backup (``.old-``) is put back as ``out_dir`` if ``out_dir`` is missing: the
+    run that made it was killed between moving the old report away and moving the new one in.
+    """
+    removed: list[Path] = []
+    try:
+        entries = sorted(out_dir.parent.iterdir())
+    except OSError:
+        return removed
+    for path in entries:
+        m = _SIBLING.match(path.name)
+        if not m or m["out"] != out_dir.name or not path.is_dir() or path.is_symlink():
+            continue
+        if not _owned(path) or not _stale(path, m["pid"]):
+            continue
+        if m["tag"] == "old" and not out_dir.exists() and (path / MARKER).is_file():
+            os.rename(path, out_dir)
+            continue
+        try:
+            remove_tree(path)
+        except OSError:
+            continue  # still in use by an orphaned child; the next run tries again
+        removed.append(path)
+    return removed
 
 
 def _make_sibling_dir(out_dir: Path, tag: str) -> Path:
     """Create a fresh hidden directory beside ``out_dir`` (mode from the umask)."""
     for _ in range(100):
-        path = out_dir.parent / f".{out_dir.name}.{tag}-{secrets.token_hex(4)}"
+        path = out_dir.parent / f".{out_dir.name}.{tag}-{os.getpid()}-{secrets.token_hex(4)}"
         try:
             path.mkdir()
         except FileExistsError:
@@ -184,7 +291,7 @@ def _swap_into_place(tmp: Path, out_dir: Path) -> None:
     except BaseException:
         os.rename(backup, out_dir)
         raise
-    shutil.rmtree(backup)
+    remove_tree(backup)
 
 
 def write_report(
@@ -223,8 +330,8 @@ def write_report(
     """
     say = progress or (lambda _msg: None)
     fmts = check_formats(formats)
-    out_dir = Path(out_dir).absolute()
-    _check_out_dir(out_dir)
+    out_dir = check_out_dir(out_dir)
+    remove_stale(out_dir)
     model = normalize_context(context)
     need_tex = bool(fmts & {"tex", "pdf"})
 
@@ -261,6 +368,6 @@ def write_report(
         _swap_into_place(tmp, out_dir)
     finally:
         if tmp.exists() and not keep_tmp:
-            shutil.rmtree(tmp)
+            remove_tree(tmp)
     names = {"html": "report.html", "tex": "report.tex", "pdf": "report.pdf"}
     return {f: out_dir / names[f] for f in sorted(fmts)}

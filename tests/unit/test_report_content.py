@@ -11,6 +11,7 @@ they do not compute the real report (tests/validation/test_report_paper.py does)
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -29,6 +30,7 @@ from ftvib.reports.content.mathfmt import (
     visual_width,
 )
 from ftvib.reports.sample import minimal_context
+from ftvib.reports.texttools import plain_text
 
 # -- printer ---------------------------------------------------------------------------------
 
@@ -310,7 +312,7 @@ def test_a_failing_section_says_so_and_the_command_exits_1(
         failed = sections.build_section("broken", None)  # type: ignore[arg-type]
     assert failed.title == "Broken"
     assert failed.failures and failed.failures[0].startswith("ZeroDivisionError: division by zero")
-    assert "could not be computed" in failed.blocks[0]["text"]
+    assert "could not be computed" in plain_text(failed.blocks[0]["text"])
 
     def build_context(config, progress=None, formats=None):  # type: ignore[no-untyped-def]
         return BuiltReport(
@@ -324,6 +326,72 @@ def test_a_failing_section_says_so_and_the_command_exits_1(
     status, err = _run(["--out", str(tmp_path / "r"), "--format", "html"], capsys)
     assert status == 1
     assert (tmp_path / "r" / "report.html").is_file()
-    assert err.splitlines()[-1] == (
+    assert err.splitlines() == [  # one line: no progress lines before it
         "ftvib: error: report: written, but section(s) audit failed (the report says why)"
-    )
+    ]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root may write into read-only folders")
+def test_read_only_out_parent_is_refused_before_computing(
+    tmp_path: Path, capsys, fake_content
+) -> None:  # type: ignore[no-untyped-def]
+    """A parent folder without write permission: exit 2, one line, nothing computed."""
+    parent = tmp_path / "ro"
+    parent.mkdir()
+    parent.chmod(0o555)
+    try:
+        status, err = _run(["--out", str(parent / "report"), "--format", "html"], capsys)
+    finally:
+        parent.chmod(0o755)
+    assert status == 2
+    assert err.splitlines() == [f"ftvib: error: --out: cannot write in {parent}"]
+    assert fake_content == []
+
+
+def test_progress_lines_come_after_success_and_quiet_drops_them(
+    tmp_path: Path, capsys, fake_content
+) -> None:  # type: ignore[no-untyped-def]
+    """Without a terminal the progress lines are printed at the end of a successful run."""
+    status, err = _run(["--out", str(tmp_path / "r"), "--format", "html"], capsys)
+    assert status == 0
+    lines = err.splitlines()
+    assert any(ln.endswith("computing (fake)") for ln in lines)
+    assert lines[-1].startswith("ftvib report: [") and " done: " in lines[-1]
+    status, err = _run(["--quiet", "--out", str(tmp_path / "r"), "--format", "html"], capsys)
+    assert (status, err) == (0, "")
+
+
+def test_a_run_failing_after_computing_prints_one_line(
+    tmp_path: Path, capsys, fake_content, monkeypatch: pytest.MonkeyPatch
+) -> None:  # type: ignore[no-untyped-def]
+    """Progress lines of a run that fails while writing are not printed, only its error."""
+    from ftvib.model.errors import InputError
+
+    def fail(*_args, **_kwargs):  # type: ignore[no-untyped-def]
+        raise InputError("--out", "disk full (simulated)")
+
+    monkeypatch.setattr("ftvib.reports.output.write_report", fail)
+    status, err = _run(["--out", str(tmp_path / "r"), "--format", "html"], capsys)
+    assert status == 2
+    assert fake_content == [["html"]]
+    assert err.splitlines() == ["ftvib: error: --out: disk full (simulated)"]
+
+
+def test_progress_is_live_on_a_terminal() -> None:
+    """On a terminal each line is written at once (nothing kept for the end)."""
+    import io
+
+    class Tty(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    stream = Tty()
+    progress = cmd.Progress(stream)
+    progress("step one")
+    assert stream.getvalue().endswith("step one\n") and progress.kept == []
+    buffered = io.StringIO()
+    progress = cmd.Progress(buffered)
+    progress("step two")
+    assert buffered.getvalue() == ""
+    progress.flush()
+    assert buffered.getvalue().endswith("step two\n")

@@ -278,3 +278,49 @@ def test_pdf_without_latex_fails_before_rendering(
     assert info.value.problem == "pdf needs latexmk and pdflatex, which are not installed"
     assert calls == []
     assert list(tmp_path.iterdir()) == []
+
+
+def _dead_pid() -> int:
+    """The pid of a process that has ended."""
+    proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    proc.wait()
+    return proc.pid
+
+
+def test_stale_siblings_of_killed_runs_are_removed(tmp_path: Path) -> None:
+    """Temporary folders of a process that is gone are removed; a live one's are kept."""
+    out = tmp_path / "report"
+    write_report(out, minimal_context(), {"html"})
+    dead = _dead_pid()
+    stale_tmp = tmp_path / f".report.tmp-{dead}-0123abcd"
+    stale_old = tmp_path / f".report.old-{dead}-89abcdef"
+    live = tmp_path / f".report.tmp-{os.getppid()}-deadbeef"
+    other = tmp_path / f".other.tmp-{dead}-0123abcd"
+    for p in (stale_tmp, stale_old, live, other):
+        p.mkdir()
+        (p / MARKER).write_text("x")
+    write_report(out, minimal_context(title="New"), {"html"})
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["report", live.name, other.name])
+
+
+def test_a_stale_backup_is_put_back_when_the_report_is_missing(tmp_path: Path) -> None:
+    """A kill between the two renames of the swap: the next run restores the old report."""
+    out = tmp_path / "report"
+    write_report(out, minimal_context(title="Old"), {"html"})
+    backup = tmp_path / f".report.old-{_dead_pid()}-0123abcd"
+    os.rename(out, backup)
+    output_mod.remove_stale(out)
+    assert "<h1>Old</h1>" in (out / "report.html").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report"]
+
+
+def test_a_read_only_report_is_replaced_cleanly(tmp_path: Path) -> None:
+    """An earlier report made read-only is replaced (exit 0 in the command), no backup left."""
+    out = tmp_path / "report"
+    write_report(out, minimal_context(title="Old"), {"html"})
+    for p in out.iterdir():
+        p.chmod(0o444)
+    out.chmod(0o555)
+    write_report(out, minimal_context(title="New"), {"html"})
+    assert "<h1>New</h1>" in (out / "report.html").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report"]
