@@ -125,7 +125,6 @@ def spec_figure(name: str, caption: str, spec: Mapping[str, Any]) -> figures.Fig
 
 def prerender(figs: list[figures.Figure], formats: list[str], progress: Any = None) -> None:
     """Render the keyed figures of ``figs`` in ``formats`` (``"svg"``, ``"pdf"``) into the cache."""
-    renderers = {"svg": figures.figure_svg, "pdf": figures.figure_pdf}
     for fig in figs:
         if fig.key is None:
             continue
@@ -134,6 +133,5 @@ def prerender(figs: list[figures.Figure], formats: list[str], progress: Any = No
             continue
         if progress:
             progress(f"figure {fig.name}")
-        drawn = fig.build()
         for f in todo:
-            store(fig.key, f, renderers[f](drawn))
+            store(fig.key, f, figures.render_figure(fig, f))

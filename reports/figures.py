@@ -8,7 +8,10 @@ legends without frames, one-column (8.5 cm) or full-width (17 cm) figures.
 Only matplotlib's object-oriented API is used (:class:`matplotlib.figure.Figure`, rendered by
 the Agg/SVG/PDF backends); pyplot and its global figure registry are never imported.
 SVG and PDF output is byte-for-byte reproducible: no dates, a fixed ``svg.hashsalt``, and the
-PDF's creation/modification dates and producer removed.
+PDF's creation/modification dates and producer removed.  A figure is saved in one format
+only, each from a freshly built matplotlib figure (:func:`render_figure`): saving one figure
+object twice gives a second file that depends on the first save (the layout is kept), so a
+PDF would differ with whether its SVG was rendered before or came from the cache.
 """
 
 from __future__ import annotations
@@ -173,6 +176,20 @@ def figure_pdf(fig: MplFigure) -> bytes:
     with paper_style():
         fig.savefig(buf, format="pdf", metadata=_PDF_METADATA)
     return buf.getvalue()
+
+
+#: The renderer of each file format.
+RENDERERS: dict[str, Callable[[MplFigure], bytes]] = {"svg": figure_svg, "pdf": figure_pdf}
+
+
+def render_figure(fig: Figure, fmt: str) -> bytes:
+    """Render ``fig`` as ``fmt`` (``"svg"`` or ``"pdf"``) from a freshly built figure.
+
+    The one rendering path of the report: the bytes depend on the figure alone, never on
+    what else was rendered before (a figure given as a ready matplotlib object is the
+    exception: it can only be saved as it is).
+    """
+    return RENDERERS[fmt](fig.build())
 
 
 def _series_style(index: int, style: Any, npoints: int) -> dict[str, Any]:

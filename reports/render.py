@@ -16,7 +16,7 @@ from markupsafe import Markup
 from ftvib.reports import figcache
 from ftvib.reports.context import normalize_context
 from ftvib.reports.environments import html_environment, read_css, tex_environment
-from ftvib.reports.figures import figure_pdf, figure_svg
+from ftvib.reports.figures import render_figure
 
 HTML_TEMPLATE = "report.html.j2"
 TEX_TEMPLATE = "report.tex.j2"
@@ -37,9 +37,9 @@ def render_figures(
     pdf: bool,
     progress: Callable[[str], None] | None = None,
 ) -> RenderedFigures:
-    """Build each figure of a normalized context once and save it as SVG and/or PDF."""
+    """Render each figure of a normalized context as SVG and/or PDF (or take it from the
+    cache); each format from its own build of the figure (:func:`render_figure`)."""
     out = RenderedFigures()
-    renderers = {"svg": figure_svg, "pdf": figure_pdf}
     for name, fig_record in model["figures"].items():
         wanted = [f for f, on in (("svg", svg), ("pdf", pdf)) if on]
         key = fig_record.key
@@ -48,9 +48,8 @@ def render_figures(
         if todo:
             if progress:
                 progress(f"figure {name}")
-            fig = fig_record.build()
             for f in todo:
-                done[f] = renderers[f](fig)
+                done[f] = render_figure(fig_record, f)
                 if key:
                     figcache.store(key, f, done[f])
         for f in wanted:

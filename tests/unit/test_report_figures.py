@@ -7,9 +7,12 @@ label and data validation, the Figure record, and byte-identical SVG/PDF without
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib
 import pytest
 from matplotlib.figure import Figure as MplFigure
+from report_tools import require
 
 from ftvib.reports import WIDTHS_CM, Figure, figure_pdf, figure_svg, line_figure, paper_style
 
@@ -129,3 +132,57 @@ def test_figure_files_are_reproducible() -> None:
     assert b"<dc:date>" not in svg1
     assert b"CreationDate" not in pdf1 and b"ModDate" not in pdf1
     assert svg1.startswith(b"<?xml") and pdf1.startswith(b"%PDF-")
+
+
+#: A figure whose PDF, saved after its SVG from the same matplotlib object, differs from
+#: the PDF saved alone (two panels, a legend outside): the case of the report's Fig. 3.
+TWO_PANEL_SPEC = {
+    "series": [
+        {"x": [0, 1, 2, 3], "y": [0, 1, 4, 9], "label": "$w$ (mm)", "panel": 0},
+        {"x": [0, 1, 2, 3], "y": [1, 2, 1, 0], "label": "$v$", "panel": 1},
+    ],
+    "xlabel": "$x/\\ell$ (-)",
+    "ylabel": ["$w$", "$v$"],
+    "panels": 2,
+    "ncols": 1,
+    "width": "column",
+    "legend": "outside",
+}
+
+
+def test_a_figure_renders_the_same_whatever_was_rendered_before() -> None:
+    """One rendering path: the PDF does not depend on an SVG rendered first (or cached)."""
+    from ftvib.reports.figcache import spec_figure
+    from ftvib.reports.figures import render_figure
+
+    fig = spec_figure("two-panels", "caption", TWO_PANEL_SPEC)
+    alone = render_figure(fig, "pdf")
+    render_figure(fig, "svg")
+    assert render_figure(fig, "pdf") == alone
+
+
+def test_report_pdf_is_the_same_from_a_cold_and_a_warm_cache(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """report.pdf byte for byte: cold cache (HTML and PDF), SVG cached before, warm cache."""
+    require("the PDF build", "latexmk", "pdflatex")
+    from ftvib.reports import figcache, write_report
+    from ftvib.reports.figcache import spec_figure
+    from ftvib.reports.sample import minimal_context
+
+    def context() -> dict:
+        ctx = minimal_context(figures=[spec_figure("two-panels", "Two panels.", TWO_PANEL_SPEC)])
+        ctx["sections"][0]["blocks"].append({"kind": "figure", "name": "two-panels"})
+        return ctx
+
+    pdfs = []
+    for cache, steps in (("a", [{"html", "pdf"}, {"html", "pdf"}]), ("b", [{"html"}, {"pdf"}])):
+        monkeypatch.setenv("FTVIB_CACHE_DIR", str(tmp_path / cache))
+        monkeypatch.setattr(figcache, "_MEMORY", {})
+        for i, formats in enumerate(steps):
+            out = tmp_path / f"{cache}{i}"
+            write_report(out, context(), formats)
+            if "pdf" in formats:
+                pdfs.append((out / "report.pdf").read_bytes())
+    assert len(pdfs) == 3
+    assert pdfs[0] == pdfs[1] == pdfs[2]
