@@ -1,0 +1,149 @@
+"""``ftvib report`` killed with SIGKILL leaves nothing behind, and the next run is exact.
+
+Coverage (fault injection, subprocesses with a private ``FTVIB_CACHE_DIR`` seeded with the
+session's derivation and kernels, ``--format html,tex``, the second process on): the run is
+killed once while its worker process is running, at two seeded random times, and once while
+its temporary report directory exists; after each kill the worker ends with its parent.
+Then a run to completion: no ``.out.tmp-*``, ``.out.old-*`` or worker folder is left, no
+worker process is running, and the HTML and LaTeX are byte-identical to an uninterrupted
+run in a cache of its own.  The unit tests of the pieces (stale siblings, a read-only
+report directory, progress lines) are in ``test_report_render.py``.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+#: Seed of the random kill times.
+SEED = 20050479
+#: Seconds to wait for a condition (a worker, a temporary folder, a process to end).
+WAIT_S = 120.0
+
+
+def _seed_cache(session_cache: Path, cache: Path) -> None:
+    """A cache holding the session's derivation and kernels (no report sections)."""
+    from ftvib.derivation.results import load
+
+    load()  # derive into the session cache if no test did so yet
+    cache.mkdir()
+    for sub in ("derivation", "kernels"):
+        if (session_cache / sub).is_dir():
+            shutil.copytree(session_cache / sub, cache / sub)
+
+
+def _env(cache: Path) -> dict[str, str]:
+    return {**os.environ, "FTVIB_CACHE_DIR": str(cache), "FTVIB_REPORT_PARALLEL": "on"}
+
+
+def _report(out: Path, cache: Path) -> subprocess.Popen[bytes]:
+    cmd = [sys.executable, "-m", "ftvib", "report", "--quiet", "--out", str(out)]
+    return subprocess.Popen(
+        [*cmd, "--format", "html,tex"],
+        env=_env(cache),
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+
+
+def _workers(cache: Path) -> list[int]:
+    """Pids of this user's report workers using ``cache``."""
+    pids = []
+    marker = f"FTVIB_CACHE_DIR={cache}".encode()
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            cmdline = (entry / "cmdline").read_bytes()
+            environ = (entry / "environ").read_bytes()
+        except OSError:
+            continue
+        if b"ftvib.reports.content.worker" in cmdline and marker in environ.split(b"\0"):
+            pids.append(int(entry.name))
+    return pids
+
+
+def _wait(condition: Callable[[], bool], proc: subprocess.Popen[bytes] | None = None) -> bool:
+    """Poll ``condition`` until it holds (True), or ``proc`` ends or time runs out (False)."""
+    end = time.monotonic() + WAIT_S
+    while time.monotonic() < end:
+        if condition():
+            return True
+        if proc is not None and proc.poll() is not None:
+            return False
+        time.sleep(0.02)
+    return False
+
+
+def _kill(proc: subprocess.Popen[bytes], cache: Path) -> None:
+    proc.kill()
+    proc.wait()
+    assert proc.stderr is not None
+    proc.stderr.close()
+    assert _wait(lambda: not _workers(cache)), "the worker outlived its killed parent"
+
+
+def _litter(out: Path) -> list[str]:
+    return sorted(p.name for p in out.parent.iterdir() if p.name != out.name)
+
+
+def _worker_folders(since: float) -> list[str]:
+    tmp = Path(tempfile.gettempdir())
+    return [
+        p.name
+        for p in tmp.glob("ftvib-report-worker-*")
+        if p.lstat().st_uid == os.geteuid() and p.lstat().st_mtime >= since
+    ]
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs Linux /proc")
+def test_killed_runs_leave_nothing_and_the_last_run_is_exact(
+    tmp_path: Path, ftvib_cache_dir: Path
+) -> None:
+    """Kill -9 at a worker, two random times and a temporary folder; then run to the end."""
+    started = time.time()
+    cache, ref_cache = tmp_path / "cache", tmp_path / "ref-cache"
+    _seed_cache(ftvib_cache_dir, cache)
+    shutil.copytree(cache, ref_cache)
+    out = tmp_path / "work" / "out"
+    out.parent.mkdir()
+    rng = random.Random(SEED)
+
+    proc = _report(out, cache)  # killed while its worker runs
+    assert _wait(lambda: bool(_workers(cache)), proc), "no worker started"
+    time.sleep(rng.uniform(0.0, 0.5))
+    _kill(proc, cache)
+    for delay in sorted(rng.uniform(0.5, 3.0) for _ in range(2)):
+        proc = _report(out, cache)
+        time.sleep(delay)
+        _kill(proc, cache)
+    proc = _report(out, cache)  # killed while it writes its temporary report folder
+    assert _wait(lambda: any(".tmp-" in n for n in _litter(out)), proc), "no temporary folder"
+    _kill(proc, cache)
+    assert _litter(out), "the kill left nothing to clean up (the test would prove nothing)"
+
+    last = _report(out, cache)
+    _, err = last.communicate(timeout=600)
+    assert last.returncode == 0, err.decode()
+    assert _litter(out) == []
+    assert not _workers(cache)
+    assert not _worker_folders(started)
+
+    ref = tmp_path / "ref" / "out"
+    ref.parent.mkdir()
+    proc = _report(ref, ref_cache)
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, err.decode()
+    for name in ("report.html", "report.tex"):
+        assert (out / name).read_bytes() == (ref / name).read_bytes(), name
