@@ -12,6 +12,7 @@ from pathlib import Path
 from ftvib.input.config import parse_config
 from ftvib.reports.content import damping
 from ftvib.reports.content.base import ReportData
+from ftvib.reports.texttools import plain_text
 
 PAPER = Path(__file__).parents[2].joinpath("ftvib", "data", "paper_bridge.toml").read_text()
 
@@ -44,4 +45,4 @@ def test_rayleigh_beyond_the_ratio_cap_is_reported() -> None:
         '{frequency = "0.002 Hz", ratio = 1000}]\n'
     )
     sec = damping.build(ReportData(parse_config(PAPER + table, "d.toml")))
-    assert "cannot be applied" in sec.blocks[-1]["text"]
+    assert "cannot be applied" in plain_text(sec.blocks[-1]["text"])

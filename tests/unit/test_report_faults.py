@@ -4,8 +4,8 @@ Coverage (fault injection, subprocesses with a private ``FTVIB_CACHE_DIR`` seede
 session's derivation and kernels, ``--format html,tex``, the second process on): the run is
 killed once while its worker process is running, at two seeded random times, and once while
 its temporary report directory exists; after each kill the worker ends with its parent.
-Then a run to completion: no ``.out.tmp-*``, ``.out.old-*`` or worker folder is left, no
-worker process is running, and the HTML and LaTeX are byte-identical to an uninterrupted
+Then a run to completion: no ``.out.tmp-*``, ``.out.old-*``, worker folder or other file in
+the runs' ``TMPDIR`` is left, no worker process is running, and the HTML and LaTeX are byte-identical to an uninterrupted
 run in a cache of its own.  The unit tests of the pieces (stale siblings, a read-only
 report directory, progress lines) are in ``test_report_render.py``.
 """
@@ -17,7 +17,6 @@ import random
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -42,7 +41,15 @@ def _seed_cache(session_cache: Path, cache: Path) -> None:
 
 
 def _env(cache: Path) -> dict[str, str]:
-    return {**os.environ, "FTVIB_CACHE_DIR": str(cache), "FTVIB_REPORT_PARALLEL": "on"}
+    """The environment of a run: its cache, the second process on, a temp folder of its own."""
+    tmp = cache.parent / "tmp"
+    tmp.mkdir(exist_ok=True)
+    return {
+        **os.environ,
+        "FTVIB_CACHE_DIR": str(cache),
+        "FTVIB_REPORT_PARALLEL": "on",
+        "TMPDIR": str(tmp),
+    }
 
 
 def _report(out: Path, cache: Path) -> subprocess.Popen[bytes]:
@@ -97,13 +104,9 @@ def _litter(out: Path) -> list[str]:
     return sorted(p.name for p in out.parent.iterdir() if p.name != out.name)
 
 
-def _worker_folders(since: float) -> list[str]:
-    tmp = Path(tempfile.gettempdir())
-    return [
-        p.name
-        for p in tmp.glob("ftvib-report-worker-*")
-        if p.lstat().st_uid == os.geteuid() and p.lstat().st_mtime >= since
-    ]
+def _temp_files(cache: Path) -> list[str]:
+    """What the runs left in their temp folder (``TMPDIR``): worker folders, anything."""
+    return sorted(p.name for p in (cache.parent / "tmp").iterdir())
 
 
 @pytest.mark.slow
@@ -112,7 +115,6 @@ def test_killed_runs_leave_nothing_and_the_last_run_is_exact(
     tmp_path: Path, ftvib_cache_dir: Path
 ) -> None:
     """Kill -9 at a worker, two random times and a temporary folder; then run to the end."""
-    started = time.time()
     cache, ref_cache = tmp_path / "cache", tmp_path / "ref-cache"
     _seed_cache(ftvib_cache_dir, cache)
     shutil.copytree(cache, ref_cache)
@@ -138,7 +140,7 @@ def test_killed_runs_leave_nothing_and_the_last_run_is_exact(
     assert last.returncode == 0, err.decode()
     assert _litter(out) == []
     assert not _workers(cache)
-    assert not _worker_folders(started)
+    assert _temp_files(cache) == []
 
     ref = tmp_path / "ref" / "out"
     ref.parent.mkdir()
