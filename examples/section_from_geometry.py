@@ -12,8 +12,10 @@ its plates only.  Vlasov's thin-walled theory (:mod:`ftvib.crosssection`) gives:
   lateral-torsional ones (Eq. 11) are 6.236 rad/s (lateral, n = 1) and 11.35 rad/s
   (torsional, n = 1).
 
-A finite-element analysis of the solid section (``pip install ftvib[sections]``) agrees
-with the thin-walled values to within 1.7 % (the largest difference is that of ``Jd``).
+A finite-element analysis of the true solid section (``pip install ftvib[sections]``, the
+mesh refined to convergence) agrees with the thin-walled values to within 2.5 %: the
+largest difference is that of ``Jd`` (2.4 %, about 0.4 t/b with t/b = 1/16 for the
+flanges), the order thin-walled theory neglects.
 """
 
 from __future__ import annotations

@@ -4,15 +4,18 @@ Prints the thin-walled properties of the section (area, centroid S, shear centre
 ``Jy, Jz, Jd, CM, zM``), the beam fields it gives in SI and in the paper's technical units,
 the mass per length and polar mass moment ``ThetaM`` about S with the non-structural
 masses, and where the mass centre lies (the paper's model puts it at S).  ``--check``
-also computes the section by finite elements (``sectionproperties``, optional:
-``pip install ftvib[sections]``) and prints the relative differences.
+also computes the true solid section by finite elements (``sectionproperties``, optional:
+``pip install ftvib[sections]``) on a mesh refined to convergence, and prints the relative
+differences beside the order ``t/b`` that thin-walled theory neglects
+(:mod:`ftvib.checks.section_fe`).
 
 No equation of the paper is implemented here: the printed beam fields ``Jy, Jz, Jd, CM,
 zM, m, ThetaM`` are the coefficients of the paper's Eqs. (4a-c) and (5a-c), computed by
 :mod:`ftvib.crosssection`.
 
 ``--json`` prints ``{"source", "shape", "dimensions", "properties", "beam", "mass",
-"warnings", "check"}`` (values in SI; ``check`` is ``null`` without ``--check``).
+"warnings", "check"}`` (values in SI; ``check`` is ``null`` without ``--check``, else
+:meth:`~ftvib.checks.section_fe.SectionCheck.as_dict`).
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import argparse
 import sys
 from typing import Any
 
+from ftvib.checks.section_fe import CONVERGED, SectionCheck, compare
 from ftvib.cli.options import add_config_argument, add_json_argument, print_json
 from ftvib.crosssection import SectionInput
 from ftvib.crosssection.mass import frequency_shift
@@ -64,10 +68,8 @@ def load_section(path: str | None) -> tuple[Config, SectionInput]:
 def run(args: argparse.Namespace) -> int:
     """Print the section's properties; return 0."""
     config, section = load_section(args.config)
-    check = None
+    check: SectionCheck | None = None
     if args.check:
-        from ftvib.checks.section_fe import compare
-
         check = compare(section.props)
     if args.json:
         print_json(_as_json(config, section, check))
@@ -81,7 +83,7 @@ def _technical(key: str, value: float) -> tuple[str, float]:
     return unit, float(registry().Quantity(value, SI_UNITS[kind]).to(unit).magnitude)
 
 
-def _as_json(config: Config, section: SectionInput, check: Any) -> dict[str, Any]:
+def _as_json(config: Config, section: SectionInput, check: SectionCheck | None) -> dict[str, Any]:
     p, mass = section.props, section.mass
     return {
         "source": config.source_name,
@@ -112,13 +114,11 @@ def _as_json(config: Config, section: SectionInput, check: Any) -> dict[str, Any
             "coupling": section.coupling,
         },
         "warnings": list(section.warnings),
-        "check": None
-        if check is None
-        else [{"name": c.name, "thin": c.thin, "fe": c.fe, "rel": c.rel} for c in check],
+        "check": None if check is None else check.as_dict(),
     }
 
 
-def _as_text(config: Config, section: SectionInput, check: Any) -> str:
+def _as_text(config: Config, section: SectionInput, check: SectionCheck | None) -> str:
     p, mass, beam = section.props, section.mass, config.beam
     out = [
         f"section: {section.shape} from {config.source_name} ({len(p.plates)} plates, "
@@ -152,10 +152,23 @@ def _as_text(config: Config, section: SectionInput, check: Any) -> str:
             )
     out += [f"warning: {w}" for w in section.warnings]
     if check is not None:
-        out += ["", "finite-element check (sectionproperties): thin-walled vs FE"]
+        state = "converged" if check.converged else "NOT converged"
+        out += [
+            "",
+            "finite-element check (sectionproperties) on the true solid (plates with their "
+            "overlaps and corner blocks):",
+            f"  mesh {state} after {check.refinements} refinements ({check.elements} triangles, "
+            f"largest {check.mesh_area:.3g} m^2; Jd, CM, zM changed < "
+            f"{100 * CONVERGED:g} % in the last one)",
+            f"  thin-walled theory predicts differences of order t/b = {check.t_over_b:.3g} "
+            f"({100 * check.t_over_b:.2g} %)",
+            f"  {'':<3} {'thin-walled':<14} {'FE':<14} {'difference':<22} in units of t/b",
+        ]
         for c in check:
-            scale = "of the depth" if c.name == "zM" else ""
+            scale = " of the depth" if c.name == "zM" else ""
+            ratio = c.rel / check.t_over_b
             out.append(
-                f"  {c.name:<3} {c.thin:<14.6g} {c.fe:<14.6g} {100 * c.rel:+.3f} % {scale}".rstrip()
+                f"  {c.name:<3} {c.thin:<14.6g} {c.fe:<14.6g} {f'{100 * c.rel:+.3f} %{scale}':<22} "
+                f"{ratio:+.2f}"
             )
     return "\n".join(out) + "\n"

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ftvib.checks.section_fe import available, compare
+from ftvib.checks.section_fe import CONVERGED, available, compare
 from ftvib.crosssection import SectionInput
 from ftvib.crosssection.mass import COUPLING_WARNING, frequency_shift
 from ftvib.crosssection.shapes import SHAPE_KEYS
@@ -69,9 +69,8 @@ def _properties_table(sec: Section, data: ReportData, s: SectionInput) -> float 
     """The properties table; returns the largest relative FE difference (None without FE)."""
     fe = None
     if available():
-        fe = {
-            c.name: c for c in data.step("finite-element cross-section", lambda: compare(s.props))
-        }
+        check = data.step("finite-element cross-section", lambda: compare(s.props))
+        fe = {c.name: c for c in check}
     p = s.props
     rows: list[list[Any]] = [["$A$", "area", sci(p.A, 5) + "\u00a0" + unit_text("m^2")]]
     for key in ("Jy", "Jz", "Jd", "CM", "zM"):
@@ -95,10 +94,14 @@ def _properties_table(sec: Section, data: ReportData, s: SectionInput) -> float 
     ]
     if fe is not None:
         notes.append(
-            "FE: sectionproperties (6-node triangles) on the solid section, the union of "
-            "the plates' rectangles.  Difference (thin-walled $-$ FE)/|FE|, for $z_M$ "
-            "relative to the depth; it is of order $t/b$ (validated: it falls in "
-            "proportion to the plate thickness, below 1 % for thin plates)."
+            "FE: sectionproperties (6-node triangles) on the true solid section: the "
+            "plates' rectangles with their overlaps and the outer corner blocks, on a mesh "
+            f"refined {check.refinements} times until $J_d$, $C_M$, $z_M$ changed by less "
+            f"than {100 * CONVERGED:g} %"
+            + ("" if check.converged else " (not reached: the mesh did not converge)")
+            + ".  Difference (thin-walled $-$ FE)/|FE|, for $z_M$ relative to the depth; "
+            f"thin-walled theory predicts it of order $t/b$ = {check.t_over_b:.2g} here "
+            "(validated: it falls in proportion to the plate thickness)."
         )
     sec.add(
         "table",

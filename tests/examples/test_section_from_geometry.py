@@ -21,7 +21,7 @@ def test_section_from_geometry() -> None:
 
 
 def test_section_from_geometry_fe_claim() -> None:
-    """The docstring's "agrees with the FE to within 1.7 %" (needs sectionproperties)."""
+    """The docstring's "agrees with the FE to within 2.5 %" (needs sectionproperties)."""
     pytest.importorskip("sectionproperties")
     out = load_example("section_from_geometry").main()
-    assert out["fe_largest_difference"] < 0.017
+    assert out["fe_largest_difference"] < 0.025

@@ -289,5 +289,9 @@ def test_cli_check(capsys: pytest.CaptureFixture[str], girder_file: Path) -> Non
     code, out, err = run_main(capsys, "section", "--config", str(girder_file), "--check", "--json")
     assert (code, err) == (0, "")
     check = json.loads(out)["check"]
-    assert [c["name"] for c in check] == list(fe_check.QUANTITIES)
-    assert all(abs(c["rel"]) < 0.02 for c in check)  # see tests/validation/test_crosssection.py
+    assert [c["name"] for c in check["quantities"]] == list(fe_check.QUANTITIES)
+    assert check["converged"] and check["refinements"] >= 1
+    # of order t/b (see tests/validation/test_crosssection.py)
+    assert all(abs(c["rel"]) < check["t_over_b"] for c in check["quantities"])
+    code, out, err = run_main(capsys, "section", "--config", str(girder_file), "--check")
+    assert "true solid" in out and "order t/b" in out and "refinements" in out

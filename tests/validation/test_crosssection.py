@@ -94,32 +94,65 @@ FE_CASES = {
 
 @pytest.mark.parametrize("name", sorted(FE_CASES))
 def test_every_shape_against_sectionproperties(name: str) -> None:
-    """Measured at k = 1 (sectionproperties 3.10, default mesh): largest differences
-    A 1.0 % (T), Jy 1.0 % (I), Jz 0.7 % (U), Jd 1.6 % (I), zM 0.3 % of the depth (U),
-    CM 1.0 % (U).  All are of order t/b (the overlap of the plates at the junctions is
-    counted twice by the centre-line model); 2 % bounds them with margin."""
+    """On the true solid, with the mesh refined to convergence, every difference is of the
+    order t/b that thin-walled theory neglects.  Measured at k = 1 (sectionproperties 3.10):
+    |difference| / (t/b) at most 0.39 (the I's Jd), 0.17 for everything but Jd; the bound
+    0.5 t/b is the theory's order with a constant below one."""
     pytest.importorskip("sectionproperties")
     from ftvib.checks.section_fe import compare
 
-    for c in compare(thin_walled_properties(FE_CASES[name](1.0))):
-        assert abs(c.rel) < 0.02, c
+    check = compare(thin_walled_properties(FE_CASES[name](1.0)))
+    assert check.converged and check.refinements >= 1
+    for c in check:
+        assert abs(c.rel) < 0.5 * check.t_over_b, c
+
+
+@pytest.mark.parametrize("name", ["I", "T"])
+def test_thin_walled_errors_have_the_sign_of_their_cause(name: str) -> None:
+    """At T-junctions the centre-line model counts the overlap of web and flange twice, so
+    its A and Jy exceed the solid's; its Jd = sum b t^3 / 3 ignores the plates' short ends,
+    which carry less (Timoshenko & Goodier's rectangle factor 1 - 0.63 t/b), so it exceeds
+    the solid's too.  Measured: A +0.11/+0.15, Jy +0.17/+0.08, Jd +0.39/+0.36 (in t/b)."""
+    pytest.importorskip("sectionproperties")
+    from ftvib.checks.section_fe import compare
+
+    check = compare(thin_walled_properties(FE_CASES[name](1.0)))
+    rel = {c.name: c.rel for c in check}
+    for key in ("A", "Jy", "Jd"):
+        assert rel[key] > 0.05 * check.t_over_b, (key, rel[key])
 
 
 @pytest.mark.parametrize("name", ["T", "channel-down"])
-def test_difference_shrinks_with_thickness(name: str) -> None:
-    """Four times thinner plates: the differences fall in proportion (measured 3.6-5.2-fold
-    for A, Jy, Jd and every quantity of the channel; faster for Jz and the tee's CM, which is
-    all secondary warping; 2.2-fold for the tee's zM, M being at the junction), and all are
-    below 1 % (measured at most 0.25 %)."""
+def test_difference_is_first_order_in_t_over_b(name: str) -> None:
+    """Four times thinner plates: each difference divided by t/b stays the same (first
+    order in t/b).  Measured: the ratios change by at most 0.08 (the tee's CM, which is all
+    secondary warping and so of higher order) between k = 1 and k = 0.25; 0.1 bounds it."""
     pytest.importorskip("sectionproperties")
     from ftvib.checks.section_fe import compare
 
-    thick = {c.name: c.rel for c in compare(thin_walled_properties(FE_CASES[name](1.0)))}
-    thin = {c.name: c.rel for c in compare(thin_walled_properties(FE_CASES[name](0.25)))}
-    for key in thick:
-        assert abs(thin[key]) < 0.01, (key, thin[key])
-        # O(t/b): the ratio is about 4; 1.8 allows the slower zM of the tee (measured 2.2).
-        assert abs(thick[key]) / abs(thin[key]) > 1.8, (key, thick[key], thin[key])
+    thick = compare(thin_walled_properties(FE_CASES[name](1.0)))
+    thin = compare(thin_walled_properties(FE_CASES[name](0.25)))
+    # t/b is about a quarter (the centre-line lengths move with the thickness a little)
+    assert thin.t_over_b == pytest.approx(thick.t_over_b / 4, rel=0.05)
+    for a, b in zip(thick, thin, strict=True):
+        assert abs(a.rel / thick.t_over_b - b.rel / thin.t_over_b) < 0.1, (a, b)
+
+
+def test_true_solid_has_the_fabricated_area() -> None:
+    """The solid is the section as cut: a channel of web width W x tw and legs D x tf has
+    area W tw + 2 (D - tw) tf (its outer corners filled), and an I of depth d has flanges
+    b1 t1 + b2 t2 and a web (d - t1 - t2) tw between them.  For the channel this equals the
+    centre-line area exactly: the corner blocks make up for the legs' overlap."""
+    from ftvib.checks.section_fe import solid_polygon
+
+    D, W, tw, tf = 0.52, 1.22, 0.02, 0.016
+    props = thin_walled_properties(shapes.channel(D, W, tw, tf, "down"))
+    assert solid_polygon(props).area == pytest.approx(W * tw + 2 * (D - tw) * tf, rel=1e-12)
+    assert props.A == pytest.approx(W * tw + 2 * (D - tw) * tf, rel=1e-12)
+    d, b1, t1, b2, t2, tw = 1.86, 0.4, 0.025, 0.7, 0.035, 0.014
+    props = thin_walled_properties(shapes.i_girder(d, b1, t1, b2, t2, tw))
+    expected = b1 * t1 + b2 * t2 + (d - t1 - t2) * tw
+    assert solid_polygon(props).area == pytest.approx(expected, rel=1e-12)
 
 
 # ------------------------------------------------------------------ limits
