@@ -131,3 +131,31 @@ def test_weak_coupling_tends_to_uncoupled_as_zM_squared() -> None:
         # Second-order perturbation: the shift scales as zM^2, so a 10x smaller zM gives a
         # 100x smaller shift (80-125: the O(zM^4) term and rounding of ~1e-16 are tiny).
         assert 80 < e1 / e2 < 125
+
+
+@pytest.mark.parametrize("omega", ["0.5", "7", "41.2364193510352184406876911303324", "3000"])
+def test_polished_roots_are_mpmaths_polyroots(omega: str) -> None:
+    """Eq. (11)'s quartic in s: numpy's double-precision roots polished by Newton equal
+    mpmath.polyroots at the working precision (40 digits; agreement to 1e-38 relative,
+    the last two digits left to rounding), including at a root of the determinant."""
+    from ftvib.codegen import kernel
+    from ftvib.free.determinant.matrix import _polished_roots
+
+    with mpmath.workdps(40):
+        B = mp_beam(paper_beam())
+        coeffs = kernel("charpoly", "mpmath")(mpmath.mpf(omega), B)
+        polished = _polished_roots(coeffs)
+        assert polished is not None
+        ref = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
+        key = lambda z: (mpmath.re(z), mpmath.im(z))  # noqa: E731
+        for a, b in zip(sorted(map(mpmath.mpc, polished), key=key), sorted(ref, key=key)):
+            assert abs(a - b) <= mpmath.mpf("1e-38") * abs(b)
+
+
+def test_polished_roots_decline_what_double_cannot_start() -> None:
+    """Coefficients beyond double range, or a double root: None (polyroots is used)."""
+    from ftvib.free.determinant.matrix import _polished_roots
+
+    with mpmath.workdps(40):
+        assert _polished_roots([mpmath.mpf("1e400"), 1, 1, 1, 1]) is None
+        assert _polished_roots([1, -2, 1]) is None  # (s - 1)^2

@@ -22,6 +22,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import mpmath
+import numpy as np
 
 from ftvib.codegen import kernel
 from ftvib.free.sine_modes import beam_args
@@ -58,8 +59,52 @@ def _snap_tolerance() -> Any:
     return mpmath.mpf(10) ** (-(mpmath.mp.dps // 2))
 
 
+def _polished_roots(coeffs: Sequence[Any]) -> list[Any] | None:
+    """The roots of the polynomial ``coeffs`` (highest power first) at the working precision.
+
+    Double-precision eigenvalues of the companion matrix (:func:`numpy.roots`), each
+    polished by Newton's iteration in mpmath (quadratic convergence: a few steps from 16
+    digits to the working precision).  ``None`` if that does not give distinct, converged
+    roots (the coefficients overflow a double, or two roots are close); the caller then
+    uses :func:`mpmath.polyroots`.
+    """
+    as_float = np.array([float(mpmath.re(c)) for c in coeffs])
+    if not (np.all(np.isfinite(as_float)) and as_float[0] != 0):
+        return None
+    try:
+        start = np.roots(as_float)
+    except np.linalg.LinAlgError:
+        return None
+    if start.size != len(coeffs) - 1 or not np.all(np.isfinite(start)):
+        return None
+    dcoeffs = [c * (len(coeffs) - 1 - i) for i, c in enumerate(coeffs[:-1])]
+    eps = mpmath.mpf(2) ** (-mpmath.mp.prec + 4)
+    roots = []
+    for z0 in start:
+        z = mpmath.mpc(complex(z0)) if z0.imag else mpmath.mpf(float(z0.real))
+        for _ in range(2 * mpmath.mp.prec.bit_length() + 8):
+            slope = mpmath.polyval(dcoeffs, z)
+            if slope == 0:
+                return None  # a multiple root
+            step = mpmath.polyval(coeffs, z) / slope
+            z -= step
+            if abs(step) <= eps * abs(z):
+                break
+        else:
+            return None
+        roots.append(z)
+    sep = min(abs(a - b) for i, a in enumerate(roots) for b in roots[i + 1 :])
+    if not sep > mpmath.mpf(10) ** (-(mpmath.mp.dps // 4)) * max(abs(r) for r in roots):
+        return None  # close roots: Newton may have converged twice to one of them
+    return roots
+
+
 def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
     """The eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
+
+    The four roots ``s = rho^2`` of the quartic (11) come from :func:`_polished_roots`
+    (:func:`mpmath.polyroots` where that declines); roots whose imaginary part is below
+    half the working precision are snapped to the real axis; then they are sorted.
 
     Parameters
     ----------
@@ -69,7 +114,9 @@ def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
         Packed beam tuple as mpmath numbers (:func:`mp_beam`).
     """
     coeffs = kernel("charpoly", "mpmath")(omega, B)
-    s_roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
+    s_roots = _polished_roots(coeffs)
+    if s_roots is None:
+        s_roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
     tol = _snap_tolerance()
     snapped = []
     for s in s_roots:
@@ -135,4 +182,10 @@ def normalised_determinant(omega: Any, B: Sequence[Any]) -> Any:
     rho = characteristic_roots(omega, B)
     A, _ = equilibrate(boundary_matrix(omega, B, rho))
     n_neg = sum(1 for r in rho if mpmath.re(r) == 0 and mpmath.im(r) > 0)
-    return mpmath.re(mpmath.det(A) / mpmath.mpc(0, 1) ** n_neg)
+    try:
+        det = mpmath.det(A)
+    except (TypeError, ZeroDivisionError):
+        # mpmath's LU finds no pivot in an exactly singular matrix (omega is a root to
+        # the last bit) and fails instead of returning 0.
+        return mpmath.mpf(0)
+    return mpmath.re(det / mpmath.mpc(0, 1) ** n_neg)

@@ -144,8 +144,30 @@ class DeterminantMode:
         return int(mpmath.nint(abs(mpmath.im(self.rho[j])) * self.span / mpmath.pi))
 
 
+def _null_vector(A: Any) -> tuple[list[Any], Any]:
+    """Unit null vector of the (nearly singular, equilibrated) matrix ``A`` and ``|A k|``.
+
+    Two steps of inverse iteration from a vector of ones (each an LU solve): at a root the
+    smallest singular value is ``10^-digits`` or less and the next one is of order 1, so
+    each step gains the whole working precision.  ``|A k|`` (unit ``k``) bounds the smallest
+    singular value from above, which is what criterion 1 needs.  A matrix singular to the
+    last bit (two equal columns) falls back to the SVD.
+    """
+    k = mpmath.matrix([mpmath.mpc(1)] * A.rows)
+    try:
+        for _ in range(2):
+            k = mpmath.lu_solve(A, k)
+            k = k / mpmath.norm(k)
+    except (TypeError, ZeroDivisionError):
+        # Exactly singular to the last bit (mpmath's LU finds no pivot): the SVD's last
+        # right singular vector instead.
+        _, S, V = mpmath.svd_c(A)
+        return [mpmath.conj(V[V.rows - 1, j]) for j in range(A.cols)], S[len(S) - 1]
+    return [k[i] for i in range(A.rows)], mpmath.norm(A * k)
+
+
 def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> DeterminantMode:
-    """The mode of the smallest singular value of the matrix at ``omega`` (mpmath).
+    """The mode of the null vector of the matrix at ``omega`` (mpmath; :func:`_null_vector`).
 
     Parameters
     ----------
@@ -162,8 +184,7 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
         rho = characteristic_roots(omega, B)
     rho = tuple(rho)
     A, scale = equilibrate(boundary_matrix(omega, B, rho))
-    _, S, V = mpmath.svd_c(A)
-    kprime = [mpmath.conj(V[V.rows - 1, j]) for j in range(8)]
+    kprime, sigma_min = _null_vector(A)
     k = [kp / s for kp, s in zip(kprime, scale, strict=True)]
     span = B[0]
     x0 = tuple(basis_origin(r, span) for r in rho)
@@ -191,7 +212,7 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
         k=k_scaled,
         bv=bv,
         x0=x0,
-        sigma_min=S[len(S) - 1],
+        sigma_min=sigma_min,
         shape_ratio=shape_ratio,
         imag_ratio=imag_ratio,
         dps=mpmath.mp.dps,

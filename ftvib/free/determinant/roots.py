@@ -48,7 +48,7 @@ guarantees that no root was skipped.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -253,24 +253,48 @@ def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> flo
     return x1
 
 
+def _secant(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any) -> Any:
+    """Illinois iteration (regula falsi with the retained end's value halved) on ``[a, b]``
+    with ``f(a) f(b) < 0``, until the bracket is narrower than ``tol`` (mpmath)."""
+    for _ in range(200):
+        c = b - fb * (b - a) / (fb - fa)
+        if not min(a, b) < c < max(a, b):
+            c = (a + b) / 2
+        fc = f(c)
+        if fc == 0:
+            return c
+        if fc * fb < 0:
+            a, fa = b, fb
+        else:
+            fa /= 2
+        b, fb = c, fc
+        if abs(b - a) <= tol:
+            return b
+    return b
+
+
 def refine(
     bracket: tuple[float, float], args: tuple[float, ...], B: Sequence[Any], digits: int
 ) -> DeterminantRoot:
     """Refine a sign-change bracket and certify the root to ``digits`` significant digits.
 
-    Illinois in double precision, then :func:`mpmath.findroot` (Anderson-Bjoerck, a
-    bracketing solver) at the current mpmath precision on ``omega0 (1 -+ 1e-11)`` if the
-    sign changes there, else on the whole bracket; certified when
+    Illinois in double precision, then Illinois in mpmath (:func:`_secant`, superlinear:
+    three or four steps from 11 to the working precision's digits) on
+    ``omega0 (1 -+ 1e-11)`` if the sign changes there, else on the whole bracket, to a
+    bracket of ``omega 10^-(digits + GUARD_DIGITS / 2)``; certified when
     :func:`normalised_determinant` changes sign across ``omega (1 -+ 10^-(digits + 1))``.
     """
     f = lambda w: normalised_determinant(w, B)  # noqa: E731
     w0 = mpmath.mpf(_refine_double(bracket, args))
     a, b = w0 * (1 - mpmath.mpf("1e-11")), w0 * (1 + mpmath.mpf("1e-11"))
-    if not (bracket[0] <= a and b <= bracket[1]) or f(a) * f(b) > 0:
+    fa, fb = (f(a), f(b)) if bracket[0] <= a and b <= bracket[1] else (1, 1)
+    if fa * fb > 0:
         a, b = mpmath.mpf(bracket[0]), mpmath.mpf(bracket[1])
-    root = mpmath.findroot(f, (a, b), solver="anderson", verify=False, maxsteps=400)
+        fa, fb = f(a), f(b)
+    tol = w0 * mpmath.mpf(10) ** (-(digits + GUARD_DIGITS // 2))
+    root = _secant(f, a, fa, b, fb, tol)
     delta = abs(root) * mpmath.mpf(10) ** (-(digits + 1))
-    if not (a <= root <= b) or f(root - delta) * f(root + delta) > 0:
+    if not (min(a, b) <= root <= max(a, b)) or f(root - delta) * f(root + delta) > 0:
         raise RuntimeError(f"determinant root near {mpmath.nstr(root, 15)} rad/s not certified")
     return DeterminantRoot(omega=root, digits=digits)
 
