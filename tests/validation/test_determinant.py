@@ -148,7 +148,9 @@ def test_polished_roots_are_mpmaths_polyroots(omega: str) -> None:
         assert polished is not None
         ref = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
         key = lambda z: (mpmath.re(z), mpmath.im(z))  # noqa: E731
-        for a, b in zip(sorted(map(mpmath.mpc, polished), key=key), sorted(ref, key=key)):
+        for a, b in zip(
+            sorted(map(mpmath.mpc, polished), key=key), sorted(ref, key=key), strict=True
+        ):
             assert abs(a - b) <= mpmath.mpf("1e-38") * abs(b)
 
 
