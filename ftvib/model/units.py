@@ -2,7 +2,7 @@
 
 The paper works in the technical (MKS-force) system: kilopond ``kp`` (kilogram-force),
 metre and second, so a line mass is in ``kp s^2/m^2`` and a polar mass moment per length in
-``kp s^2``.  pint has no ``kp``; it is defined here as ``kilogram_force``.  Everything is
+``kp s^2``.  pint has no ``kp``; the registry (:func:`registry`) defines it as ``kilogram_force``.  Everything is
 converted to SI internally; outputs say their units.
 """
 
@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
+from importlib import resources
 
 import pint
 
@@ -117,11 +118,22 @@ def _check_unit_syntax(unit_text: str, field: str) -> None:
         i += 1
 
 
+#: The accepted units: pint definitions, a subset of pint's own (package data).
+UNITS_RESOURCE = "data/units.txt"
+
+
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
-    """Return the shared unit registry with ``kp`` (kilopond) defined."""
-    ureg: pint.UnitRegistry = pint.UnitRegistry()
-    ureg.define("kilopond = kilogram_force = kp")
+    """Return the shared unit registry: the units of :data:`UNITS_RESOURCE`, ``kp`` among them.
+
+    SI with the prefixes pico to tera, the kilopond (kilogram-force) of the paper, and the
+    common US and metric engineering units (inch, foot, pound, lbf, kip, psi, ksi, tonne,
+    knot, mph, kph, bar, ...), with pint's own definitions: the same factors as pint's full
+    registry, built in milliseconds instead of about 0.2 s.
+    """
+    ureg: pint.UnitRegistry = pint.UnitRegistry(None)
+    text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
+    ureg.load_definitions(text.splitlines())
     return ureg
 
 

@@ -99,3 +99,44 @@ def test_non_finite_rejected(text: str) -> None:
 def test_too_long_rejected() -> None:
     with pytest.raises(InputError, match="too long"):
         parse_quantity("1" * 300 + " m", "length", "beam.span")
+
+
+def test_accepted_units_have_the_factors_of_pints_full_registry() -> None:
+    """ftvib's registry holds a subset of pint's definitions (``ftvib/data/units.txt``):
+    every unit in it, alone and with each prefix, converts to SI by exactly the factor of
+    pint's full default registry (the kilopond as its ``kilogram_force``)."""
+    import pint
+
+    from ftvib.model.units import registry
+
+    ours = registry()
+    full = pint.UnitRegistry()
+    names = [n for n in ours._units if not n.startswith("_")]
+    assert {"kilopond", "kp", "meter", "newton", "pound_force", "kip", "psi"} <= set(names)
+    checked = 0
+    for name in names:
+        for prefix in ("", "milli", "kilo"):
+            unit = prefix + name
+            dims = ours.Quantity(1.0, unit).dimensionality
+            si = " * ".join(
+                f"{base} ** {dims.get(dim, 0)}"
+                for dim, base in (("[length]", "m"), ("[mass]", "kg"), ("[time]", "s"))
+            )
+            ref_name = unit.replace("kilopond", "kilogram_force")
+            if ref_name in ("kp", "millikp", "kilokp"):
+                ref_name = ref_name.replace("kp", "kilogram_force")
+            mine = ours.Quantity(1.0, unit).to(si).magnitude
+            theirs = full.Quantity(1.0, ref_name).to(si).magnitude
+            assert mine == theirs, unit
+            checked += 1
+    assert checked > 100
+
+
+def test_unknown_unit_is_refused_cleanly() -> None:
+    """A unit outside the accepted list (a furlong) is refused naming the field."""
+    from ftvib.model.errors import InputError
+    from ftvib.model.units import parse_quantity
+
+    with pytest.raises(InputError) as err:
+        parse_quantity("5 furlong", "length", "beam.span")
+    assert err.value.field == "beam.span" and "furlong" in str(err.value)
