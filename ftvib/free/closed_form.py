@@ -54,6 +54,10 @@ FALLBACK_DPS = 30
 #: Most entries the mpmath fallback evaluates in one call (it takes ~0.1 ms per entry).
 MAX_FALLBACK = 50_000
 
+#: Entries evaluated per block: the kernels' temporaries stay a few MB (in cache) however
+#: large the input arrays are.
+BLOCK = 1 << 14
+
 _TINY = np.finfo(float).tiny
 
 
@@ -125,34 +129,60 @@ def _broadcast(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, tuple[np.ndar
     return n_b, tuple(rest)
 
 
-def _fallback_points(bad: np.ndarray) -> np.ndarray:
+def _blocks(shape: tuple[int, ...]) -> list[tuple[slice, ...]]:
+    """Index tuples cutting ``shape`` along its longest axis into blocks of about
+    :data:`BLOCK` entries each."""
+    if not shape or int(np.prod(shape)) <= BLOCK:
+        return [(slice(None),)]
+    axis = int(np.argmax(shape))
+    step = max(1, BLOCK * shape[axis] // int(np.prod(shape)))
+    head = (slice(None),) * axis
+    return [(*head, slice(i, i + step)) for i in range(0, shape[axis], step)]
+
+
+def _fallback_points(bad: np.ndarray, done: int = 0) -> np.ndarray:
     idx = np.argwhere(bad)
-    if len(idx) > MAX_FALLBACK:
+    if done + len(idx) > MAX_FALLBACK:
         raise InputError(
             "beam",
-            f"{len(idx)} evaluations are outside the range where double precision is "
-            f"verified (at most {MAX_FALLBACK} are redone in mpmath); check the units "
-            "or narrow the range",
+            f"more than {MAX_FALLBACK} evaluations are outside the range where double "
+            f"precision is verified (at most {MAX_FALLBACK} are redone in mpmath); check the "
+            "units or narrow the range",
         )
     return idx
 
 
 def vertical_omega2(n: Any, args: tuple[Any, ...]) -> np.ndarray:
-    """``omega_kn^2`` (rad^2/s^2) of Eq. (7), guarded (see the module docstring)."""
+    """``omega_kn^2`` (rad^2/s^2) of Eq. (7), guarded (see the module docstring).
+
+    Evaluated in blocks of about :data:`BLOCK` entries (:func:`_blocks`).
+    """
     n_b, a = _broadcast(n, args)
+    out = np.empty(n_b.shape)
+    done = 0
+    for rows in _blocks(n_b.shape):
+        out[rows], count = _vertical_block(n_b[rows], tuple(x[rows] for x in a), done)
+        done += count
+    return out
+
+
+def _vertical_block(
+    n_b: np.ndarray, a: tuple[np.ndarray, ...], done: int
+) -> tuple[np.ndarray, int]:
     groups, rate2 = natural_groups(a)
     with np.errstate(all="ignore"):
         w2 = np.asarray(kernel("omega_k2")(n_b, groups), dtype=float) * rate2
     w2 = np.array(np.broadcast_to(w2, n_b.shape))
     bad = ~(in_envelope(groups, n_b) & _normal(w2))
-    if np.any(bad):
+    points = _fallback_points(bad, done) if np.any(bad) else np.empty((0, n_b.ndim), int)
+    if len(points):
         mp_k = kernel("omega_k2", "mpmath")
         with mpmath.workdps(FALLBACK_DPS):
-            for idx in map(tuple, _fallback_points(bad)):
+            for idx in map(tuple, points):
                 B = [mpmath.mpf(float(x[idx])) for x in a]
                 nn = mpmath.mpf(float(n_b[idx]))
                 w2[idx] = _to_normal(mp_k(nn, B), f"omega_k^2 (n = {int(nn)})")
-    return w2
+    return w2, len(points)
 
 
 def _to_normal(value: Any, what: str) -> float:
@@ -183,6 +213,21 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
         (:func:`ftvib.free.sine_modes.mode_vectors`).
     """
     n_b, a = _broadcast(n, args)
+    omega2 = np.empty(n_b.shape + (2,))
+    v_part = np.empty(n_b.shape + (2,))
+    theta_part = np.empty(n_b.shape + (2,))
+    done = 0
+    for rows in _blocks(n_b.shape):
+        block = _coupled_block(n_b[rows], tuple(x[rows] for x in a), done)
+        omega2[rows], v_part[rows], theta_part[rows], count = block
+        done += count
+    return omega2, v_part, theta_part
+
+
+def _coupled_block(
+    n_b: np.ndarray, a: tuple[np.ndarray, ...], done: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """:func:`coupled` on one block; also returns the number of mpmath fallbacks."""
     groups, rate2 = natural_groups(a)
     span = a[0]
     with np.errstate(all="ignore"):
@@ -194,9 +239,10 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
     bad = ~in_envelope(groups, n_b) | ~np.all(
         _normal(omega2) & np.isfinite(v_part) & np.isfinite(theta_part), axis=-1
     )
+    count = 0
     if np.any(bad):
-        _fallback_coupled(n_b, a, bad, omega2, v_part, theta_part)
-    return omega2, v_part + 0.0, theta_part + 0.0
+        count = _fallback_coupled(n_b, a, bad, omega2, v_part, theta_part, done)
+    return omega2, v_part + 0.0, theta_part + 0.0, count
 
 
 def _null_vector(KM: tuple[Any, ...], w2: Any, lib: Any, j: Any = None) -> tuple[Any, Any]:
@@ -265,12 +311,15 @@ def _fallback_coupled(
     omega2: np.ndarray,
     v_part: np.ndarray,
     theta_part: np.ndarray,
-) -> None:
-    """Recompute the entries marked ``bad`` with the mpmath kernels from the SI values."""
+    done: int = 0,
+) -> int:
+    """Recompute the entries marked ``bad`` with the mpmath kernels from the SI values;
+    return how many (``done``: fallbacks of earlier blocks, for the cap)."""
     k_w = kernel("omega2_coupled", "mpmath")
     k_km = kernel("modal_KM", "mpmath")
+    points = _fallback_points(bad, done)
     with mpmath.workdps(FALLBACK_DPS):
-        for idx in map(tuple, _fallback_points(bad)):
+        for idx in map(tuple, points):
             B = [mpmath.mpf(float(x[idx])) for x in a]
             nn = mpmath.mpf(float(n_b[idx]))
             roots = k_w(nn, B)
@@ -280,3 +329,4 @@ def _fallback_coupled(
                 omega2[idx + (j,)] = _to_normal(w2, f"omega_sigma^2 (n = {int(nn)})")
                 v, th = _normalise(*_null_vector(KM, w2, mpmath, j), mpmath)
                 v_part[idx + (j,)], theta_part[idx + (j,)] = float(v), float(th)
+    return len(points)

@@ -90,6 +90,10 @@ def default_range(parameter: str, beam: Beam | None = None) -> tuple[float, floa
     return lo, hi
 
 
+#: Frequencies (parameter sets x count) ranked per block by :func:`ranked_coupled_batch`.
+BATCH_BLOCK = 1 << 14
+
+
 def ranked_coupled_batch(
     args: tuple[Any, ...], count: int = 3
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -115,11 +119,25 @@ def ranked_coupled_batch(
     shape = np.broadcast(*[np.asarray(a) for a in args]).shape or (1,)
     if len(shape) != 1:
         raise ValueError("ranked_coupled_batch: parameters must be scalars or 1-D arrays")
-    args = tuple(np.broadcast_to(np.asarray(a, dtype=float), shape)[None, :] for a in args)
+    full = tuple(np.broadcast_to(np.asarray(a, dtype=float), shape) for a in args)
+    omega = np.empty((shape[0], count))
+    n_out = np.empty((shape[0], count), dtype=int)
+    lateral = np.empty((shape[0], count), dtype=bool)
+    step = max(1, BATCH_BLOCK // count)
+    for i in range(0, shape[0], step):  # blocks: the temporaries stay small
+        part = tuple(a[i : i + step][None, :] for a in full)
+        omega[i : i + step], n_out[i : i + step], lateral[i : i + step] = _ranked_block(part, count)
+    return omega, n_out, lateral
+
+
+def _ranked_block(
+    args: tuple[np.ndarray, ...], count: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`ranked_coupled_batch` for one block of parameter sets (entries shaped (1, P))."""
     n = np.arange(1, count + 1, dtype=float)[:, None]
     w2, v_part, theta_part = coupled(n, args)  # (count, P, 2), guarded (ftvib.free.closed_form)
     omega2 = np.concatenate([w2[..., 0], w2[..., 1]])
-    nn = np.concatenate([n, n]) * np.ones(shape)
+    nn = np.concatenate([n, n]) * np.ones(w2.shape[1:2])
     Z = np.concatenate([v_part[..., 0], v_part[..., 1]])
     Psi = np.concatenate([theta_part[..., 0], theta_part[..., 1]])
     M11, M22 = args[8], args[9]  # m and ThetaM: M11 / M22 = m / ThetaM (modal_KM)
