@@ -11,10 +11,15 @@ significant digits computed in mpmath.
     {"vertical": [{"n": 1, "omega": <rad/s>}, ...],
      "coupled": [{"rank": 1, "n": 1, "branch": "lateral|torsional", "omega": <rad/s>,
                   "omega_digits": "<D significant digits>",
-                  "lateral_per_rotation": <m/rad>}, ...]}
+                  "lateral_per_rotation": <m/rad>}, ...],
+     "digits_true": <int>}
 
 with ``count`` entries in each list; ``lateral_per_rotation`` is ``null`` for a pure
-lateral mode of a beam with ``zM = 0`` (no rotation).
+lateral mode of a beam with ``zM = 0`` (no rotation).  ``digits_true`` says how many of
+the ``omega_digits`` are true to the input as written: all ``D`` when every beam value
+has its exact decimal input (:attr:`ftvib.model.beam.Beam.exact`; the mpmath routes compute
+from it), else at most :data:`DOUBLE_DIGITS` (values computed in double precision, e.g.
+from a ``[section]`` table, are known to about that many digits).
 """
 
 from __future__ import annotations
@@ -77,6 +82,10 @@ def parse_int(text: str, field: str) -> int:
         raise InputError(field, f"expected an integer, got {text!r}") from None
 
 
+#: Significant digits a value computed from double-precision inputs is known to.
+DOUBLE_DIGITS = 15
+
+
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
     from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
@@ -103,6 +112,7 @@ def run(args: argparse.Namespace) -> int:
         parse_int(args.digits, "--digits"), "--digits", DET_MAX_DIGITS if det else MAX_DIGITS
     )
     beam = beam_from_args(args)
+    digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
     vertical = vertical_frequencies(beam, count)
     coupled = coupled_frequencies(beam, count, digits, args.method)
     if args.json:
@@ -120,10 +130,11 @@ def run(args: argparse.Namespace) -> int:
                     }
                     for c in coupled
                 ],
+                "digits_true": digits_true,
             }
         )
     else:
-        sys.stdout.write(_as_text(vertical, coupled, args.method, digits))
+        sys.stdout.write(_as_text(vertical, coupled, args.method, digits, digits_true))
     return 0
 
 
@@ -131,7 +142,9 @@ def _finite_or_none(x: float) -> float | None:
     return x if math.isfinite(x) else None
 
 
-def _as_text(vertical: list[Any], coupled: list[Any], method: str, digits: int) -> str:
+def _as_text(
+    vertical: list[Any], coupled: list[Any], method: str, digits: int, digits_true: int
+) -> str:
     two_pi = 2.0 * math.pi
     lines = [
         "Vertical bending frequencies omega_kn, Eq. (7)",
@@ -150,7 +163,13 @@ def _as_text(vertical: list[Any], coupled: list[Any], method: str, digits: int) 
     lines += [
         "",
         f"Coupled lateral-torsional frequencies omega_sigma ({route}), ranked over all n and both branches",
-        f"omega to {digits} significant digits; Z/Psi = lateral deflection of S per unit rotation",
+        f"omega to {digits} significant digits, "
+        + (
+            "all true to the input as written (computed from its exact decimal values)"
+            if digits_true == digits
+            else f"about {digits_true} of them true to the input (double-precision input values)"
+        ),
+        "Z/Psi = lateral deflection of S per unit rotation",
         f"{'rank':>4}  {'n':>4}  {'branch':<9}  {'omega [rad/s]':>{width}}  {'f [Hz]':>12}  {'Z/Psi [m/rad]':>14}",
     ]
     for c in coupled:

@@ -30,7 +30,7 @@ from ftvib.free.determinant.modes import energy_branch
 from ftvib.free.determinant.roots import DEFAULT_DIGITS, find_roots
 from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
 from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
-from ftvib.free.sine_modes import beam_args, coupled_modes, vertical_omegas
+from ftvib.free.sine_modes import coupled_modes, mp_beam, vertical_omegas
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.validate import check_int
@@ -124,7 +124,7 @@ def vertical_frequencies(
         check_digits(digits)
         k = kernel("omega_k2", "mpmath")
         with mpmath.workdps(digits + GUARD_DIGITS):
-            B = tuple(mpmath.mpf(v) for v in beam_args(beam))
+            B = mp_beam(beam)
             strings = [format_digits(mpmath.sqrt(k(n, B)), digits) for n in range(1, count + 1)]
     return [
         VerticalFrequency(n=n, omega=float(w), omega_digits=s)
@@ -175,7 +175,7 @@ def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFreq
         check_digits(digits)
         k = kernel("omega2_coupled", "mpmath")
         with mpmath.workdps(digits + GUARD_DIGITS):
-            B = tuple(mpmath.mpf(v) for v in beam_args(beam))
+            B = mp_beam(beam)
             exact = {(i, j): mpmath.sqrt(k(int(modes.n[i]), B)[j]) for _, i, j in cand}
             cand.sort(key=lambda c: exact[(c[1], c[2])])
             strings = {key: format_digits(v, digits) for key, v in exact.items()}

@@ -14,7 +14,9 @@ or infinity).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
+import mpmath
 import numpy as np
 
 from ftvib.codegen import kernel
@@ -36,6 +38,24 @@ def beam_args(beam: Beam) -> tuple[float, ...]:
         beam.m,
         beam.ThetaM,
     )
+
+
+def mp_beam(beam: Beam) -> tuple[Any, ...]:
+    """The packed beam tuple as mpmath numbers at the working precision.
+
+    A field with an exact input value (:attr:`ftvib.model.beam.Beam.exact`: the decimal
+    number as written times the exact unit factor) is that value rounded to the working
+    precision; any other field is its double's exact binary value.
+    """
+    names = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
+    out = []
+    for name, value in zip(names, beam_args(beam), strict=True):
+        exact = beam.exact.get(name)
+        if exact is None:
+            out.append(mpmath.mpf(value))
+        else:
+            out.append(mpmath.mpf(exact.numerator) / exact.denominator)
+    return tuple(out)
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,7 @@ from ftvib.input.section import parse_section
 from ftvib.input.vehicle import parse_vehicle
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
-from ftvib.model.units import SI_UNITS, registry
+from ftvib.model.units import SI_UNITS, exact_quantity, registry
 
 #: Largest input file accepted, in bytes.
 MAX_FILE_BYTES = 1_000_000
@@ -226,9 +226,11 @@ def _parse_beam(table: object, computed: dict[str, float] | None = None) -> Beam
             field, f"missing key{'s' if len(missing) > 1 else ''} {names(missing)}; e.g. {example}"
         )
     values: dict[str, float] = dict(computed)
+    exact = {}
     for key in own:
         values[key] = _parse_value(table[key], key, BEAM_FIELDS[key][0])
-    return Beam(**values)
+        exact[key] = exact_quantity(table[key], BEAM_FIELDS[key][0], f"beam.{key}")
+    return Beam(**values, exact=exact)
 
 
 def _parse_value(value: object, key: str, kind: str) -> float:

@@ -10,7 +10,9 @@ and written by :mod:`ftvib.input.config`.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields, replace
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from fractions import Fraction
 
 from ftvib.model.errors import InputError
 from ftvib.model.units import KP
@@ -84,17 +86,26 @@ class Beam:
     zM: float
     m: float
     ThetaM: float
+    #: The exact values of the fields as the input wrote them (decimal numbers times exact
+    #: unit factors), for the high-precision routes; a field without one is the double.
+    exact: Mapping[str, Fraction] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            value = getattr(self, f.name)
+        for name in BEAM_FIELDS:
+            value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise InputError(f"beam.{f.name}", "must be a real number")
+                raise InputError(f"beam.{name}", "must be a real number")
             if not math.isfinite(value):
-                raise InputError(f"beam.{f.name}", "must be finite")
-            if f.name in POSITIVE_FIELDS and value <= 0:
-                raise InputError(f"beam.{f.name}", "must be positive")
-            _check_not_subnormal(value, f"beam.{f.name}")
+                raise InputError(f"beam.{name}", "must be finite")
+            if name in POSITIVE_FIELDS and value <= 0:
+                raise InputError(f"beam.{name}", "must be positive")
+            _check_not_subnormal(value, f"beam.{name}")
+        for name, value in self.exact.items():
+            if name not in BEAM_FIELDS or not isinstance(value, Fraction):
+                raise InputError(f"beam.{name}", "exact value must be a Fraction of a field")
+            double = getattr(self, name)
+            if abs(float(value) - double) > 4 * math.ulp(double):
+                raise InputError(f"beam.{name}", "exact value is not the field's value")
 
     @property
     def CS(self) -> float:
@@ -103,11 +114,17 @@ class Beam:
 
     def as_dict(self) -> dict[str, float]:
         """Return the fields as a plain dict (SI floats), in the paper's order."""
-        return asdict(self)
+        return {name: getattr(self, name) for name in BEAM_FIELDS}
 
     def with_(self, **changes: float) -> Beam:
-        """Return a copy with some fields replaced (SI floats)."""
-        return replace(self, **changes)
+        """Return a copy with some fields replaced (SI floats; their exact values dropped)."""
+        kept = {k: v for k, v in self.exact.items() if k not in changes}
+        return replace(self, exact=kept, **changes)
+
+    @property
+    def all_exact(self) -> bool:
+        """Whether every field has its exact input value (:attr:`exact`)."""
+        return set(self.exact) == set(BEAM_FIELDS)
 
 
 @dataclass(frozen=True)
@@ -147,6 +164,19 @@ def paper_beam() -> Beam:
     CM = 0.88 m^6, m = 2512 kp s^2/m^2, ThetaM = 1476.6 kp s^2.  Not printed (assumptions):
     E = 2.1e10 kp/m^2 and G = 8.1e9 kp/m^2, the usual steel values of the paper's era.
     """
+    kp = Fraction("9.80665")
+    exact = {
+        "span": Fraction(50),
+        "E": Fraction("2.1e10") * kp,
+        "G": Fraction("8.1e9") * kp,
+        "Jy": Fraction("0.277"),
+        "Jz": Fraction("1.654"),
+        "Jd": Fraction("6e-5"),
+        "CM": Fraction("0.88"),
+        "zM": Fraction("1.376"),
+        "m": 2512 * kp,
+        "ThetaM": Fraction("1476.6") * kp,
+    }
     return Beam(
         span=50.0,
         E=2.1e10 * KP,
@@ -158,4 +188,5 @@ def paper_beam() -> Beam:
         zM=1.376,
         m=2512.0 * KP,
         ThetaM=1476.6 * KP,
+        exact=exact,
     )

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import re
+from fractions import Fraction
 from functools import lru_cache
 from importlib import resources
 
@@ -135,6 +136,32 @@ def registry() -> pint.UnitRegistry:
     text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
     ureg.load_definitions(text.splitlines())
     return ureg
+
+
+@lru_cache(maxsize=1)
+def exact_registry() -> pint.UnitRegistry:
+    """The units of :func:`registry` with exact rational factors (``Fraction``)."""
+    ureg: pint.UnitRegistry = pint.UnitRegistry(None, non_int_type=Fraction)
+    text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
+    ureg.load_definitions(text.splitlines())
+    return ureg
+
+
+def exact_quantity(text: str, kind: str, field: str) -> Fraction:
+    """The exact SI value of a quantity string: its decimal number as a rational, times the
+    unit's exact factor (``"2.1e10 kp/m^2"`` is 2.1e10 x 9.80665 Pa exactly).
+
+    ``text`` is first validated by :func:`parse_quantity` (the same errors);
+    ``float(exact_quantity(...))`` is the correctly rounded value, within an ulp or two of
+    :func:`parse_quantity`'s double-precision product.
+    """
+    parse_quantity(text, kind, field)
+    match = _NUMBER_UNIT.match(text)
+    assert match is not None  # validated above
+    ureg = exact_registry()
+    unit = ureg.parse_units(match.group("unit").strip())
+    factor = ureg.Quantity(Fraction(1), unit).to(SI_UNITS[kind]).magnitude
+    return Fraction(match.group("number")) * Fraction(factor)
 
 
 def parse_quantity(text: object, kind: str, field: str) -> float:

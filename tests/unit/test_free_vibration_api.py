@@ -16,7 +16,7 @@ import mpmath
 import numpy as np
 import pytest
 
-from ftvib.free.determinant.matrix import characteristic_roots, mp_beam, normalised_determinant
+from ftvib.free.determinant.matrix import characteristic_roots, normalised_determinant
 from ftvib.free.determinant.roots import phase_count
 from ftvib.free.frequencies import coupled_frequencies, format_digits, vertical_frequencies
 from ftvib.free.parametric import (
@@ -26,7 +26,7 @@ from ftvib.free.parametric import (
     study_to_json,
     sweep,
 )
-from ftvib.free.sine_modes import beam_args
+from ftvib.free.sine_modes import beam_args, mp_beam
 from ftvib.model.beam import paper_beam
 from ftvib.model.errors import InputError
 from ftvib.model.units import KP

@@ -36,7 +36,8 @@ def test_frequencies_json_shape(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run_main(capsys, "frequencies", "--count", "7", "--digits", "25", "--json")
     assert (code, err) == (0, "")
     data = json.loads(out)
-    assert list(data) == ["vertical", "coupled"]
+    assert list(data) == ["vertical", "coupled", "digits_true"]
+    assert data["digits_true"] == 25  # the default input is exact decimal
     assert [list(v) for v in data["vertical"]] == [["n", "omega"]] * 7
     assert [v["n"] for v in data["vertical"]] == list(range(1, 8))
     keys = ["rank", "n", "branch", "omega", "omega_digits", "lateral_per_rotation"]
@@ -58,7 +59,9 @@ def test_frequencies_text_has_units(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, err = run_main(capsys, "frequencies", "--count", "3")
     assert (code, err) == (0, "")
     assert "omega [rad/s]" in out and "f [Hz]" in out and "Z/Psi [m/rad]" in out
-    assert "6.29948666186972628086248151396" in out  # 30 digits by default
+    # 30 digits by default, true to the input as written: the independent exact-input
+    # closed form of tests/validation/test_exact_input.py gives 6.2994866618697257103307909399829...
+    assert "6.29948666186972571033079093998" in out
 
 
 def test_determinant_method_matches_closed_form(capsys: pytest.CaptureFixture[str]) -> None:

@@ -26,10 +26,11 @@ import numpy as np
 import pytest
 from sections import plate_girder, u_girder
 
-from ftvib.free.determinant.matrix import characteristic_roots, mp_beam, normalised_determinant
+from ftvib.free.determinant.matrix import characteristic_roots, normalised_determinant
 from ftvib.free.determinant.modes import accept, energy_branch, null_mode
 from ftvib.free.determinant.roots import find_roots
 from ftvib.free.frequencies import coupled_frequencies
+from ftvib.free.sine_modes import mp_beam
 from ftvib.model.beam import paper_beam
 from ftvib.model.errors import InputError
 

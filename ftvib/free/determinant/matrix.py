@@ -25,7 +25,6 @@ import mpmath
 import numpy as np
 
 from ftvib.codegen import kernel
-from ftvib.free.sine_modes import beam_args
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 
@@ -45,11 +44,6 @@ def check_beam(beam: Beam) -> None:
             "must be non-zero for the determinant method (Eq. 8 divides by zM); "
             "use the closed form for zM = 0",
         )
-
-
-def mp_beam(beam: Beam) -> tuple[Any, ...]:
-    """The packed beam tuple as mpmath numbers (the floats' exact binary values)."""
-    return tuple(mpmath.mpf(v) for v in beam_args(beam))
 
 
 # ------------------------------------------------------------------ roots of Eq. (11)
@@ -111,7 +105,7 @@ def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
     omega
         Circular frequency (rad/s), an mpmath number (current precision is used).
     B
-        Packed beam tuple as mpmath numbers (:func:`mp_beam`).
+        Packed beam tuple as mpmath numbers (:func:`ftvib.free.sine_modes.mp_beam`).
     """
     coeffs = kernel("charpoly", "mpmath")(omega, B)
     s_roots = _polished_roots(coeffs)

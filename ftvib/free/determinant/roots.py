@@ -57,13 +57,9 @@ import numpy as np
 
 from ftvib.codegen import kernel
 from ftvib.free.closed_form import ENVELOPE_HIGH, ENVELOPE_LOW, in_envelope, natural_groups
-from ftvib.free.determinant.matrix import (
-    check_beam,
-    mp_beam,
-    normalised_determinant,
-)
+from ftvib.free.determinant.matrix import check_beam, normalised_determinant
 from ftvib.free.determinant.modes import accept, null_mode
-from ftvib.free.sine_modes import beam_args
+from ftvib.free.sine_modes import beam_args, mp_beam
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.validate import check_int
