@@ -2,7 +2,7 @@
 
 The paper works in the technical (MKS-force) system: kilopond ``kp`` (kilogram-force),
 metre and second, so a line mass is in ``kp s^2/m^2`` and a polar mass moment per length in
-``kp s^2``.  pint has no ``kp``; it is defined here as ``kilogram_force``.  Everything is
+``kp s^2``.  pint has no ``kp``; the registry (:func:`registry`) defines it as ``kilogram_force``.  Everything is
 converted to SI internally; outputs say their units.
 """
 
@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import math
 import re
+from fractions import Fraction
 from functools import lru_cache
+from importlib import resources
 
 import pint
 
@@ -117,12 +119,49 @@ def _check_unit_syntax(unit_text: str, field: str) -> None:
         i += 1
 
 
+#: The accepted units: pint definitions, a subset of pint's own (package data).
+UNITS_RESOURCE = "data/units.txt"
+
+
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
-    """Return the shared unit registry with ``kp`` (kilopond) defined."""
-    ureg: pint.UnitRegistry = pint.UnitRegistry()
-    ureg.define("kilopond = kilogram_force = kp")
+    """Return the shared unit registry: the units of :data:`UNITS_RESOURCE`, ``kp`` among them.
+
+    SI with the prefixes pico to tera, the kilopond (kilogram-force) of the paper, and the
+    common US and metric engineering units (inch, foot, pound, lbf, kip, psi, ksi, tonne,
+    knot, mph, kph, bar, ...), with pint's own definitions: the same factors as pint's full
+    registry, built in milliseconds instead of about 0.2 s.
+    """
+    ureg: pint.UnitRegistry = pint.UnitRegistry(None)
+    text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
+    ureg.load_definitions(text.splitlines())
     return ureg
+
+
+@lru_cache(maxsize=1)
+def exact_registry() -> pint.UnitRegistry:
+    """The units of :func:`registry` with exact rational factors (``Fraction``)."""
+    ureg: pint.UnitRegistry = pint.UnitRegistry(None, non_int_type=Fraction)
+    text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
+    ureg.load_definitions(text.splitlines())
+    return ureg
+
+
+def exact_quantity(text: str, kind: str, field: str) -> Fraction:
+    """The exact SI value of a quantity string: its decimal number as a rational, times the
+    unit's exact factor (``"2.1e10 kp/m^2"`` is 2.1e10 x 9.80665 Pa exactly).
+
+    ``text`` is first validated by :func:`parse_quantity` (the same errors);
+    ``float(exact_quantity(...))`` is the correctly rounded value, within an ulp or two of
+    :func:`parse_quantity`'s double-precision product.
+    """
+    parse_quantity(text, kind, field)
+    match = _NUMBER_UNIT.match(text)
+    assert match is not None  # validated above
+    ureg = exact_registry()
+    unit = ureg.parse_units(match.group("unit").strip())
+    factor = ureg.Quantity(Fraction(1), unit).to(SI_UNITS[kind]).magnitude
+    return Fraction(match.group("number")) * Fraction(factor)
 
 
 def parse_quantity(text: object, kind: str, field: str) -> float:
