@@ -1,4 +1,13 @@
-"""Generate, cache and import kernels (see :mod:`ftvib.codegen`)."""
+"""Generate, cache and import kernels (see :mod:`ftvib.codegen`).
+
+No equation of the paper is implemented here.  A kernel is a generated ``.py`` module in
+``<cache>/kernels/`` stored through the cache protocol (:mod:`ftvib.cache.entry`: written
+atomically, SHA-256 sidecar last).  Importing it runs it, so it is trusted only because
+only the user can write the cache folder (:mod:`ftvib.cache.root` refuses any other) and
+only after its digest matched: the module executed is the verified bytes, and a file
+that does not name its own cache key is not executed at all.  A corrupt, foreign or
+failing module is reported on stderr and regenerated.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +20,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from ftvib.cache import atomic_write_text, cache_root, remove_foreign, source_hash
+from ftvib.cache import entry_path, read_entry, source_hash, write_entry
 from ftvib.codegen.source import BACKENDS
 from ftvib.codegen.specs import SPECS
 
@@ -43,44 +52,34 @@ def kernel_path(name: str, backend: str = "numpy") -> Path:
     key = hashlib.sha256(
         f"{_base_key()}|{name}|{','.join(spec.args)}|{backend}".encode()
     ).hexdigest()[:24]
-    return cache_root() / "kernels" / f"{name}_{backend}_{key}.py"
+    return entry_path("kernels", f"{name}_{backend}_{key}.py")
 
 
-def _generate(name: str, backend: str, path: Path) -> None:
+def _source(name: str, backend: str, path: Path) -> bytes:
     from ftvib.codegen.source import kernel_source
     from ftvib.derivation.results import load
 
     spec = SPECS[name]
     scalar_args, outputs = spec.build(load())
     text = kernel_source(name, spec.doc, spec.args, scalar_args, outputs, backend, path.stem)
-    marker = path.with_suffix(".ready")
-    remove_foreign(marker)
-    remove_foreign(path)
-    atomic_write_text(path, text)
-    atomic_write_text(marker, hashlib.sha256(text.encode()).hexdigest())
+    return text.encode("utf-8")
 
 
-def _is_valid(path: Path) -> bool:
-    marker = path.with_suffix(".ready")
-    try:
-        digest = hashlib.sha256(path.read_bytes()).hexdigest()
-        return marker.read_text(encoding="utf-8", errors="replace").strip() == digest
-    except OSError:  # missing, a folder, unreadable: not a valid cached kernel
-        return False
+def _import(path: Path, data: bytes) -> Any:
+    """Run the verified source ``data`` of ``path`` as a module; None if it is not ours.
 
-
-def _import(path: Path) -> Any:
-    """Import the generated module at ``path``; None if it is not one of ours."""
+    Source that does not name its own cache key is not executed; a module without a
+    callable ``kernel`` is not used.  Any failure (even ``sys.exit``) propagates to the
+    cache protocol, which regenerates the kernel.
+    """
+    if f"Cache key: {path.stem}".encode() not in data:
+        return None
     spec = importlib.util.spec_from_file_location(f"ftvib_kernel_{path.stem}", path)
-    if spec is None or spec.loader is None:  # pragma: no cover
+    if spec is None:  # pragma: no cover
         return None
     module = importlib.util.module_from_spec(spec)
-    try:
-        spec.loader.exec_module(module)
-    except (Exception, SystemExit):  # any failure to import (even sys.exit) means: regenerate
-        return None
-    ours = f"Cache key: {path.stem}" in (module.__doc__ or "")
-    return module if ours and callable(getattr(module, "kernel", None)) else None
+    exec(compile(data, str(path), "exec"), module.__dict__)
+    return module if callable(getattr(module, "kernel", None)) else None
 
 
 @cache
@@ -99,17 +98,11 @@ def kernel(name: str, backend: str = "numpy") -> Callable[..., Any]:
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
     path = kernel_path(name, backend)
-    if not _is_valid(path):
-        if path.exists() or path.with_suffix(".ready").exists():
-            sys.stderr.write(f"ftvib: cached kernel {path.name} was corrupt; regenerating it\n")
-        _generate(name, backend, path)
-    module = _import(path)
+    module = read_entry(path, "kernel", lambda data: _import(path, data))
     if module is None:
-        sys.stderr.write(
-            f"ftvib: cached kernel {path.name} was foreign or failed to import; regenerating it\n"
-        )
-        _generate(name, backend, path)
-        module = _import(path)
+        data = _source(name, backend, path)
+        write_entry(path, data)
+        module = _import(path, data)
         if module is None:  # pragma: no cover - a generator bug, not a cache problem
             raise ImportError(f"cannot import the freshly generated kernel {path}")
     return module.kernel

@@ -2,18 +2,18 @@
 
 :func:`load` returns a :class:`Derived` holding the SymPy objects of the derivation (keyed by
 name, see :data:`NAMES`) and the equation audit.  The cache key is a SHA-256 of the
-derivation's source files, the SymPy version and the ftvib version, so any change to the
-derivation invalidates it.  Entries are stored as ``srepr`` text in JSON with a SHA-256
-of the payload in a separate ready-marker written last; a corrupt or foreign file is
-detected, reported on stderr and rebuilt.  The cache holds only text this module wrote
-(``sympify`` of it is the inverse of ``srepr``; no user text is ever evaluated).
+derivation's source files, the SymPy version, the ftvib version and the version of the
+stored format, so any change to the derivation or the format invalidates it.  The entry is
+JSON: each object as a tree of class names and arguments (:mod:`ftvib.derivation.exprjson`),
+read back by building only a fixed whitelist of SymPy classes, so no text of the cache is
+ever evaluated.  It goes through the cache protocol (:mod:`ftvib.cache.entry`: atomic
+write, SHA-256 sidecar written last and checked on reading); a corrupt or foreign entry is
+reported on stderr and rebuilt.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -21,12 +21,13 @@ from pathlib import Path
 
 import sympy as sp
 
-from ftvib.cache import atomic_write_text, cache_root, remove_foreign, source_hash
+from ftvib.cache import entry_path, read_entry, source_hash, write_entry
 from ftvib.derivation import (
     boundary,
     damped,
     elimination,
     energy,
+    exprjson,
     forced,
     modal,
     motion,
@@ -81,6 +82,8 @@ def _builders() -> dict[str, Callable[[], object]]:
 
 #: The names of the derived objects held by :class:`Derived`.
 NAMES: tuple[str, ...] = tuple(_builders())
+#: Version of the cache entry's layout (with the tree format of the expressions).
+FORMAT = f"results-1/exprjson-{exprjson.FORMAT}"
 
 
 @dataclass
@@ -103,14 +106,14 @@ class Derived:
 
 
 def cache_key() -> str:
-    """SHA-256 of the derivation sources, SymPy's and ftvib's versions."""
+    """SHA-256 of the derivation sources, SymPy's and ftvib's versions and the format's."""
     here = Path(__file__).parent
     files = sorted(here.glob("*.py"))
     try:
         version = metadata.version("ftvib")
     except metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree
         version = "unknown"
-    return source_hash(*files, extra=f"sympy={sp.__version__};ftvib={version}")
+    return source_hash(*files, extra=f"sympy={sp.__version__};ftvib={version};format={FORMAT}")
 
 
 def derive_all(progress: Callable[[str], None] | None = None) -> Derived:
@@ -145,10 +148,8 @@ def _latex(obj: object) -> str:
     return sp.latex(obj)
 
 
-def _paths() -> tuple[Path, Path]:
-    folder = cache_root() / "derivation"
-    key = cache_key()[:32]
-    return folder / f"{key}.json", folder / f"{key}.ready"
+def _path() -> Path:
+    return entry_path("derivation", f"{cache_key()[:32]}.json")
 
 
 _MEMO: dict[Path, Derived] = {}
@@ -159,50 +160,48 @@ def load(progress: Callable[[str], None] | None = None) -> Derived:
 
     The result is also kept in memory for the rest of the process.
     """
-    data_path, _ = _paths()
-    if data_path not in _MEMO:
-        _MEMO[data_path] = _load(progress)
-    return _MEMO[data_path]
+    path = _path()
+    if path not in _MEMO:
+        _MEMO[path] = _load(path, progress)
+    return _MEMO[path]
 
 
-def _read_cached(data_path: Path, ready_path: Path) -> Derived | None:
-    """The cached results if the files are complete, ours and readable; else None."""
-    try:
-        text = data_path.read_text(encoding="utf-8", errors="replace")
-        marker = ready_path.read_text(encoding="utf-8", errors="replace").strip()
-    except OSError:  # missing, a folder, unreadable
-        return None
-    if marker != hashlib.sha256(text.encode()).hexdigest():
-        return None  # partly written, or changed since
-    try:
-        payload = json.loads(text)
-        expr = {name: sp.sympify(s) for name, s in payload["expr"].items()}
-        if set(expr) != set(NAMES):
-            return None  # another version's results
-        return Derived(expr=expr, audit=payload["audit"], latex=payload["latex"])
-    except Exception:  # foreign content of any shape (sympify raises many types): rebuild
-        return None
-
-
-def _load(progress: Callable[[str], None] | None) -> Derived:
-    data_path, ready_path = _paths()
-    if data_path.exists() or ready_path.exists():
-        cached = _read_cached(data_path, ready_path)
-        if cached is not None:
-            return cached
-        sys.stderr.write(
-            f"ftvib: cached derivation {data_path.name} was unreadable; rebuilding it\n"
-        )
-    derived = derive_all(progress)
+def to_json(derived: Derived) -> str:
+    """The cache entry's text for ``derived`` (see :mod:`ftvib.derivation.exprjson`)."""
     payload = {
+        "format": FORMAT,
         "key": cache_key(),
-        "expr": {name: sp.srepr(obj) for name, obj in derived.expr.items()},
+        "expr": {name: exprjson.encode(obj) for name, obj in derived.expr.items()},
         "audit": derived.audit,
         "latex": derived.latex,
     }
-    text = json.dumps(payload, indent=1, sort_keys=True)
-    remove_foreign(ready_path)
-    remove_foreign(data_path)
-    atomic_write_text(data_path, text)
-    atomic_write_text(ready_path, hashlib.sha256(text.encode()).hexdigest())
+    return json.dumps(payload, indent=None, sort_keys=True, separators=(",", ":"))
+
+
+def from_json(data: bytes) -> Derived | None:
+    """The results stored by :func:`to_json`, or None if they are another version's.
+
+    Raises
+    ------
+    ValueError
+        For a payload that is not one (not JSON, a tree :func:`exprjson.decode` rejects).
+    """
+    payload = json.loads(data.decode("utf-8"))
+    if payload.get("format") != FORMAT or payload.get("key") != cache_key():
+        return None
+    if set(payload["expr"]) != set(NAMES):
+        return None
+    expr = {name: exprjson.decode(tree) for name, tree in payload["expr"].items()}
+    audit, latex = payload["audit"], payload["latex"]
+    if not isinstance(audit, list) or not isinstance(latex, dict):
+        return None
+    return Derived(expr=expr, audit=audit, latex=latex)
+
+
+def _load(path: Path, progress: Callable[[str], None] | None) -> Derived:
+    cached = read_entry(path, "derivation", from_json)
+    if cached is not None:
+        return cached
+    derived = derive_all(progress)
+    write_entry(path, to_json(derived).encode("utf-8"))
     return derived

@@ -5,9 +5,9 @@ for LaTeX) costs far more than computing its data, and the result depends only o
 the plotting code and the matplotlib version.  :func:`spec_key` hashes exactly these: the
 canonical JSON of the figure's *spec* (the arguments of :func:`~ftvib.reports.figures.line_figure`,
 floats written exactly), the source of :mod:`ftvib.reports.figures`, the print style and the
-matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` (see
-:func:`ftvib.cache.cache_root`), are written atomically, and carry a SHA-256
-sidecar that is checked on every read (a damaged file is rendered again).  Renderings are
+matplotlib and ftvib versions.  Files live in ``<cache>/figures/`` and go through the
+cache protocol (:mod:`ftvib.cache.entry`: written atomically with a SHA-256 sidecar that
+is checked on every read; a damaged file is reported and rendered again).  Renderings are
 also kept in memory for the rest of the process.  Set the environment variable
 ``FTVIB_REPORT_CACHE=off`` to render every figure afresh (the memory copy is still used
 within one run).
@@ -25,7 +25,7 @@ from typing import Any
 
 import matplotlib
 
-from ftvib.cache import atomic_write_bytes, cache_root
+from ftvib.cache import entry_path, read_entry, write_entry
 from ftvib.reports import figures
 
 
@@ -68,7 +68,7 @@ def spec_key(spec: Mapping[str, Any]) -> str:
 
 
 def _path(key: str, fmt: str) -> Path:
-    return cache_root() / "figures" / key[:2] / f"{key}.{fmt}"
+    return entry_path("figures", key[:2], f"{key}.{fmt}")
 
 
 #: Environment variable that turns the on-disk report caches off (``off``, ``0``, ``no``).
@@ -88,14 +88,8 @@ def load(key: str, fmt: str) -> bytes | None:
         return _MEMORY[(key, fmt)]
     if not enabled():
         return None
-    path = _path(key, fmt)
-    side = path.with_name(path.name + ".sha256")
-    try:
-        data = path.read_bytes()
-        digest = side.read_text(encoding="ascii").strip()
-    except OSError:
-        return None
-    if hashlib.sha256(data).hexdigest() != digest:
+    data = read_entry(_path(key, fmt), "figure", bytes)
+    if data is None:
         return None
     _MEMORY[(key, fmt)] = data
     return data
@@ -106,14 +100,7 @@ def store(key: str, fmt: str, data: bytes) -> None:
     _MEMORY[(key, fmt)] = data
     if not enabled():
         return
-    path = _path(key, fmt)
-    try:
-        atomic_write_bytes(path, data)
-        atomic_write_bytes(
-            path.with_name(path.name + ".sha256"), hashlib.sha256(data).hexdigest().encode()
-        )
-    except OSError:
-        pass
+    write_entry(_path(key, fmt), data, required=False)
 
 
 def spec_figure(name: str, caption: str, spec: Mapping[str, Any]) -> figures.Figure:

@@ -1,19 +1,29 @@
 """``ftvib cache``: show or clear the on-disk cache of derived equations and kernels.
 
 The cache is ``$FTVIB_CACHE_DIR`` if set, else ``$XDG_CACHE_HOME/ftvib``, else
-``~/.cache/ftvib`` (:func:`ftvib.cache.cache_root`).  Clearing it is always safe:
-whatever is missing is derived again on the next run.
+``~/.cache/ftvib`` (:func:`ftvib.cache.cache_root`).  ``clear`` deletes it only if it
+carries ftvib's marker (``CACHEDIR.TAG``, written when ftvib creates the folder), so a
+mistyped ``FTVIB_CACHE_DIR`` never deletes anything else; it also refuses ``/``, the home
+folder and the current folder or its parents.  Clearing is safe: whatever is missing is
+derived again on the next run.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from pathlib import Path
 
-from ftvib.cache import cache_root, clear_cache
+from ftvib.cache import MARKER_NAME, cache_root, clear_cache, location_name
 from ftvib.model.errors import InputError
+
+_EPILOG = (
+    f"clear deletes the folder only if it holds ftvib's marker {MARKER_NAME} (written when "
+    "ftvib creates the cache); any other folder, or a cache of an older ftvib without the "
+    "marker, is refused and left as it is (delete such a cache by hand). The cache folder "
+    "must belong to you and must not be writable by group or others, else ftvib refuses "
+    "to use it."
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,10 +31,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "cache",
         help="show or clear the cache of derived equations and kernels",
-        description="Show (path) or delete (clear) the on-disk cache.",
+        description="Show (path) or delete (clear) the on-disk cache "
+        "($FTVIB_CACHE_DIR, else $XDG_CACHE_HOME/ftvib, else ~/.cache/ftvib).",
+        epilog=_EPILOG,
     )
     p.add_argument(
-        "action", choices=("path", "clear"), help="path: print the cache folder; clear: delete it"
+        "action",
+        choices=("path", "clear"),
+        help="path: print the cache folder; clear: delete it (only an ftvib cache)",
     )
     p.set_defaults(func=run)
 
@@ -49,10 +63,9 @@ def _refuse_dangerous(root: Path) -> None:
     home = Path.home().resolve()
     cwd = Path.cwd().resolve()
     if resolved == Path(resolved.anchor) or resolved == home or resolved in (cwd, *cwd.parents):
-        source = "FTVIB_CACHE_DIR" if os.environ.get("FTVIB_CACHE_DIR") else "cache"
         raise InputError(
-            source,
+            location_name(),
             f"refusing to delete {root}: it is /, your home, or the current folder or a parent",
         )
     if resolved.exists() and not resolved.is_dir():
-        raise InputError("cache", f"{root} is not a folder")
+        raise InputError(location_name(), f"{root} is not a folder")

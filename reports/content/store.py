@@ -7,8 +7,9 @@ patterns and axis limits need them).  The cache key (:func:`section_key`) is a S
 every source and data file of the installed ftvib stages (so any change of code, template
 or data invalidates it), the versions of Python and the numerical libraries, the input
 file's text and name, and the section's name; the same key therefore means the same
-section, byte for byte.  Files live in ``<cache>/report/`` with a SHA-256 sidecar checked on
-reading; ``FTVIB_REPORT_CACHE=off`` turns the cache off.
+section, byte for byte.  Files live in ``<cache>/report/`` and go through the cache
+protocol (:mod:`ftvib.cache.entry`: atomic, with a SHA-256 sidecar checked on reading);
+``FTVIB_REPORT_CACHE=off`` turns the cache off.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import ftvib.codegen
 import ftvib.derivation  # the package only (no SymPy): its folder enters the key
 import ftvib.reports
 import ftvib.templates
-from ftvib.cache import atomic_write_bytes, cache_root
+from ftvib.cache import entry_path, read_entry, write_entry
 from ftvib.input.config import Config
 from ftvib.reports.content.base import Section
 from ftvib.reports.figcache import enabled, spec_figure
@@ -134,7 +135,7 @@ def section_key(config: Config, name: str) -> str:
 
 
 def _path(key: str) -> Path:
-    return cache_root() / "report" / key[:2] / f"{key}.json"
+    return entry_path("report", key[:2], f"{key}.json")
 
 
 def load_section(config: Config, name: str) -> Section | None:
@@ -142,17 +143,7 @@ def load_section(config: Config, name: str) -> Section | None:
     if not enabled():
         return None
     path = _path(section_key(config, name))
-    try:
-        data = path.read_bytes()
-        digest = path.with_suffix(".sha256").read_text(encoding="ascii").strip()
-    except OSError:
-        return None
-    if hashlib.sha256(data).hexdigest() != digest:
-        return None
-    try:
-        return section_from_json(data.decode("utf-8"))
-    except (ValueError, KeyError, TypeError):
-        return None
+    return read_entry(path, "report section", lambda data: section_from_json(data.decode("utf-8")))
 
 
 def store_section(config: Config, name: str, sec: Section) -> None:
@@ -163,9 +154,4 @@ def store_section(config: Config, name: str, sec: Section) -> None:
     if not enabled() or sec.failures:
         return
     data = section_to_json(sec).encode("utf-8")
-    path = _path(section_key(config, name))
-    try:
-        atomic_write_bytes(path, data)
-        atomic_write_bytes(path.with_suffix(".sha256"), hashlib.sha256(data).hexdigest().encode())
-    except OSError:
-        pass
+    write_entry(_path(section_key(config, name)), data, required=False)

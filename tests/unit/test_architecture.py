@@ -172,5 +172,6 @@ def test_each_room_says_what_it_holds(room: str) -> None:
 
 
 def test_rooms_are_all_the_subpackages() -> None:
-    found = {p.parent.name for p in (ROOT / "ftvib").glob("*/__init__.py")}
+    """Every subpackage of ``ftvib/`` is a room, except ``cache`` (the lowest layer)."""
+    found = {p.parent.name for p in (ROOT / "ftvib").glob("*/__init__.py")} - {"cache"}
     assert found == set(ROOMS)

@@ -2,7 +2,8 @@
 
 Coverage: ``config --show`` prints TOML that reads back as the paper's bridge; ``config
 --check`` prints the beam in SI and technical units (text and JSON); ``cache path`` and
-``cache clear`` act on ``FTVIB_CACHE_DIR`` and refuse ``/`` and the home folder; bad input
+``cache clear`` act on ``FTVIB_CACHE_DIR``, delete only a folder with ftvib's marker and
+refuse ``/``, the home folder and any folder without the marker (a git repository); bad input
 files give exit status 2, exactly one line on stderr, no traceback and nothing on stdout,
 both in-process (``ftvib.cli.main.main``) and as a subprocess (``python -m ftvib``).
 """
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -18,6 +20,7 @@ from pathlib import Path
 import pytest
 
 import ftvib.cli.cache as cache_command
+from ftvib.cache import MARKER_NAME, entry_path, write_entry
 from ftvib.cli.main import main
 from ftvib.input.config import default_config_text, load_config
 from ftvib.model.beam import paper_beam
@@ -101,31 +104,68 @@ def test_cache_path(capsys: pytest.CaptureFixture[str], ftvib_cache_dir: Path) -
     assert (code, out, err) == (0, f"{ftvib_cache_dir}\n", "")
 
 
+def make_cache(root: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Point ``FTVIB_CACHE_DIR`` at ``root`` and let ftvib make a cache there: its marker
+    and one entry (a file and its digest)."""
+    monkeypatch.setenv("FTVIB_CACHE_DIR", str(root))
+    write_entry(entry_path("kernels", "a.py"), b"x = 1\n")
+    assert (root / MARKER_NAME).is_file()
+
+
 def test_cache_clear(
     capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    """A cache ftvib made (with its marker) is deleted whole; a second clear finds nothing."""
     root = tmp_path / "cache"
-    (root / "kernels").mkdir(parents=True)
-    (root / "kernels" / "a.py").write_text("x = 1\n")
-    (root / "b.json").write_text("{}\n")
-    monkeypatch.setenv("FTVIB_CACHE_DIR", str(root))
+    make_cache(root, monkeypatch)
     code, out, err = run_main(capsys, "cache", "clear")
     assert (code, err) == (0, "")
-    assert out == f"removed 2 files from {root}\n"
+    assert out == f"removed 3 files from {root}\n"  # the entry, its digest, the marker
     assert not root.exists()
     code, out, err = run_main(capsys, "cache", "clear")
     assert code == 0 and out.startswith("removed 0 files") and "did not exist" in out
 
 
-def test_cache_clear_subprocess(tmp_path: Path) -> None:
+def test_cache_clear_subprocess(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The same as a real command line."""
     root = tmp_path / "cache"
-    root.mkdir()
-    (root / "x").write_text("1")
+    make_cache(root, monkeypatch)
     code, out, err = run_subprocess(
         "cache", "clear", cwd=tmp_path, env={"FTVIB_CACHE_DIR": str(root)}
     )
     assert (code, err) == (0, "")
-    assert "removed 1 file from" in out and not root.exists()
+    assert "removed 3 files from" in out and not root.exists()
+
+
+@pytest.mark.parametrize("kind", ["git-repository", "old-cache-layout", "bad-marker"])
+def test_cache_clear_refuses_a_folder_without_the_marker(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch, kind: str
+) -> None:
+    """Regression: ``FTVIB_CACHE_DIR=<a git repository> ftvib cache clear`` deleted the
+    repository.  A folder without ftvib's marker -- any folder, a cache of an older ftvib
+    (the same layout, no marker), or a marker of another format -- is refused, untouched."""
+    root = tmp_path / "folder"
+    root.mkdir(mode=0o700)
+    if kind == "git-repository":
+        if shutil.which("git"):
+            subprocess.run(["git", "-C", str(root), "init", "-q"], check=True)
+        else:  # the same tree git would make
+            (root / ".git" / "objects").mkdir(parents=True)
+            (root / ".git" / "HEAD").write_text("ref: refs/heads/main\n")
+    elif kind == "old-cache-layout":
+        (root / "kernels").mkdir()
+        (root / "kernels" / "a.py").write_text("x = 1\n")
+    else:
+        (root / MARKER_NAME).write_text("Signature: 8a477f597d28d172789f06886806bc55\n")
+    before = sorted(str(p) for p in root.rglob("*"))
+    monkeypatch.setenv("FTVIB_CACHE_DIR", str(root))
+    code, out, err = run_main(capsys, "cache", "clear")
+    assert code == 2 and out == ""
+    assert err == (
+        f"ftvib: error: FTVIB_CACHE_DIR: {root} is not an ftvib cache "
+        f"(no marker {MARKER_NAME} with a known format); not deleted\n"
+    )
+    assert sorted(str(p) for p in root.rglob("*")) == before
 
 
 @pytest.mark.parametrize("where", ["/", "home"])

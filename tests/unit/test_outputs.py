@@ -32,8 +32,9 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from ftvib import cache as store
 from ftvib.cache import atomic_write_bytes, atomic_write_text
+from ftvib.cache import files as store
+from ftvib.cache.files import digest_line
 from ftvib.cli.main import main
 from ftvib.codegen import cache as kcache
 from ftvib.codegen import kernel, kernel_path
@@ -152,6 +153,12 @@ def private_derivation(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> list[
     return calls
 
 
+def seal(path: Path, text: str) -> None:
+    """Write ``text`` to the cache entry ``path`` with a matching digest sidecar."""
+    path.write_text(text)
+    path.with_name(path.name + ".sha256").write_text(digest_line(text.encode(), path.name))
+
+
 def corrupt(kind: str, data: Path, ready: Path) -> None:
     if kind == "truncated":
         data.write_text(data.read_text()[:100])
@@ -161,15 +168,13 @@ def corrupt(kind: str, data: Path, ready: Path) -> None:
     elif kind == "no-marker":
         ready.unlink()
     elif kind == "not-json":
-        data.write_text("definitely { not json")
-        ready.write_text(hashlib.sha256(data.read_text().encode()).hexdigest())
+        seal(data, "definitely { not json")
     elif kind == "other-version":
-        data.write_text('{"expr": {"U": "Symbol(\'x\')"}, "audit": [], "latex": {}}')
-        ready.write_text(hashlib.sha256(data.read_text().encode()).hexdigest())
-    elif kind == "bad-srepr":
-        text = data.read_text().replace("Symbol('s_0')", "Symbol.no_such_attribute")
-        data.write_text(text)
-        ready.write_text(hashlib.sha256(text.encode()).hexdigest())
+        seal(data, '{"expr": {"U": "Symbol(\'x\')"}, "audit": [], "latex": {}}')
+    elif kind == "unknown-class":
+        seal(data, data.read_text().replace('["Symbol","s_0",{}]', '["Symbol.mro",[]]'))
+    elif kind == "old-digest-format":  # the bare hex digest of the earlier layout
+        ready.write_text(hashlib.sha256(data.read_bytes()).hexdigest())
     elif kind == "binary":
         data.write_bytes(bytes(range(256)) * 4)
     elif kind == "folder":
@@ -182,8 +187,8 @@ def corrupt(kind: str, data: Path, ready: Path) -> None:
 
 
 KINDS = [
-    "truncated", "bit-flip", "no-marker", "not-json", "other-version", "bad-srepr", "binary",
-    "folder", "marker-folder",
+    "truncated", "bit-flip", "no-marker", "not-json", "other-version", "unknown-class",
+    "old-digest-format", "binary", "folder", "marker-folder",
 ]  # fmt: skip
 
 
@@ -191,20 +196,21 @@ KINDS = [
 def test_derivation_cache_survives_corruption(
     kind: str, private_derivation: list[int], capfd: pytest.CaptureFixture[str]
 ) -> None:
-    """Regression (folder, marker-folder, bad-srepr): a folder in place of the cached JSON
-    or its marker raised IsADirectoryError, and a foreign expression AttributeError, with a
-    traceback; now they are rebuilt like any other corruption."""
-    results._load(None)  # write a valid cache
-    data, ready = results._paths()
+    """Regression (folder, marker-folder): a folder in place of the cached JSON or its
+    digest raised IsADirectoryError with a traceback; now every kind of damage, and a tree
+    naming a class outside the whitelist, is reported once and rebuilt."""
+    data = results._path()
+    ready = data.with_name(data.name + ".sha256")
+    results._load(data, None)  # write a valid cache
     assert data.is_file() and ready.is_file() and private_derivation == [1]
     capfd.readouterr()
     corrupt(kind, data, ready)
-    results._load(None)
+    results._load(data, None)
     err = capfd.readouterr().err
-    assert "cached derivation" in err and "rebuilding it" in err
+    assert "cached derivation" in err and "regenerating it" in err and len(err.splitlines()) == 1
     assert private_derivation == [1, 1]  # rebuilt once
     assert data.is_file() and ready.is_file()
-    results._load(None)  # the rebuilt cache is read back, silently
+    results._load(data, None)  # the rebuilt cache is read back, silently
     assert private_derivation == [1, 1] and capfd.readouterr().err == ""
 
 
@@ -212,7 +218,7 @@ def test_full_disk_while_caching_names_the_file(
     private_derivation: list[int], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """A cache that cannot be written is an environment error: one line naming the file
-    (the first write of a cold cache is the derivation's JSON)."""
+    (the first write of a cold cache is the marker of the cache folder)."""
     kernel.cache_clear()
     monkeypatch.setattr(store.os, "replace", fail_replace(OSError(28, "No space left on device")))
     try:
@@ -220,18 +226,18 @@ def test_full_disk_while_caching_names_the_file(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {tmp_path / 'derivation'}") and "No space left" in err
+    assert err.startswith(f"ftvib: error: {tmp_path / 'CACHEDIR.TAG'}") and "No space left" in err
 
 
 def test_foreign_files_in_the_derivation_folder_are_ignored(
     private_derivation: list[int], capfd: pytest.CaptureFixture[str]
 ) -> None:
-    results._load(None)
-    data, _ = results._paths()
+    data = results._path()
+    results._load(data, None)
     (data.parent / "notes.txt").write_text("mine")
     (data.parent / ".stale.json.123.tmp").write_text("half")
     capfd.readouterr()
-    results._load(None)
+    results._load(data, None)
     assert private_derivation == [1] and capfd.readouterr().err == ""
     assert (data.parent / "notes.txt").read_text() == "mine"
 
@@ -256,15 +262,14 @@ def test_kernel_cache_survives_foreign_files(kind: str, capfd: pytest.CaptureFix
     raised AttributeError, a folder in place of a kernel IsADirectoryError."""
     path = kernel_path("amp_vertical")
     kernel("amp_vertical")
-    marker = path.with_suffix(".ready")
+    marker = path.with_name(path.name + ".sha256")
     if kind in ("foreign-consistent", "import-error", "system-exit"):
         text = {
             "foreign-consistent": '"""Some other module."""\nx = 1\n',
             "import-error": "import no_such_module_anywhere\n",
             "system-exit": "raise SystemExit(3)\n",
         }[kind]
-        path.write_text(text)
-        marker.write_text(hashlib.sha256(text.encode()).hexdigest())
+        seal(path, text)
     elif kind == "folder":
         path.unlink()
         path.mkdir()
@@ -322,7 +327,8 @@ def test_speed_sweep_csv_has_no_nan(tmp_path: Path) -> None:
 def test_cache_folder_that_is_a_file(
     private_derivation: list[int], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """FTVIB_CACHE_DIR naming a file: one line naming the path, exit status 2."""
+    """FTVIB_CACHE_DIR naming a file: one line naming the variable and the path, exit
+    status 2."""
     blocker = tmp_path / "a-file"
     blocker.write_text("not a folder")
     monkeypatch.setenv("FTVIB_CACHE_DIR", str(blocker))
@@ -332,5 +338,5 @@ def test_cache_folder_that_is_a_file(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {blocker}") and "Not a directory" in err
+    assert err == f"ftvib: error: FTVIB_CACHE_DIR: {blocker} is not a folder\n"
     assert blocker.read_text() == "not a folder"
