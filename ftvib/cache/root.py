@@ -114,6 +114,24 @@ def cache_folder(*parts: str, create: bool) -> Path | None:
     return root.joinpath(*parts)
 
 
+def check_cache() -> None:
+    """Check the root and every folder directly in it (:func:`check_folder`), for a caller
+    about to use several entries (the report); a missing root passes.
+
+    Raises
+    ------
+    CacheError
+        For the first unsafe folder.
+    """
+    root = cache_folder(create=False)
+    if root is None:
+        return
+    with os.scandir(root) as entries:
+        folders = [Path(e.path) for e in entries if e.is_dir()]
+    for folder in sorted(folders):
+        check_folder(folder, os.stat(folder))
+
+
 def _make_folder(path: Path, is_root: bool) -> None:
     if is_root:
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -27,7 +27,7 @@ import ftvib.codegen
 import ftvib.derivation  # the package only (no SymPy): its folder enters the key
 import ftvib.reports
 import ftvib.templates
-from ftvib.cache import entry_path, read_entry, write_entry
+from ftvib.cache import check_cache, entry_path, read_entry, write_entry
 from ftvib.input.config import Config
 from ftvib.reports.content.base import Section
 from ftvib.reports.figcache import enabled, spec_figure
@@ -139,7 +139,18 @@ def _path(key: str) -> Path:
 
 
 def load_section(config: Config, name: str) -> Section | None:
-    """The cached section, or None (missing, damaged, or the cache is off)."""
+    """The cached section, or None (missing, damaged, or the cache is off).
+
+    The cache folder and its sub-folders are checked first, even with the report cache
+    off: the sections import kernels from it, and a folder others can write is refused
+    here (exit status 2) rather than in each section.
+
+    Raises
+    ------
+    ftvib.cache.CacheError
+        For a cache folder others can write or another user's.
+    """
+    check_cache()
     if not enabled():
         return None
     path = _path(section_key(config, name))

@@ -382,3 +382,29 @@ def test_litter_of_killed_writers_is_removed(private_cache: Path) -> None:
     for name, removed in litter.items():
         assert (folder / name).exists() != removed, name
     assert remove_stale_temporaries(folder) == 0
+
+
+@pytest.mark.parametrize("report_cache", ["on", "off"])
+def test_report_refuses_an_unsafe_kernel_folder(
+    private_cache: Path,
+    tmp_path: Path,
+    capfd: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    report_cache: str,
+) -> None:
+    """``ftvib report`` with a kernel folder others can write: exit 2 and one line before
+    any section is built (not a report of failed sections), also with the report cache
+    off; no report is written and the planted kernel does not run."""
+    monkeypatch.setenv("FTVIB_REPORT_CACHE", report_cache)
+    sentinel = tmp_path / "sentinel"
+    path = kernel_path("omega_k2")
+    write_entry(path, PLANTED.format(stem=path.stem, sentinel=str(sentinel)).encode())
+    path.parent.chmod(0o777)
+    out_dir = tmp_path / "report"
+    code, out, err = run(["report", "--out", str(out_dir), "--format", "html"], capfd)
+    assert code == 2 and out == ""
+    assert err == (
+        f"ftvib: error: FTVIB_CACHE_DIR: {path.parent} is writable by group or others "
+        f"(mode 0777); refusing to use it (chmod go-w {path.parent})\n"
+    )
+    assert not sentinel.exists() and not out_dir.exists()
