@@ -19,43 +19,43 @@ the superposition in time of the single-load modal solution, Eqs. (17)-(19), com
 from __future__ import annotations
 
 import argparse
-import sys
 
+from ftvib.cli import cost
 from ftvib.cli.moving_options import (
-    add_beam_options,
-    add_damping_option,
-    add_modes_option,
+    add_moving_options,
     after_exit,
     beam_origin,
     chosen_damping,
     damping_origin,
-    integer,
     modes,
     origin,
     origins_line,
-    positive,
-    print_json,
+    print_extremes,
     quantity,
     section,
+    speed,
+    speed_range,
+    warn_truncation,
+)
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    check_finite,
+    integer,
+    load_from_args,
+    print_json,
     write_csv,
 )
-from ftvib.cli.options import load_from_args
 from ftvib.forced.damping import describe
 from ftvib.model.errors import InputError
 
-#: Most speeds of ``--sweep`` (a sweep of 100 speeds of a 6-axle convoy takes about 2 s).
+#: Most speeds of ``--sweep`` (the cost guard, :mod:`ftvib.cli.cost`, bounds speeds x axles
+#: x modes further).
 MAX_STEPS = 5000
 #: Default number of speeds of ``--sweep``.
 DEFAULT_STEPS = 50
-
-
-def _default_modes_text() -> str:
-    from ftvib.forced.series import DEFAULT_MODES
-
-    return str(DEFAULT_MODES)
-
-
-_DEFAULT_MODES_TEXT = _default_modes_text()
+#: The field named when a result is not finite: the inputs that produce it.
+FIELD = "loads"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -70,26 +70,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--preset", metavar="NAME", help="one vehicle of this preset (see --list-presets)"
     )
-    p.add_argument(
-        "--e",
-        "--eccentricity",
-        dest="e",
-        metavar="LENGTH",
-        help='eccentricity of every axle of the --preset vehicle, e.g. "1 m" (default 0 m)',
+    add_moving_options(
+        p,
+        ("eccentricity", "speed", "at", "after_exit", "modes", "damping"),
+        helps={
+            "eccentricity": "eccentricity of every axle of the --preset vehicle, "
+            'e.g. "1 m" (default 0 m)',
+            "speed": 'common speed, e.g. "20 m/s" (overrides loads.speed)',
+            "after_exit": 'free vibration after the last axle left the span, e.g. "2 s" '
+            "(default 0 s)",
+        },
     )
-    p.add_argument(
-        "--speed", metavar="SPEED", help='common speed, e.g. "20 m/s" (overrides loads.speed)'
-    )
-    p.add_argument(
-        "--x", "--at", dest="at", metavar="LENGTH", help="section in [0, span] (default midspan)"
-    )
-    p.add_argument(
-        "--after-exit",
-        metavar="TIME",
-        help='free vibration after the last axle left the span, e.g. "2 s" (default 0 s)',
-    )
-    add_modes_option(p)
-    add_damping_option(p)
     p.add_argument(
         "--sweep",
         action="store_true",
@@ -111,12 +102,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         "extremes and amplification per speed",
     )
     p.add_argument("--list-presets", action="store_true", help="list the vehicle presets and exit")
-    add_beam_options(p)
+    add_config_argument(p)
+    add_json_argument(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the convoy response (or list the presets)."""
+    from ftvib.forced.magnitude import check_load_size, check_speeds
     from ftvib.input.loads import preset_convoy, presets
     from ftvib.loads.response import convoy_response
 
@@ -125,16 +118,18 @@ def run(args: argparse.Namespace) -> int:
     if args.list_presets:
         _list_presets(known, args.json)
         return 0
-    speed = None
-    if args.speed is not None:
-        speed = positive(quantity(args.speed, "speed", "--speed"), "--speed")
+    c = None if args.speed is None else speed(args.speed)
     if args.preset is not None:
-        e = quantity(args.e, "length", "--e") if args.e is not None else 0.0
+        e = 0.0
+        if args.eccentricity is not None:
+            e = quantity(args.eccentricity, "length", "--eccentricity")
         table_speed = cfg.loads.speed if cfg.loads is not None else None
         convoy = preset_convoy(args.preset, known, e, table_speed)
     else:
-        if args.e is not None:
-            raise InputError("--e", "only with --preset (the [loads] table gives each vehicle's e)")
+        if args.eccentricity is not None:
+            raise InputError(
+                "--eccentricity", "only with --preset (the [loads] table gives each vehicle's e)"
+            )
         if cfg.loads is None:
             raise InputError(
                 "loads", "no axles: give --preset NAME or a --config file with a [loads] table"
@@ -142,24 +137,24 @@ def run(args: argparse.Namespace) -> int:
         convoy = cfg.loads
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    x = section(args.at, cfg.beam)
+    x = section(args.at, cfg.beam, "--x")
     damping = chosen_damping(args.damping, cfg.damping)
     origins = {
         "beam": beam_origin(cfg),
         "axles": "option --preset" if args.preset is not None else "config [loads]",
     }
+    for i, axle in enumerate(convoy.axles, start=1):
+        check_load_size(axle.P, axle.e, FIELD, f"axle {i}: ")
     if args.sweep:
         from ftvib.cli.convoy_sweep import run_sweep
 
         if args.speed is not None:
             raise InputError("--speed", "not with --sweep (give --from and --to)")
-        c0 = positive(quantity(args.c_from, "speed", "--from"), "--from")
-        c1 = positive(quantity(args.c_to, "speed", "--to"), "--to")
-        if not c1 > c0:
-            raise InputError("--to", "must be larger than --from")
+        c0, c1 = speed_range(args.c_from, args.c_to)
         steps = integer(
             args.steps if args.steps is not None else DEFAULT_STEPS, "--steps", 2, MAX_STEPS
         )
+        speeds, histories, field = [c0, c1], steps, "--steps"
         origins["speeds"] = "options --from, --to" + (
             ", --steps" if args.steps is not None else f" (default {DEFAULT_STEPS} steps)"
         )
@@ -167,33 +162,48 @@ def run(args: argparse.Namespace) -> int:
         for opt, value in (("--from", args.c_from), ("--to", args.c_to), ("--steps", args.steps)):
             if value is not None:
                 raise InputError(opt, "only with --sweep")
-        if speed is None and convoy.speed is None:
+        if c is None and convoy.speed is None:
             raise InputError("--speed", 'is required (the input has no loads.speed), e.g. "20 m/s"')
-        origins["speed"] = origin("--speed", speed is not None, "loads.speed", True)
+        speeds, histories, field = (
+            [c if c is not None else float(convoy.speed or 0.0)],
+            1,
+            "--modes",
+        )
+        origins["speed"] = origin("--speed", c is not None, "loads.speed", True)
+    check_speeds(cfg.beam, speeds, "--to" if args.sweep else "--speed")
+    cost.check_histories(
+        cfg.beam,
+        speeds,
+        N,
+        t_after,
+        histories=histories,
+        axles=len(convoy.axles),
+        reach=convoy.length,
+        field=field,
+    )
     origins["section"] = origin("--x", args.at is not None) + ("" if args.at else " (midspan)")
-    origins["modes"] = origin("--modes", args.modes != _DEFAULT_MODES_TEXT)
+    origins["modes"] = origin("--modes", args.modes is not None)
     origins["damping"] = damping_origin(args.damping, cfg)
     if args.sweep:
         return run_sweep(args, cfg, convoy, (c0, c1, steps), x, N, t_after, damping, origins)
     resp = convoy_response(
-        cfg.beam, convoy, speed=speed, x=x, modes=N, t_after_exit=t_after, damping=damping
+        cfg.beam, convoy, speed=c, x=x, modes=N, t_after_exit=t_after, damping=damping
     )
+    summary = {**resp.summary(), "inputs": {"config": cfg.source_name, **origins}}
     if args.csv:
         write_csv(
             args.csv,
             ["t_s", "x_front_m", "phase", "w_m", "v_m", "theta_rad"],
             [resp.t, resp.x_front, resp.phase, resp.w, resp.v, resp.theta],
+            FIELD,
         )
     if args.json:
-        print_json({**resp.summary(), "inputs": {"config": cfg.source_name, **origins}})
+        print_json(summary, FIELD)
     else:
+        check_finite(summary, FIELD)
         print(origins_line(cfg, origins))
         _print_text(resp)
-    if resp.truncation_estimate["warning"]:
-        sys.stderr.write(
-            f"ftvib: warning: the change from {resp.modes // 2} to {resp.modes} modes exceeds "
-            f"{resp.truncation_estimate['tolerance']:.0%} for some extreme; increase --modes\n"
-        )
+    warn_truncation(resp)
     return 0
 
 
@@ -232,13 +242,4 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a ConvoyResponse
             f"{a['vehicle'][:21]:<22}{a['axle']:>5}{a['P'] / 1e3:>10.4g}{a['e']:>8.4g}{a['offset']:>12.4g}"
         )
     print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
-    print(f"{'':16}{'extreme':>11}{'t [s]':>11}{'x_front [m]':>12}  phase    {'change N/2->N':>14}")
-    units = {"w": "m", "v": "m", "theta": "rad"}
-    for q, u in units.items():
-        for kind in ("max", "min"):
-            ex = resp.extremes[q][kind]
-            rel = resp.truncation_estimate[q][kind]["relative"]
-            label = f"{kind} {q} [{u}]"
-            print(
-                f"{label:<16}{ex.value:>11.5g}{ex.t:>11.5g}{ex.x_load:>12.5g}  {ex.phase:<8} {rel:>14.2e}"
-            )
+    print_extremes(resp, "x_front [m]")

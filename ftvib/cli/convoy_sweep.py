@@ -13,12 +13,13 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ftvib.cli.moving_options import origins_line, print_json, write_csv
+from ftvib.cli.moving_options import UNITS, origins_line, sweep_csv
+from ftvib.cli.options import check_finite, print_json
 from ftvib.forced.damping import describe
 from ftvib.forced.response import damping_summary
 
-#: The quantities and their units.
-UNITS = {"w": "m", "v": "m", "theta": "rad"}
+#: The field named when a result is not finite: the inputs that produce it.
+FIELD = "loads"
 
 
 def sweep_json(
@@ -78,23 +79,14 @@ def run_sweep(
         amp = sw.amplification[q]
         peaks[q] = [] if amp is None else _peaks(sw.speeds, amp)
     res = resonant_speeds(beam, N, c1)
+    out = sweep_json(sw, convoy, xs, N, t_after, peaks, res)
+    out["inputs"] = {"config": cfg.source_name, **origins}
     if args.csv:
-        cols: list = [sw.speeds]
-        head = ["speed_m_s"]
-        for q, u in UNITS.items():
-            amp = sw.amplification[q]
-            cols += [
-                sw.extremes[q]["max"],
-                sw.extremes[q]["min"],
-                amp if amp is not None else np.full(steps, "", dtype=object),
-            ]
-            head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
-        write_csv(args.csv, head, cols)
+        sweep_csv(args.csv, sw, FIELD)
     if args.json:
-        out = sweep_json(sw, convoy, xs, N, t_after, peaks, res)
-        out["inputs"] = {"config": cfg.source_name, **origins}
-        print_json(out)
+        print_json(out, FIELD)
         return 0
+    check_finite(out, FIELD)
     print(origins_line(cfg, origins))
     print(
         f"Convoy speed sweep: {len(convoy.axles)} axles, length {convoy.length:g} m; section "

@@ -24,10 +24,12 @@ import math
 import sys
 from typing import Any
 
+from ftvib.cli import cost
 from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
     beam_from_args,
+    integer,
     print_json,
 )
 from ftvib.model.errors import InputError
@@ -69,14 +71,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def parse_int(text: str, field: str) -> int:
-    """An integer option, or :class:`InputError` naming ``field``."""
-    try:
-        return int(text.strip())
-    except ValueError:
-        raise InputError(field, f"expected an integer, got {text!r}") from None
-
-
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
     from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
@@ -85,8 +79,6 @@ def run(args: argparse.Namespace) -> int:
         MAX_COUNT,
         MAX_DIGITS,
         METHODS,
-        check_count,
-        check_digits,
         coupled_frequencies,
         vertical_frequencies,
     )
@@ -96,12 +88,10 @@ def run(args: argparse.Namespace) -> int:
             "--method", f"unknown method {args.method!r}; choose {' or '.join(METHODS)}"
         )
     det = args.method == "determinant"
-    count = check_count(
-        parse_int(args.count, "--count"), "--count", DET_MAX_COUNT if det else MAX_COUNT
-    )
-    digits = check_digits(
-        parse_int(args.digits, "--digits"), "--digits", DET_MAX_DIGITS if det else MAX_DIGITS
-    )
+    count = integer(args.count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
+    digits = integer(args.digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
+    if det:
+        cost.check_determinant(count, digits)
     beam = beam_from_args(args)
     vertical = vertical_frequencies(beam, count)
     coupled = coupled_frequencies(beam, count, digits, args.method)
@@ -120,7 +110,8 @@ def run(args: argparse.Namespace) -> int:
                     }
                     for c in coupled
                 ],
-            }
+            },
+            "beam",
         )
     else:
         sys.stdout.write(_as_text(vertical, coupled, args.method, digits))

@@ -25,6 +25,7 @@ import argparse
 import importlib
 import os
 import sys
+import warnings
 from collections.abc import Sequence
 from importlib import metadata
 
@@ -52,7 +53,7 @@ class _Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line on stderr and exit status 2."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        sys.stderr.write(f"ftvib: error: {one_line(message)}\n")
+        sys.stderr.write(error_line(message))
         raise SystemExit(2)
 
 
@@ -85,16 +86,57 @@ def _check_argv(parser: argparse.ArgumentParser, argv: Sequence[str]) -> None:
             parser.error(f"argument {arg[:60]!r} is not valid text (a lone surrogate)")
 
 
+#: Longest error line written to stderr, in characters.
+MAX_MESSAGE_CHARS = 200
+
+
+def error_line(text: str) -> str:
+    """``ftvib: error: <text>`` on one line of at most :data:`MAX_MESSAGE_CHARS` characters."""
+    line = f"ftvib: error: {one_line(text)}"
+    if len(line) > MAX_MESSAGE_CHARS:
+        line = line[: MAX_MESSAGE_CHARS - 3] + "..."
+    return line + "\n"
+
+
+def _role(args: argparse.Namespace, filename: object) -> str:
+    """The role of the file an operating-system error names: ``config``, ``--out``,
+    ``--csv``, ``FTVIB_CACHE_DIR`` or ``system`` (never the user's file name)."""
+    if filename is None:
+        return "system"
+    path = os.path.abspath(os.fsdecode(filename))  # type: ignore[arg-type]
+    roles = [(getattr(args, "config", None), "config"), (getattr(args, "out", None), "--out")]
+    roles += [(getattr(args, "csv", None), "--csv")]
+    roles += [(os.environ.get("FTVIB_CACHE_DIR"), "FTVIB_CACHE_DIR")]
+    for given, role in roles:
+        if isinstance(given, (str, os.PathLike)) and given:
+            root = os.path.abspath(os.fsdecode(given))
+            if path == root or path.startswith(root.rstrip(os.sep) + os.sep):
+                return role
+    return "system"
+
+
+def _shown(filename: object, limit: int = 120) -> str:
+    name = os.fsdecode(filename) if isinstance(filename, (str, bytes, os.PathLike)) else ""
+    return name if len(name) <= limit else "..." + name[-(limit - 3) :]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit status."""
+    """Run the command line; return the exit status.
+
+    The command runs with numerical warnings (numpy's ``RuntimeWarning``) silenced: a
+    result that is not finite is refused by the printers (:mod:`ftvib.cli.options`), so
+    the warnings would only repeat it on stderr.
+    """
     parser = build_parser()
     if argv is not None:
         _check_argv(parser, argv)
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return int(args.func(args) or 0)
     except InputError as exc:
-        sys.stderr.write(f"ftvib: error: {one_line(str(exc))}\n")
+        sys.stderr.write(error_line(str(exc)))
         return 2
     except KeyboardInterrupt:
         sys.stderr.write("ftvib: interrupted\n")
@@ -102,8 +144,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except OSError as exc:
-        where = exc.filename if exc.filename is not None else "system"
-        sys.stderr.write(f"ftvib: error: {one_line(f'{where}: {exc.strerror or exc}')}\n")
+        role = _role(args, exc.filename)
+        name = _shown(exc.filename)
+        sys.stderr.write(error_line(f"{role}: {name + ': ' if name else ''}{exc.strerror or exc}"))
+        return 2
+    except RecursionError:
+        sys.stderr.write(error_line("input: nested too deeply"))
         return 2
     except Exception as exc:
         if os.environ.get("FTVIB_DEBUG"):

@@ -1,56 +1,91 @@
-"""Options shared by the moving-load commands (``response``, ``table1``, ``speed-sweep``).
+"""The moving-load options, defined once for ``response``, ``speed-sweep``, ``table1``,
+``convoy`` and ``vehicle``, with their parsing and the output pieces those commands share.
 
-Quantities are unit strings read by :func:`ftvib.model.units.parse_quantity` (``"1500 kp"``,
-``"20 m/s"``); a bare number is an error naming the expected unit.  Every bad value raises
-:class:`ftvib.model.errors.InputError` with the option's name as the field.
+:func:`add_moving_options` declares ``--load``, ``--eccentricity`` (alias ``--e``),
+``--speed``, ``--at`` (alias ``--x``), ``--after-exit``, ``--modes`` and ``--damping``
+(each command picks the ones it takes).  Quantities are unit strings read by
+:func:`ftvib.model.units.parse_quantity` (``"1500 kp"``, ``"20 m/s"``); a bare number is an
+error naming the expected unit.  Every bad value raises :class:`ftvib.model.errors.InputError`
+with the option's name as the field.  No equation of the paper is implemented here.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
-from pathlib import Path
 from typing import Any
 
+from ftvib.cli.options import excerpt, integer
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.units import parse_quantity
 
+#: Largest ``--modes`` accepted by the closed-form commands (the cost guard,
+#: :mod:`ftvib.cli.cost`, bounds modes times samples further).
+MAX_MODES = 1000
 
-def add_beam_options(p: argparse.ArgumentParser) -> None:
-    """``--config FILE`` and ``--json``."""
-    p.add_argument(
-        "--config",
-        metavar="FILE",
-        default=None,
-        help="TOML input file with a [beam] table (default: the paper's bridge)",
-    )
-    p.add_argument("--json", action="store_true", help="print machine-readable JSON on stdout")
+#: ``name -> (flags, metavar, help)`` of every moving-load option.
+OPTIONS: dict[str, tuple[tuple[str, ...], str, str]] = {
+    "load": (("--load",), "FORCE", 'the force P, e.g. "1500 kp"'),
+    "eccentricity": (("--eccentricity", "--e"), "LENGTH", 'eccentricity e, e.g. "1 m"'),
+    "speed": (("--speed",), "SPEED", 'speed, e.g. "20 m/s"'),
+    "at": (("--at", "--x"), "LENGTH", "section, in [0, span] (default midspan)"),
+    "after_exit": (
+        ("--after-exit",),
+        "TIME",
+        'free vibration to follow after the load left the span, e.g. "2 s" (default 0 s)',
+    ),
+    "modes": (
+        ("--modes",),
+        "N",
+        "half-wave numbers n = 1..N, each one vertical and two coupled modes (default {default})",
+    ),
+    "damping": (
+        ("--damping",),
+        "RATIO",
+        'modal damping ratio of every mode, e.g. 0.02 or "2 %%" (overrides the '
+        "config's [damping] table; default: that table, else undamped as in the paper)",
+    ),
+}
 
 
-def add_modes_option(p: argparse.ArgumentParser) -> None:
-    """``--modes N``."""
+def default_modes() -> int:
+    """The default ``--modes`` of the closed-form commands."""
     from ftvib.forced.series import DEFAULT_MODES
 
-    p.add_argument(
-        "--modes",
-        default=str(DEFAULT_MODES),
-        metavar="N",
-        help=f"half-wave numbers n = 1..N, each one vertical and two coupled modes "
-        f"(default {DEFAULT_MODES})",
-    )
+    return DEFAULT_MODES
 
 
-def add_damping_option(p: argparse.ArgumentParser) -> None:
-    """``--damping RATIO``: one modal damping ratio for every mode, over ``[damping]``."""
-    p.add_argument(
-        "--damping",
-        metavar="RATIO",
-        help='modal damping ratio of every mode, e.g. 0.02 or "2 %%" (overrides the '
-        "config's [damping] table; default: that table, else undamped as in the paper)",
-    )
+def add_moving_options(
+    p: argparse.ArgumentParser,
+    names: tuple[str, ...],
+    *,
+    required: tuple[str, ...] = (),
+    helps: dict[str, str] | None = None,
+    modes_default: int | None = None,
+) -> None:
+    """Add the moving-load options ``names`` (keys of :data:`OPTIONS`) to ``p``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    names : tuple of str
+        Which options, in the order of ``--help``.
+    required : tuple of str
+        The ones that must be given.
+    helps : dict, optional
+        Help texts replacing the defaults of :data:`OPTIONS` for this command.
+    modes_default : int, optional
+        The default of ``--modes`` shown in the help (default :func:`default_modes`).
+    """
+    for name in names:
+        flags, metavar, text = OPTIONS[name]
+        text = (helps or {}).get(name, text)
+        if name == "modes":
+            text = text.format(default=modes_default or default_modes())
+        p.add_argument(*flags, dest=name, metavar=metavar, required=name in required, help=text)
 
 
 def quantity(text: str | None, kind: str, field: str) -> float:
@@ -67,34 +102,34 @@ def positive(value: float, field: str) -> float:
     return value
 
 
-def section(text: str | None, beam: Beam) -> float | None:
+def speed(text: str | None, field: str = "--speed") -> float:
+    """A speed option: a quantity > 0 m/s."""
+    return positive(quantity(text, "speed", field), field)
+
+
+def speed_range(c_from: str | None, c_to: str | None) -> tuple[float, float]:
+    """``--from`` and ``--to`` of a speed sweep: two speeds > 0 with ``--to`` > ``--from``."""
+    c0, c1 = speed(c_from, "--from"), speed(c_to, "--to")
+    if not c1 > c0:
+        raise InputError("--to", "must be larger than --from")
+    return c0, c1
+
+
+def section(text: str | None, beam: Beam, field: str = "--at") -> float | None:
     """``--at``: a position in ``[0, l]`` (``None`` for midspan)."""
     if text is None:
         return None
-    x = quantity(text, "length", "--at")
+    x = quantity(text, "length", field)
     if x < 0 or x > beam.span:
-        raise InputError("--at", f"{text!r} is outside the span [0, {beam.span:g} m]")
+        raise InputError(field, f"{excerpt(text)} is outside the span [0, {beam.span:g} m]")
     return x
 
 
-#: Largest ``--modes`` accepted (memory: three modes per half-wave, times the time grid).
-MAX_MODES = 1000
-
-
-def integer(text: str | int, field: str, low: int, high: int) -> int:
-    """An integer option in ``[low, high]`` (``InputError`` naming ``field`` otherwise)."""
-    try:
-        value = int(str(text).strip())
-    except ValueError:
-        raise InputError(field, f"must be an integer (got {text!r})") from None
-    if not low <= value <= high:
-        raise InputError(field, f"must be between {low} and {high} (got {value})")
-    return value
-
-
-def modes(text: str | int) -> int:
-    """``--modes``: an integer in ``[1, MAX_MODES]``."""
-    return integer(text, "--modes", 1, MAX_MODES)
+def modes(text: str | int | None, default: int | None = None, high: int = MAX_MODES) -> int:
+    """``--modes``: an integer in ``[1, high]`` (``default`` if not given)."""
+    if text is None:
+        return default or default_modes()
+    return integer(text, "--modes", 1, high)
 
 
 def after_exit(text: str | None) -> float:
@@ -114,31 +149,6 @@ def chosen_damping(text: str | None, from_config: Any) -> Any:
     from ftvib.input.damping import damping_option
 
     return damping_option(text)
-
-
-def print_json(obj: Any) -> None:
-    """JSON on stdout (indent 2; NaN is an error, numpy values are converted)."""
-
-    def default(o: Any) -> Any:
-        tolist = getattr(o, "tolist", None)
-        if callable(tolist):
-            return tolist()
-        raise TypeError(f"{type(o).__name__} is not JSON serialisable")
-
-    sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False, default=default) + "\n")
-
-
-def write_csv(path_text: str, header: list[str], columns: list[Any]) -> None:
-    """Write columns to ``path_text`` atomically (floats with 17 significant digits)."""
-    from ftvib.cache import atomic_write_text
-
-    lines = [",".join(header)]
-    for row in zip(*columns, strict=True):
-        lines.append(",".join(v if isinstance(v, str) else repr(float(v)) for v in row))
-    try:
-        atomic_write_text(Path(path_text), "\n".join(lines) + "\n")
-    except OSError as exc:
-        raise InputError("--csv", f"cannot write {path_text}: {exc.strerror or exc}") from None
 
 
 def origin(option: str, given: bool, config_key: str = "", in_config: bool = False) -> str:
@@ -177,3 +187,53 @@ def origins_line(config: Any, origins: dict[str, str]) -> str:
     return f"Inputs ({config.source_name}): " + "; ".join(
         f"{k} from {v}" for k, v in origins.items()
     )
+
+
+#: The responses and their units.
+UNITS = {"w": "m", "v": "m", "theta": "rad"}
+
+
+def print_extremes(resp: Any, position: str) -> None:
+    """The table of extremes of ``w, v, theta`` (value, time, load position, phase, change
+    from ``N/2`` to ``N`` modes) of a single-load or a convoy response."""
+    print(f"{'':16}{'extreme':>11}{'t [s]':>11}{position:>12}  phase    {'change N/2->N':>14}")
+    for q, u in UNITS.items():
+        for kind in ("max", "min"):
+            ex = resp.extremes[q][kind]
+            rel = resp.truncation_estimate[q][kind]["relative"]
+            label = f"{kind} {q} [{u}]"
+            print(
+                f"{label:<16}{ex.value:>11.5g}{ex.t:>11.5g}{ex.x_load:>12.5g}  {ex.phase:<8} {rel:>14.2e}"
+            )
+
+
+def warn_truncation(resp: Any) -> None:
+    """The stderr warning when the change from ``N/2`` to ``N`` modes exceeds the tolerance."""
+    if resp.truncation_estimate["warning"]:
+        sys.stderr.write(
+            f"ftvib: warning: the change from {resp.modes // 2} to {resp.modes} modes exceeds "
+            f"{resp.truncation_estimate['tolerance']:.0%} for some extreme; increase --modes\n"
+        )
+
+
+def sweep_csv(path: str, sw: Any, field: str) -> None:
+    """Write a speed sweep (single load or convoy): speed, extremes and amplification.
+
+    No amplification where the static response is zero (e.g. ``v`` and ``theta`` for
+    ``e = 0``): an empty cell, not ``nan``.
+    """
+    import numpy as np
+
+    from ftvib.cli.options import write_csv
+
+    cols: list = [sw.speeds]
+    head = ["speed_m_s"]
+    for q, u in UNITS.items():
+        amp = sw.amplification[q]
+        cols += [
+            sw.extremes[q]["max"],
+            sw.extremes[q]["min"],
+            amp if amp is not None else np.full(sw.speeds.size, "", dtype=object),
+        ]
+        head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
+    write_csv(path, head, cols, field)

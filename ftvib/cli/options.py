@@ -1,20 +1,27 @@
-"""Helpers shared by the CLI sub-commands: the ``--config`` and ``--json`` options.
+"""Helpers shared by every CLI sub-command: ``--config``, ``--json``, integers and outputs.
 
 Every command that needs a beam calls :func:`add_config_argument` in its ``register`` and
-:func:`load_from_args` in its ``run``; every command with machine-readable output calls
-:func:`add_json_argument` and prints with :func:`print_json`.
+:func:`load_from_args` in its ``run``; every integer option is read by :func:`integer`;
+every command with machine-readable output calls :func:`add_json_argument` and prints with
+:func:`print_json`; every ``--csv`` is written by :func:`write_csv`.  The two printers are
+the place where a result that is not a finite number is refused: a NaN or an infinity never
+leaves with exit status 0, it becomes an :class:`~ftvib.model.errors.InputError` naming the
+inputs (exit status 2).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
 
 from ftvib.input.config import Config, load_config
 from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
+from ftvib.model.validate import check_int
 
 
 def add_config_argument(parser: argparse.ArgumentParser) -> None:
@@ -49,6 +56,66 @@ def add_json_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print machine-readable JSON on stdout")
 
 
+def excerpt(text: object, limit: int = 40) -> str:
+    """``repr`` of at most the first ``limit`` characters of ``text`` (``...`` if cut)."""
+    s = str(text)
+    return repr(s[:limit]) + ("..." if len(s) > limit else "")
+
+
+def integer(text: object, field: str, low: int, high: int) -> int:
+    """An integer option or key in ``[low, high]`` (``InputError`` naming ``field`` otherwise).
+
+    ``text`` is the command-line string (surrounding blanks allowed) or an int; the range
+    check is :func:`ftvib.model.validate.check_int`.
+    """
+    if isinstance(text, int) and not isinstance(text, bool):
+        return check_int(text, field, low, high)
+    s = str(text).strip()
+    if not (s.isascii() and s.lstrip("+-").isdigit()):
+        raise InputError(field, f"must be an integer (got {excerpt(text)})")
+    if len(s) > 30:
+        raise InputError(field, f"must be between {low} and {high} (got {excerpt(s, 20)})")
+    return check_int(int(s), field, low, high)
+
+
+def check_finite(obj: Any, field: str, path: str = "") -> None:
+    """Raise :class:`InputError` naming ``field`` if ``obj`` holds a NaN or an infinity.
+
+    ``obj`` is a number, a numpy array or scalar, or dicts, lists and tuples of them
+    (strings, booleans and ``None`` are ignored); ``path`` locates the value in messages.
+    """
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            check_finite(v, field, f"{path}.{k}" if path else str(k))
+        return
+    if isinstance(obj, (list, tuple)):
+        for i, v in enumerate(obj):
+            check_finite(v, field, f"{path}[{i}]")
+        return
+    tolist = getattr(obj, "tolist", None)  # numpy arrays and scalars, without importing numpy
+    if callable(tolist) and not isinstance(obj, (str, bytes)):
+        value = tolist()
+        if isinstance(value, list):
+            if getattr(obj, "dtype", None) is not None and obj.dtype.kind == "f":
+                bad = [i for i, v in enumerate(obj.ravel().tolist()) if not math.isfinite(v)]
+                if bad:
+                    _not_finite(field, f"{path}[{bad[0]}]")
+                return
+            check_finite(value, field, path)
+            return
+        obj = value
+    if isinstance(obj, float) and not math.isfinite(obj):
+        _not_finite(field, path)
+
+
+def _not_finite(field: str, where: str) -> None:
+    raise InputError(
+        field,
+        f"the result {where or 'value'} is not a finite number: these inputs overflow "
+        "double precision together (check their units and magnitudes)",
+    )
+
+
 def _to_json(obj: Any) -> Any:
     if isinstance(obj, Path):
         return str(obj)
@@ -58,10 +125,42 @@ def _to_json(obj: Any) -> Any:
     raise TypeError(f"{type(obj).__name__} is not JSON serialisable")
 
 
-def print_json(obj: Any) -> None:
-    """Print ``obj`` as JSON on stdout: keys in insertion order, indent 2, no NaN/Infinity.
+def print_json(obj: Any, field: str = "input") -> None:
+    """Print ``obj`` as JSON on stdout: keys in insertion order, indent 2.
 
-    numpy arrays and scalars and :class:`pathlib.Path` are converted; a NaN or infinite
-    value raises :class:`ValueError` (it would not be valid JSON).
+    numpy arrays and scalars and :class:`pathlib.Path` are converted.  A NaN or infinite
+    value is refused before anything is printed (:func:`check_finite`, naming ``field``).
     """
+    check_finite(obj, field)
     sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False, default=_to_json) + "\n")
+
+
+def write_text(path_text: str, text: str, field: str = "--csv") -> None:
+    """Write ``text`` to the file ``path_text`` atomically (the previous file is kept on
+    failure); an unwritable path is an :class:`InputError` naming ``field``, the option."""
+    from ftvib.cache import atomic_write_text
+
+    path = Path(path_text)
+    if path.is_dir():
+        raise InputError(field, f"{excerpt(path_text)} is a directory")
+    try:
+        atomic_write_text(path, text)
+    except OSError as exc:
+        raise InputError(
+            field, f"cannot write {excerpt(path_text)}: {exc.strerror or exc}"
+        ) from None
+
+
+def write_csv(path_text: str, header: list[str], columns: list[Any], field: str = "input") -> None:
+    """Write columns to ``path_text`` as ``--csv`` (floats with 17 significant digits).
+
+    String cells are written as they are (an empty cell for "no value"); a NaN or infinite
+    number is refused before the file is touched (naming ``field``).
+    """
+    for name, col in zip(header, columns, strict=True):
+        if getattr(col, "dtype", None) is None or col.dtype.kind == "f":
+            check_finite(col, field, name)
+    lines = [",".join(header)]
+    for row in zip(*columns, strict=True):
+        lines.append(",".join(v if isinstance(v, str) else repr(float(v)) for v in row))
+    write_text(path_text, "\n".join(lines) + "\n")

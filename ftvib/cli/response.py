@@ -7,24 +7,32 @@ which they occur, and the truncation estimate; ``--csv`` writes the time history
 from __future__ import annotations
 
 import argparse
-import sys
 
+from ftvib.cli import cost
 from ftvib.cli.moving_options import (
-    add_beam_options,
-    add_damping_option,
-    add_modes_option,
+    add_moving_options,
     after_exit,
     chosen_damping,
     modes,
-    positive,
-    print_json,
+    print_extremes,
     quantity,
     section,
+    speed,
+    warn_truncation,
+)
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    check_finite,
+    load_from_args,
+    print_json,
     write_csv,
 )
-from ftvib.cli.options import load_from_args
 from ftvib.forced.damping import describe
 from ftvib.model.units import KP
+
+#: The field named when a result is not finite: the inputs that produce it.
+FIELD = "load"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,40 +43,36 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Response at a section (default midspan) to one passage of a constant "
         "force with eccentricity e at constant speed (paper Eqs. 16-19).",
     )
-    p.add_argument("--load", required=True, metavar="FORCE", help='the force P, e.g. "1500 kp"')
-    p.add_argument(
-        "--eccentricity", required=True, metavar="LENGTH", help='eccentricity e, e.g. "1 m"'
+    add_moving_options(
+        p,
+        ("load", "eccentricity", "speed", "at", "after_exit", "modes", "damping"),
+        required=("load", "eccentricity", "speed"),
     )
-    p.add_argument("--speed", required=True, metavar="SPEED", help='speed, e.g. "20 m/s"')
-    p.add_argument("--at", metavar="LENGTH", help="section, in [0, span] (default midspan)")
-    p.add_argument(
-        "--after-exit",
-        metavar="TIME",
-        help='free vibration to follow after the load left the span, e.g. "2 s" (default 0 s)',
-    )
-    add_modes_option(p)
-    add_damping_option(p)
     p.add_argument(
         "--csv", metavar="FILE", help="write the time history (t, x_load, phase, w, v, theta)"
     )
-    add_beam_options(p)
+    add_config_argument(p)
+    add_json_argument(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the response."""
+    from ftvib.forced.magnitude import check_moving_load
     from ftvib.forced.response import moving_load_response
     from ftvib.model.beam import MovingLoad
 
     P = quantity(args.load, "force", "--load")
     e = quantity(args.eccentricity, "length", "--eccentricity")
-    c = positive(quantity(args.speed, "speed", "--speed"), "--speed")
+    c = speed(args.speed)
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
     config = load_from_args(args)
     beam = config.beam
     damping = chosen_damping(args.damping, config.damping)
     x = section(args.at, beam)
+    check_moving_load(beam, P, e, [c], speed_field="--speed")
+    cost.check_histories(beam, [c], N, t_after)
     resp = moving_load_response(
         beam,
         MovingLoad(P=P, e=e, speed=c),
@@ -77,22 +81,20 @@ def run(args: argparse.Namespace) -> int:
         t_after_exit=t_after,
         damping=damping,
     )
+    summary = resp.summary()
     if args.csv:
         write_csv(
             args.csv,
             ["t_s", "x_load_m", "phase", "w_m", "v_m", "theta_rad"],
             [resp.t, resp.x_load, resp.phase, resp.w, resp.v, resp.theta],
+            FIELD,
         )
     if args.json:
-        print_json(resp.summary())
+        print_json(summary, FIELD)
     else:
+        check_finite(summary, FIELD)
         _print_text(resp)
-    if resp.truncation_estimate["warning"]:
-        sys.stderr.write(
-            "ftvib: warning: the change from "
-            f"{resp.modes // 2} to {resp.modes} modes exceeds "
-            f"{resp.truncation_estimate['tolerance']:.0%} for some extreme; increase --modes\n"
-        )
+    warn_truncation(resp)
     return 0
 
 
@@ -104,16 +106,4 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a Response
         + (f", then {resp.t_after_exit:g} s free vibration" if resp.t_after_exit else "")
     )
     print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
-    header = (
-        f"{'':16}{'extreme':>11}{'t [s]':>11}{'x_load [m]':>12}  phase    {'change N/2->N':>14}"
-    )
-    print(header)
-    units = {"w": "m", "v": "m", "theta": "rad"}
-    for q, u in units.items():
-        for kind in ("max", "min"):
-            ex = resp.extremes[q][kind]
-            rel = resp.truncation_estimate[q][kind]["relative"]
-            label = f"{kind} {q} [{u}]"
-            print(
-                f"{label:<16}{ex.value:>11.5g}{ex.t:>11.5g}{ex.x_load:>12.5g}  {ex.phase:<8} {rel:>14.2e}"
-            )
+    print_extremes(resp, "x_load [m]")

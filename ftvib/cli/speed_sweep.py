@@ -4,24 +4,32 @@ from __future__ import annotations
 
 import argparse
 
+from ftvib.cli import cost
 from ftvib.cli.moving_options import (
-    add_beam_options,
-    add_damping_option,
-    add_modes_option,
+    add_moving_options,
     after_exit,
     chosen_damping,
-    integer,
     modes,
-    positive,
-    print_json,
     quantity,
     section,
-    write_csv,
+    speed_range,
+    sweep_csv,
 )
-from ftvib.cli.options import load_from_args
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    check_finite,
+    integer,
+    load_from_args,
+    print_json,
+)
 from ftvib.forced.damping import describe
-from ftvib.model.errors import InputError
 from ftvib.model.units import KP
+
+#: Most speeds of a sweep (the cost guard, :mod:`ftvib.cli.cost`, bounds speeds x modes).
+MAX_STEPS = 100_000
+#: The field named when a result is not finite: the inputs that produce it.
+FIELD = "load"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -32,21 +40,25 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Extremes of w, v, theta at a section for evenly spaced speeds, their "
         "amplification over the static response, resonant speeds and amplification peaks.",
     )
-    p.add_argument("--load", required=True, metavar="FORCE", help='the force P, e.g. "1500 kp"')
-    p.add_argument("--eccentricity", required=True, metavar="LENGTH", help='e.g. "1 m"')
+    add_moving_options(
+        p,
+        ("load", "eccentricity"),
+        required=("load", "eccentricity"),
+        helps={"eccentricity": 'e.g. "1 m"'},
+    )
     p.add_argument("--from", dest="c_from", required=True, metavar="SPEED", help='e.g. "5 m/s"')
     p.add_argument("--to", dest="c_to", required=True, metavar="SPEED", help='e.g. "100 m/s"')
     p.add_argument("--steps", default="200", metavar="N", help="number of speeds (default 200)")
-    p.add_argument("--at", metavar="LENGTH", help="section, in [0, span] (default midspan)")
-    p.add_argument(
-        "--after-exit", metavar="TIME", help="free vibration after the load left (default 0 s)"
+    add_moving_options(
+        p,
+        ("at", "after_exit", "modes", "damping"),
+        helps={"after_exit": "free vibration after the load left (default 0 s)"},
     )
-    add_modes_option(p)
-    add_damping_option(p)
     p.add_argument(
         "--csv", metavar="FILE", help="write speed, extremes and amplification per speed"
     )
-    add_beam_options(p)
+    add_config_argument(p)
+    add_json_argument(p)
     p.set_defaults(func=run)
 
 
@@ -54,21 +66,21 @@ def run(args: argparse.Namespace) -> int:
     """Run the sweep and print it."""
     import numpy as np
 
+    from ftvib.forced.magnitude import check_moving_load
     from ftvib.forced.speed_sweep import speed_sweep
 
     P = quantity(args.load, "force", "--load")
     e = quantity(args.eccentricity, "length", "--eccentricity")
-    c0 = positive(quantity(args.c_from, "speed", "--from"), "--from")
-    c1 = positive(quantity(args.c_to, "speed", "--to"), "--to")
-    if c1 <= c0:
-        raise InputError("--to", "must be larger than --from")
-    steps = integer(args.steps, "--steps", 2, 100_000)
+    c0, c1 = speed_range(args.c_from, args.c_to)
+    steps = integer(args.steps, "--steps", 2, MAX_STEPS)
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
     config = load_from_args(args)
     beam = config.beam
     damping = chosen_damping(args.damping, config.damping)
     x = section(args.at, beam)
+    check_moving_load(beam, P, e, [c0, c1], speed_field="--to")
+    cost.check_histories(beam, [c0, c1], N, t_after, histories=steps, field="--steps")
     sw = speed_sweep(
         beam,
         P,
@@ -79,26 +91,13 @@ def run(args: argparse.Namespace) -> int:
         t_after_exit=t_after,
         damping=damping,
     )
+    summary = sw.as_json()
     if args.csv:
-        # No amplification where the static response is zero (e.g. v and theta for e = 0):
-        # an empty cell, not "nan".
-        amp = {
-            q: (
-                sw.amplification[q]
-                if sw.amplification[q] is not None
-                else np.full(sw.speeds.size, "", dtype=object)
-            )
-            for q in ("w", "v", "theta")
-        }
-        cols = [sw.speeds]
-        head = ["speed_m_s"]
-        for q, u in (("w", "m"), ("v", "m"), ("theta", "rad")):
-            cols += [sw.extremes[q]["max"], sw.extremes[q]["min"], amp[q]]
-            head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
-        write_csv(args.csv, head, cols)
+        sweep_csv(args.csv, sw, FIELD)
     if args.json:
-        print_json(sw.as_json())
+        print_json(summary, FIELD)
         return 0
+    check_finite(summary, FIELD)
     print(
         f"Speed sweep: P = {P / KP:g} kp, e = {e:g} m, section x = {sw.x:g} m, "
         f"{steps} speeds {c0:g}..{c1:g} m/s, modes n = 1..{N}; {describe(sw.damping)}"

@@ -15,17 +15,20 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ftvib.cli.frequencies import parse_int
+from ftvib.cli import cost
 from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
     beam_from_args,
+    check_finite,
+    excerpt,
+    integer,
     print_json,
+    write_text,
 )
 from ftvib.model.beam import BEAM_FIELDS
 from ftvib.model.errors import InputError
@@ -80,19 +83,18 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the sweep; return 0."""
-    from ftvib.cache import atomic_write_text
     from ftvib.free.parametric import MAX_COUNT, MAX_STEPS, check_parameter, default_range, sweep
     from ftvib.model.units import parse_quantity
-    from ftvib.model.validate import check_int
 
     try:
         parameter = check_parameter(args.parameter)
     except InputError as exc:
         raise InputError("--parameter", exc.problem) from None
-    steps = check_int(parse_int(args.steps, "--steps"), "--steps", 2, MAX_STEPS)
-    count = check_int(parse_int(args.count, "--count"), "--count", 1, MAX_COUNT)
+    steps = integer(args.steps, "--steps", 2, MAX_STEPS)
+    count = integer(args.count, "--count", 1, MAX_COUNT)
+    cost.check_sweep(steps, count)
     if args.hold not in ("CM", "CS"):
-        raise InputError("--hold", f"unknown value {args.hold!r}; choose CM or CS")
+        raise InputError("--hold", f"unknown value {excerpt(args.hold)}; choose CM or CS")
     beam = beam_from_args(args)
     kind = BEAM_FIELDS[parameter][0]
     if args.start is None or args.stop is None:
@@ -100,24 +102,23 @@ def run(args: argparse.Namespace) -> int:
     start = lo if args.start is None else parse_quantity(args.start, kind, "--from")
     stop = hi if args.stop is None else parse_quantity(args.stop, kind, "--to")
     if not start < stop:
-        raise InputError("--to", f"must be greater than --from ({args.stop!r} <= {args.start!r})")
+        raise InputError(
+            "--to", f"must be greater than --from ({excerpt(args.stop)} <= {excerpt(args.start)})"
+        )
     try:
         result = sweep(parameter, np.linspace(start, stop, steps), beam, count, args.hold)
     except InputError as exc:
         if exc.field == parameter:
             raise InputError("--from/--to", exc.problem) from None
         raise
+    summary = result.as_dict()
     if args.csv:
-        path = Path(args.csv)
-        if path.is_dir():
-            raise InputError("--csv", f"{path} is a directory")
-        try:
-            atomic_write_text(path, result.to_csv())
-        except OSError as exc:
-            raise InputError("--csv", f"cannot write {path}: {exc.strerror or exc}") from None
+        check_finite(summary, "beam")
+        write_text(args.csv, result.to_csv())
     if args.json:
-        print_json(result.as_dict())
+        print_json(summary, "beam")
     else:
+        check_finite(summary, "beam")
         sys.stdout.write(_as_text(result))
     return 0
 

@@ -4,13 +4,18 @@ from __future__ import annotations
 
 import argparse
 
-from ftvib.cli.moving_options import (
-    add_beam_options,
-    add_modes_option,
-    modes,
+from ftvib.cli import cost
+from ftvib.cli.moving_options import add_moving_options, modes
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    beam_from_args,
+    check_finite,
     print_json,
 )
-from ftvib.cli.options import beam_from_args
+
+#: The field named when a result is not finite.
+FIELD = "beam"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -21,20 +26,26 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Maximum midspan w, extreme (negative) v and maximum theta while the load "
         "crosses, for the 18 cases of Table 1, with the printed values and relative deviations.",
     )
-    add_modes_option(p)
-    add_beam_options(p)
+    add_moving_options(p, ("modes",))
+    add_config_argument(p)
+    add_json_argument(p)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print Table 1."""
-    from ftvib.paper.table1 import compute_table1
+    from ftvib.paper.table1 import compute_table1, printed_table1
 
     N = modes(args.modes)
-    rows = compute_table1(beam_from_args(args), modes=N)
+    beam = beam_from_args(args)
+    cases = printed_table1()
+    cost.check_histories(beam, [min(c.speed for c in cases)], N, 0.0, histories=len(cases))
+    rows = compute_table1(beam, modes=N)
+    summary = {"rows": [r.as_json() for r in rows]}
     if args.json:
-        print_json({"rows": [r.as_json() for r in rows]})
+        print_json(summary, FIELD)
         return 0
+    check_finite(summary, FIELD)
     print(f"Table 1 at midspan, modes n = 1..{N}; deviation = (computed - paper) / |paper|")
     print(
         f"{'P [kp]':>7} {'e [m]':>5} {'v [m/s]':>7} | {'max w [m]':>9} {'paper':>8} {'dev':>7}"

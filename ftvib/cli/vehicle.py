@@ -18,24 +18,30 @@ import warnings
 from typing import Any
 
 from ftvib.cli.moving_options import (
-    add_damping_option,
+    add_moving_options,
     after_exit,
     beam_origin,
     chosen_damping,
     damping_origin,
-    integer,
+    modes,
     origin,
     origins_line,
+    section,
+    speed,
+)
+from ftvib.cli.options import (
+    add_config_argument,
+    add_json_argument,
+    check_finite,
+    load_from_args,
     print_json,
-    quantity,
     write_csv,
 )
-from ftvib.cli.options import add_config_argument, add_json_argument, load_from_args
 from ftvib.forced.damping import describe
 from ftvib.model.errors import InputError
 
-#: Largest ``--modes`` accepted.
-MAX_MODES = 200
+#: The field named when a result is not finite: the inputs that produce it.
+FIELD = "vehicle"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -47,11 +53,16 @@ def register(sub: argparse._SubParsersAction) -> None:
         "the modal beam, compared with the moving force of the same weight.",
     )
     add_config_argument(p)
-    p.add_argument("--speed", metavar="SPEED", help='override the speed, e.g. "20 m/s"')
-    p.add_argument("--x", metavar="LENGTH", help="section of w, v, theta (default midspan)")
-    p.add_argument("--modes", metavar="N", help="half-wave numbers n = 1..N (default 16)")
-    p.add_argument("--after-exit", metavar="TIME", help='free vibration after the exit, e.g. "1 s"')
-    add_damping_option(p)
+    add_moving_options(
+        p,
+        ("speed", "at", "modes", "after_exit", "damping"),
+        helps={
+            "speed": 'override the speed, e.g. "20 m/s"',
+            "at": "section of w, v, theta (default midspan)",
+            "after_exit": 'free vibration after the exit, e.g. "1 s"',
+        },
+        modes_default=16,
+    )
     p.add_argument(
         "--csv",
         metavar="FILE",
@@ -66,6 +77,7 @@ def run(args: argparse.Namespace) -> int:
     """Integrate and print."""
     from ftvib.vehicle.compare import compare
     from ftvib.vehicle.integrate import DEFAULT_MODES, VehicleWarning, vehicle_response
+    from ftvib.vehicle.model import MAX_MODES
 
     config = load_from_args(args)
     if config.vehicle is None:
@@ -75,26 +87,20 @@ def run(args: argparse.Namespace) -> int:
         )
     veh = config.vehicle.vehicle
     if args.speed is not None:
-        speed = quantity(args.speed, "speed", "--speed")
-        if not speed > 0:
-            raise InputError("--speed", "must be positive")
-        veh = veh.with_(speed=speed)
+        veh = veh.with_(speed=speed(args.speed))
     x = config.vehicle.x
-    if args.x is not None:
-        x = quantity(args.x, "length", "--x")
-    field_x = "--x" if args.x is not None else "vehicle.x"
-    if x is not None and not 0 <= x <= config.beam.span:
-        raise InputError(field_x, f"must lie in [0, {config.beam.span:g}] m (the span)")
-    N = config.vehicle.modes or DEFAULT_MODES
-    if args.modes is not None:
-        N = integer(args.modes, "--modes", 1, MAX_MODES)
+    if args.at is not None:
+        x = section(args.at, config.beam, "--x")
+    elif x is not None and not 0 <= x <= config.beam.span:
+        raise InputError("vehicle.x", f"must lie in [0, {config.beam.span:g}] m (the span)")
+    N = modes(args.modes, config.vehicle.modes or DEFAULT_MODES, MAX_MODES)
     t_after = after_exit(args.after_exit)
     damping = chosen_damping(args.damping, config.damping)
     origins = {
         "beam": beam_origin(config),
         "vehicle": "config [vehicle]",
         "speed": origin("--speed", args.speed is not None, "vehicle.speed", True),
-        "section": origin("--x", args.x is not None, "vehicle.x", config.vehicle.x is not None),
+        "section": origin("--x", args.at is not None, "vehicle.x", config.vehicle.x is not None),
         "modes": origin(
             "--modes", args.modes is not None, "vehicle.modes", bool(config.vehicle.modes)
         ),
@@ -111,11 +117,13 @@ def run(args: argparse.Namespace) -> int:
         except InputError as exc:
             raise _as_option(exc, args) from None
     cmp = compare(resp)
+    summary = {**_summary(cmp), "inputs": {"config": config.source_name, **origins}}
     if args.csv:
         _write_csv(args.csv, cmp)
     if args.json:
-        print_json({**_summary(cmp), "inputs": {"config": config.source_name, **origins}})
+        print_json(summary, FIELD)
     else:
+        check_finite(summary, FIELD)
         print(origins_line(config, origins))
         _print_text(cmp)
     for w in caught:
@@ -201,7 +209,7 @@ def _write_csv(path: str, cmp: Any) -> None:
     cols += [resp.y, resp.acc, resp.F, force.w, force.v, force.theta]
     header = ["t_s", "x_vehicle_m", "phase", "w_m", "v_m", "theta_rad", "y_m", "acc_m_s2"]
     header += ["F_N", "w_force_m", "v_force_m", "theta_force_rad"]
-    write_csv(path, header, cols)
+    write_csv(path, header, cols, FIELD)
 
 
 def _as_option(exc: InputError, args: argparse.Namespace) -> InputError:

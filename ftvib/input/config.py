@@ -27,6 +27,7 @@ is the paper's bridge (Sec. 3.1) and gives exactly :func:`ftvib.model.beam.paper
 from __future__ import annotations
 
 import hashlib
+import stat
 import tomllib
 from dataclasses import dataclass
 from importlib import resources
@@ -132,11 +133,17 @@ def load_config(path: str | Path | None) -> Config:
     if path is None:
         return parse_config(default_config_text(), DEFAULT_NAME)
     path = Path(path)
-    name = str(path)
-    if not path.exists():
-        raise InputError("config", f"file not found: {name}")
-    if path.is_dir():
+    name = shown_name(path)  # for messages; the Config keeps the whole path
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise InputError("config", f"file not found: {name}") from None
+    except OSError as exc:
+        raise InputError("config", f"cannot read {name}: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(mode):
         raise InputError("config", f"{name} is a directory, not a TOML file")
+    if not stat.S_ISREG(mode):
+        raise InputError("config", f"{name} is not a regular file (a pipe, device or socket)")
     try:
         with path.open("rb") as fh:
             data = fh.read(MAX_FILE_BYTES + 1)
@@ -153,7 +160,13 @@ def load_config(path: str | Path | None) -> Config:
         raise InputError(
             "config", f"{name} is not UTF-8 text (byte 0x{data[exc.start]:02x} on line {line})"
         ) from None
-    return parse_config(text.removeprefix("\ufeff"), name)
+    return parse_config(text.removeprefix("\ufeff"), str(path))
+
+
+def shown_name(path: str | Path, limit: int = 120) -> str:
+    """A file name for messages: at most ``limit`` characters (its end, after ``...``)."""
+    name = str(path)
+    return name if len(name) <= limit else "..." + name[-(limit - 3) :]
 
 
 def parse_config(text: str, name: str) -> Config:
@@ -172,21 +185,24 @@ def parse_config(text: str, name: str) -> Config:
         Naming the offending field: ``config`` for the document as a whole, ``beam``,
         ``beam.<key>``, ``report`` or ``report.title``.
     """
+    shown = shown_name(name)
     if len(text.encode("utf-8", errors="surrogatepass")) > MAX_FILE_BYTES:
-        raise InputError("config", f"{name} is larger than {MAX_FILE_BYTES} bytes")
+        raise InputError("config", f"{shown} is larger than {MAX_FILE_BYTES} bytes")
     if "\x00" in text:
-        raise InputError("config", f"{name} is a binary file, not TOML text")
+        raise InputError("config", f"{shown} is a binary file, not TOML text")
     if not text.strip():
-        raise InputError("config", f"{name} is empty (it needs a [beam] table)")
+        raise InputError("config", f"{shown} is empty (it needs a [beam] table)")
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise InputError("config", f"{name} is not valid TOML: {exc}") from None
+        raise InputError("config", f"{shown} is not valid TOML: {str(exc)[:80]}") from None
+    except RecursionError:
+        raise InputError("config", f"{shown}: nested too deeply") from None
     if not doc:
-        raise InputError("config", f"{name} is empty (it needs a [beam] table)")
+        raise InputError("config", f"{shown} is empty (it needs a [beam] table)")
     reject_unknown("config", doc, tuple(_TABLES), "table", prefix="")
     if "beam" not in doc:
-        raise InputError("beam", f"{name} has no [beam] table")
+        raise InputError("beam", f"{shown} has no [beam] table")
     section = None
     computed: dict[str, float] = {}
     if "section" in doc:

@@ -43,6 +43,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 from ftvib.forced.damping import Damping
+from ftvib.forced.magnitude import check_load_size, check_speeds
 from ftvib.forced.response import Extreme, check_after_exit, check_times
 from ftvib.forced.series import check_modes, check_section
 from ftvib.model.beam import Beam
@@ -222,8 +223,12 @@ def _solve(system: CoupledSystem, span: tuple[float, float], z0, method, rtol, a
         dense_output=True,
         **kwargs,
     )
-    if sol.status != 0:
-        raise RuntimeError(f"solve_ivp failed: {sol.message}")
+    if sol.status != 0 or not np.all(np.isfinite(sol.y[:, -1])):
+        raise InputError(
+            "vehicle",
+            f"the integration failed ({str(sol.message)[:50]}); check the units of its "
+            "mass, stiffness, damping, e and speed",
+        )
     return sol
 
 
@@ -295,6 +300,8 @@ def vehicle_response(
     for name, tol in (("rtol", rtol), ("atol", atol)):
         if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 < tol < 1:
             raise InputError(name, f"must be a number in (0, 1) (got {tol!r})")
+    check_load_size(vehicle.weight, vehicle.e, "vehicle", "weight (mass + unsprung_mass) g: ")
+    check_speeds(beam, [vehicle.speed], "vehicle.speed")
     md = bridge_modes(beam, N, vehicle.e, damping)
     passage = CoupledSystem(md, vehicle, beam.span)
     free = CoupledSystem(md, vehicle, beam.span, free=True)

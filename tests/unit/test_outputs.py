@@ -220,7 +220,8 @@ def test_full_disk_while_caching_names_the_file(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {tmp_path / 'derivation'}") and "No space left" in err
+    assert err.startswith(f"ftvib: error: FTVIB_CACHE_DIR: {tmp_path / 'derivation'}")
+    assert "No space left" in err
 
 
 def test_foreign_files_in_the_derivation_folder_are_ignored(
@@ -332,5 +333,5 @@ def test_cache_folder_that_is_a_file(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {blocker}") and "Not a directory" in err
+    assert err.startswith(f"ftvib: error: FTVIB_CACHE_DIR: {blocker}") and "Not a directory" in err
     assert blocker.read_text() == "not a folder"
