@@ -170,7 +170,7 @@ def run(args: argparse.Namespace) -> int:
             "--modes",
         )
         origins["speed"] = origin("--speed", c is not None, "loads.speed", True)
-    check_speeds(cfg.beam, speeds, "--to" if args.sweep else "--speed")
+    check_speeds(cfg.beam, speeds, "--to" if args.sweep else "--speed", t_after)
     cost.check_histories(
         cfg.beam,
         speeds,

@@ -72,7 +72,7 @@ def samples(beam: Any, speeds: Sequence[float], t_after: float, reach: float = 0
     if t_after <= 0:
         return n_pass
     dt = (beam.span + reach) / max(speeds) / (n_pass - 1)
-    return n_pass + int(min(max(math.ceil(t_after / dt), 1), MAX_FREE_TIMES))
+    return n_pass + max(math.ceil(min(t_after / dt, MAX_FREE_TIMES)), 1)
 
 
 def check_histories(

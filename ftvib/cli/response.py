@@ -71,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
     beam = config.beam
     damping = chosen_damping(args.damping, config.damping)
     x = section(args.at, beam)
-    check_moving_load(beam, P, e, [c], speed_field="--speed")
+    check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=t_after)
     cost.check_histories(beam, [c], N, t_after)
     resp = moving_load_response(
         beam,

@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     beam = config.beam
     damping = chosen_damping(args.damping, config.damping)
     x = section(args.at, beam)
-    check_moving_load(beam, P, e, [c0, c1], speed_field="--to")
+    check_moving_load(beam, P, e, [c0, c1], speed_field="--to", t_after=t_after)
     cost.check_histories(beam, [c0, c1], N, t_after, histories=steps, field="--steps")
     sw = speed_sweep(
         beam,

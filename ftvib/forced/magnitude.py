@@ -34,6 +34,9 @@ HUGE_LOAD = 1e150
 TINY_LOAD = 1e-150
 #: Smallest ``omega_1 l / c`` accepted (first frequency times the passage time).
 MIN_PASSAGE_PHASE = 1e-50
+#: Largest ``omega_1 l / c`` accepted (a slower load is refused long before by the
+#: rounding bound; this keeps the time grid finite).
+MAX_PASSAGE_PHASE = 1e50
 
 
 def check_load_size(P: float, e: float, where: str = "load", which: str = "") -> None:
@@ -69,7 +72,9 @@ def check_load_size(P: float, e: float, where: str = "load", which: str = "") ->
             )
 
 
-def check_speeds(beam: Beam, speeds: Iterable[float], field: str = "speed") -> None:
+def check_speeds(
+    beam: Beam, speeds: Iterable[float], field: str = "speed", t_after: float = 0.0
+) -> None:
     """Refuse a passage too short for its response to be a double (module docstring).
 
     Parameters
@@ -81,14 +86,31 @@ def check_speeds(beam: Beam, speeds: Iterable[float], field: str = "speed") -> N
         The speeds in m/s (only the largest matters).
     field : str
         The input named in the message (``--speed``, ``--to``, ``loads.speed``).
+    t_after : float
+        Free vibration after the exit, s: ``omega_1 t_after`` is bounded like the passage
+        (:data:`MAX_PASSAGE_PHASE`, naming ``--after-exit``).
 
     Raises
     ------
     InputError
         Naming ``field``.
     """
-    c = max(float(s) for s in speeds)
+    cs = [float(s) for s in speeds]
+    c, slow = max(cs), min(cs)
     omega_1 = (math.pi / beam.span) ** 2 * math.sqrt(beam.E * beam.Jy / beam.m)
+    longest = omega_1 * beam.span / slow if slow > 0 else math.inf
+    if not longest <= MAX_PASSAGE_PHASE:
+        raise InputError(
+            field,
+            f"{slow:.3g} m/s takes {beam.span / slow:.3g} s to cross the span, {longest:.3g} rad "
+            f"of the first mode (at most {MAX_PASSAGE_PHASE:g} rad); use a faster speed",
+        )
+    if not omega_1 * t_after <= MAX_PASSAGE_PHASE:
+        raise InputError(
+            "--after-exit",
+            f"{t_after:.3g} s is {omega_1 * t_after:.3g} rad of the first mode (at most "
+            f"{MAX_PASSAGE_PHASE:g} rad); use a shorter free vibration",
+        )
     phase = omega_1 * beam.span / c if math.isfinite(c) and c > 0 else 0.0
     if not phase >= MIN_PASSAGE_PHASE:
         raise InputError(
@@ -107,7 +129,8 @@ def check_moving_load(
     *,
     where: str = "load",
     speed_field: str = "speed",
+    t_after: float = 0.0,
 ) -> None:
     """:func:`check_load_size` and :func:`check_speeds` in one call."""
     check_load_size(P, e, where)
-    check_speeds(beam, speeds, speed_field)
+    check_speeds(beam, speeds, speed_field, t_after)

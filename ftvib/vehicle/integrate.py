@@ -301,7 +301,7 @@ def vehicle_response(
         if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not 0 < tol < 1:
             raise InputError(name, f"must be a number in (0, 1) (got {tol!r})")
     check_load_size(vehicle.weight, vehicle.e, "vehicle", "weight (mass + unsprung_mass) g: ")
-    check_speeds(beam, [vehicle.speed], "vehicle.speed")
+    check_speeds(beam, [vehicle.speed], "vehicle.speed", t_after)
     md = bridge_modes(beam, N, vehicle.e, damping)
     passage = CoupledSystem(md, vehicle, beam.span)
     free = CoupledSystem(md, vehicle, beam.span, free=True)
