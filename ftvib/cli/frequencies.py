@@ -29,10 +29,12 @@ import math
 import sys
 from typing import Any
 
+from ftvib.cli import cost
 from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
     beam_from_args,
+    integer,
     print_json,
 )
 from ftvib.model.errors import InputError
@@ -74,14 +76,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def parse_int(text: str, field: str) -> int:
-    """An integer option, or :class:`InputError` naming ``field``."""
-    try:
-        return int(text.strip())
-    except ValueError:
-        raise InputError(field, f"expected an integer, got {text!r}") from None
-
-
 #: Significant digits a value computed from double-precision inputs is known to.
 DOUBLE_DIGITS = 15
 
@@ -94,8 +88,6 @@ def run(args: argparse.Namespace) -> int:
         MAX_COUNT,
         MAX_DIGITS,
         METHODS,
-        check_count,
-        check_digits,
         coupled_frequencies,
         vertical_frequencies,
     )
@@ -105,12 +97,10 @@ def run(args: argparse.Namespace) -> int:
             "--method", f"unknown method {args.method!r}; choose {' or '.join(METHODS)}"
         )
     det = args.method == "determinant"
-    count = check_count(
-        parse_int(args.count, "--count"), "--count", DET_MAX_COUNT if det else MAX_COUNT
-    )
-    digits = check_digits(
-        parse_int(args.digits, "--digits"), "--digits", DET_MAX_DIGITS if det else MAX_DIGITS
-    )
+    count = integer(args.count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
+    digits = integer(args.digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
+    if det:
+        cost.check_determinant(count, digits)
     beam = beam_from_args(args)
     digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
     vertical = vertical_frequencies(beam, count)
@@ -131,7 +121,8 @@ def run(args: argparse.Namespace) -> int:
                     for c in coupled
                 ],
                 "digits_true": digits_true,
-            }
+            },
+            "beam",
         )
     else:
         sys.stdout.write(_as_text(vertical, coupled, args.method, digits, digits_true))

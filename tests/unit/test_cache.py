@@ -45,7 +45,7 @@ from ftvib.cache import (
     write_entry,
 )
 from ftvib.cache import root as cache_root_module
-from ftvib.cli.main import main
+from ftvib.cli.main import error_line, main
 from ftvib.codegen import kernel, kernel_path
 from ftvib.derivation import exprjson, results
 from ftvib.free.sine_modes import beam_args
@@ -166,9 +166,9 @@ def test_folder_writable_by_others_is_refused(
     folder.chmod(mode)
     code, out, err = run(["frequencies", "--count", "1"], capfd)
     assert code == 2 and out == ""
-    assert err == (
-        f"ftvib: error: FTVIB_CACHE_DIR: {folder} is writable by group or others "
-        f"(mode {mode:04o}); refusing to use it (chmod go-w {folder})\n"
+    assert err == error_line(  # the line is cut at 200 characters for a long path
+        f"FTVIB_CACHE_DIR: {folder} is writable by group or others "
+        f"(mode {mode:04o}); refusing to use it (chmod go-w {folder})"
     )
     assert not sentinel.exists()
     with pytest.raises(CacheError):
@@ -403,8 +403,8 @@ def test_report_refuses_an_unsafe_kernel_folder(
     out_dir = tmp_path / "report"
     code, out, err = run(["report", "--out", str(out_dir), "--format", "html"], capfd)
     assert code == 2 and out == ""
-    assert err == (
-        f"ftvib: error: FTVIB_CACHE_DIR: {path.parent} is writable by group or others "
-        f"(mode 0777); refusing to use it (chmod go-w {path.parent})\n"
+    assert err == error_line(  # the line is cut at 200 characters for a long path
+        f"FTVIB_CACHE_DIR: {path.parent} is writable by group or others "
+        f"(mode 0777); refusing to use it (chmod go-w {path.parent})"
     )
     assert not sentinel.exists() and not out_dir.exists()

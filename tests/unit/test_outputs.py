@@ -226,7 +226,7 @@ def test_full_disk_while_caching_names_the_file(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == "" and len(err.splitlines()) == 1
-    assert err.startswith(f"ftvib: error: {tmp_path / 'CACHEDIR.TAG'}") and "No space left" in err
+    assert err.startswith(f"ftvib: error: FTVIB_CACHE_DIR: {tmp_path}") and "No space left" in err
 
 
 def test_foreign_files_in_the_derivation_folder_are_ignored(
