@@ -48,10 +48,10 @@ def kernel_path(name: str, backend: str = "numpy") -> Path:
 
 def _generate(name: str, backend: str, path: Path) -> None:
     from ftvib.codegen.source import kernel_source
-    from ftvib.derivation.results import load
+    from ftvib.derivation.results import equations
 
     spec = SPECS[name]
-    scalar_args, outputs = spec.build(load())
+    scalar_args, outputs = spec.build(equations())
     text = kernel_source(name, spec.doc, spec.args, scalar_args, outputs, backend, path.stem)
     marker = path.with_suffix(".ready")
     remove_foreign(marker)

@@ -37,7 +37,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # the hand-off type only: importing SymPy stays behind the cache
+    from ftvib.derivation.results import DerivedEquations
 
 
 @dataclass(frozen=True)
@@ -53,14 +56,15 @@ class KernelSpec:
     doc : str
         One line saying what it returns (and the paper's equation).
     build : callable
-        ``build(derived) -> (scalar_args, outputs)``: the SymPy symbols for the non-beam
-        arguments, in order, and the list of output expressions.
+        ``build(equations) -> (scalar_args, outputs)``: from the derivation's
+        :class:`~ftvib.derivation.results.DerivedEquations`, the SymPy symbols for the
+        non-beam arguments, in order, and the list of output expressions.
     """
 
     name: str
     args: tuple[str, ...]
     doc: str
-    build: Callable[[Any], tuple[tuple[Any, ...], list[Any]]]
+    build: Callable[[DerivedEquations], tuple[tuple[Any, ...], list[Any]]]
 
 
 def _k_of_n(expr: Any) -> Any:
@@ -71,100 +75,97 @@ def _k_of_n(expr: Any) -> Any:
     return expr.subs(k, n * sp.pi / l)
 
 
-def _omega_k2(d: Any) -> tuple:
+def _omega_k2(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import n
 
-    return (n,), [d.expr["omega_k2"]]
+    return (n,), [d.omega_k2]
 
 
-def _omega2_coupled(d: Any) -> tuple:
+def _omega2_coupled(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import n
 
-    return (n,), [_k_of_n(d.expr["omega2_lower"]), _k_of_n(d.expr["omega2_upper"])]
+    return (n,), [_k_of_n(d.omega2_lower), _k_of_n(d.omega2_upper)]
 
 
-def _ratio_r(d: Any) -> tuple:
+def _ratio_r(d: DerivedEquations) -> tuple:
     import sympy as sp
 
     from ftvib.derivation.symbols import n, omega
 
     W2 = sp.Symbol("omega2", positive=True)
-    return (n, W2), [_k_of_n(d.expr["ratio_r"]).subs(omega, sp.sqrt(W2))]
+    return (n, W2), [_k_of_n(d.ratio_r).subs(omega, sp.sqrt(W2))]
 
 
-def _modal_KM(d: Any) -> tuple:
+def _modal_KM(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import n
 
-    K, M = d.expr["K_n"], d.expr["M_n"]
+    K, M = d.K_n, d.M_n
     return (n,), [_k_of_n(K[0, 0]), _k_of_n(K[0, 1]), _k_of_n(K[1, 1]), M[0, 0], M[1, 1]]
 
 
-def _torque_flex(d: Any) -> tuple:
+def _torque_flex(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import n
 
-    return (n,), [_k_of_n(e) for e in d.expr["torque_flex"]]
+    return (n,), [_k_of_n(e) for e in d.torque_flex]
 
 
-def _torsion_S(d: Any) -> tuple:
+def _torsion_S(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import n
 
-    return (n,), [_k_of_n(d.expr["torsion_S"])]
+    return (n,), [_k_of_n(d.torsion_S)]
 
 
-def _charpoly(d: Any) -> tuple:
+def _charpoly(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import omega
 
-    return (omega,), list(d.expr["coeffs10"])
+    return (omega,), list(d.coeffs10)
 
 
-def _bc_column(d: Any) -> tuple:
+def _bc_column(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import omega, rho
 
-    left, right = d.expr["bc_col_left"], d.expr["bc_col_right"]
+    left, right = d.bc_col_left, d.bc_col_right
     return (rho, omega), [*left, *right]
 
 
-def _duhamel(name: str) -> Callable[[Any], tuple]:
-    def build(d: Any) -> tuple:
-        from ftvib.derivation.forced import t_e
-        from ftvib.derivation.symbols import Omega, omega, t
+def _free_rate(d: DerivedEquations) -> Any:
+    from ftvib.derivation.symbols import t
 
-        args = (Omega, omega, t, t_e) if name == "duhamel_free" else (Omega, omega, t)
-        return args, [d.expr[name]]
-
-    return build
+    return d.duhamel_free.diff(t)
 
 
-def _duhamel_free_rate(d: Any) -> tuple:
-    from ftvib.derivation.forced import t_e
-    from ftvib.derivation.symbols import Omega, omega, t
+def _integral(
+    name: str,
+    doc: str,
+    output: Callable[[DerivedEquations], Any],
+    damped: bool = False,
+    free: bool = False,
+) -> KernelSpec:
+    """The spec of a Duhamel-integral kernel: ``(Omega, omega[, zeta], t[, t_e]) -> output``."""
+    args = ("Omega", "omega", *(("zeta",) if damped else ()), "t", *(("t_e",) if free else ()))
 
-    return (Omega, omega, t, t_e), [d.expr["duhamel_free"].diff(t)]
-
-
-def _damped(name: str) -> Callable[[Any], tuple]:
-    def build(d: Any) -> tuple:
+    def build(d: DerivedEquations) -> tuple:
         from ftvib.derivation.damped import zeta
         from ftvib.derivation.forced import t_e
         from ftvib.derivation.symbols import Omega, omega, t
 
-        args = (Omega, omega, zeta, t) + ((t_e,) if "free" in name else ())
-        return args, [d.expr[name]]
+        symbols = {"Omega": Omega, "omega": omega, "zeta": zeta, "t": t, "t_e": t_e}
+        return tuple(symbols[a] for a in args), [output(d)]
 
-    return build
+    return KernelSpec(name, args, doc, build)
 
 
-def _amp_vertical(d: Any) -> tuple:
+def _amp_vertical(d: DerivedEquations) -> tuple:
     from ftvib.derivation.symbols import P, omega
 
-    return (omega, P), [d.expr["amp_vertical"]]
+    return (omega, P), [d.amp_vertical]
 
 
-def _amp_coupled(d: Any) -> tuple:
+def _amp_coupled(d: DerivedEquations) -> tuple:
     from ftvib.derivation.forced import r
     from ftvib.derivation.symbols import P, e, omega
 
-    return (omega, r, P, e), [d.expr["amp_coupled"]]
+    return (omega, r, P, e), [d.amp_coupled]
 
 
 SPECS: dict[str, KernelSpec] = {
@@ -208,23 +209,21 @@ SPECS: dict[str, KernelSpec] = {
             "then 8 for exp(rho (x - l))",
             _bc_column,
         ),
-        KernelSpec(
+        _integral(
             "duhamel",
-            ("Omega", "omega", "t"),
             "I(Omega, omega, t), Duhamel integral of Eq. (19), stable at resonance",
-            _duhamel("duhamel_stable"),
+            lambda d: d.duhamel_stable,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_rate",
-            ("Omega", "omega", "t"),
             "dI/dt, stable form",
-            _duhamel("duhamel_rate_stable"),
+            lambda d: d.duhamel_rate_stable,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_free",
-            ("Omega", "omega", "t", "t_e"),
             "I for t > t_e (free vibration after the load left)",
-            _duhamel("duhamel_free"),
+            lambda d: d.duhamel_free,
+            free=True,
         ),
         KernelSpec(
             "amp_vertical", ("omega", "P", "beam"), "2 P / (m l omega), Eq. (19a)", _amp_vertical
@@ -235,60 +234,64 @@ SPECS: dict[str, KernelSpec] = {
             "e P / (omega M_n), Eq. (19b)",
             _amp_coupled,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_free_rate",
-            ("Omega", "omega", "t", "t_e"),
             "dI/dt for t > t_e (time derivative of duhamel_free)",
-            _duhamel_free_rate,
+            _free_rate,
+            free=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_damped",
-            ("Omega", "omega", "zeta", "t"),
             "I_zeta(Omega, omega, zeta, t), Duhamel integral with modal damping ratio zeta "
             "(0 < zeta < 1), stable form",
-            _damped("duhamel_damped"),
+            lambda d: d.duhamel_damped,
+            damped=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_damped_rate",
-            ("Omega", "omega", "zeta", "t"),
             "dI_zeta/dt, stable form",
-            _damped("duhamel_damped_rate"),
+            lambda d: d.duhamel_damped_rate,
+            damped=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_damped_free",
-            ("Omega", "omega", "zeta", "t", "t_e"),
             "I_zeta for t > t_e (damped free vibration after the load left)",
-            _damped("duhamel_damped_free"),
+            lambda d: d.duhamel_damped_free,
+            damped=True,
+            free=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_damped_free_rate",
-            ("Omega", "omega", "zeta", "t", "t_e"),
             "dI_zeta/dt for t > t_e",
-            _damped("duhamel_damped_free_rate"),
+            lambda d: d.duhamel_damped_free_rate,
+            damped=True,
+            free=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_heavy",
-            ("Omega", "omega", "zeta", "t"),
             "I_zeta for any zeta > 0 (under-, critically and overdamped), stable for zeta >= 1/2",
-            _damped("duhamel_heavy"),
+            lambda d: d.duhamel_heavy,
+            damped=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_heavy_rate",
-            ("Omega", "omega", "zeta", "t"),
             "dI_zeta/dt for any zeta > 0, stable for zeta >= 1/2",
-            _damped("duhamel_heavy_rate"),
+            lambda d: d.duhamel_heavy_rate,
+            damped=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_heavy_free",
-            ("Omega", "omega", "zeta", "t", "t_e"),
             "I_zeta for t > t_e, any zeta > 0, stable for zeta >= 1/2",
-            _damped("duhamel_heavy_free"),
+            lambda d: d.duhamel_heavy_free,
+            damped=True,
+            free=True,
         ),
-        KernelSpec(
+        _integral(
             "duhamel_heavy_free_rate",
-            ("Omega", "omega", "zeta", "t", "t_e"),
             "dI_zeta/dt for t > t_e, any zeta > 0, stable for zeta >= 1/2",
-            _damped("duhamel_heavy_free_rate"),
+            lambda d: d.duhamel_heavy_free_rate,
+            damped=True,
+            free=True,
         ),
     )
 }

@@ -1,7 +1,9 @@
 """Every derived object, computed once and cached on disk.
 
-:func:`load` returns a :class:`Derived` holding the SymPy objects of the derivation (keyed by
-name, see :data:`NAMES`) and the equation audit.  The cache key is a SHA-256 of the
+:func:`load` returns a :class:`Derived` holding the SymPy objects of the derivation and the
+equation audit; :func:`equations` (or ``load().equations``) hands them on as a typed
+:class:`DerivedEquations`, one named field per object (Eqs. 5-19 and the energies), which is
+what the kernel specs of :mod:`ftvib.codegen.specs` read.  The cache key is a SHA-256 of the
 derivation's source files, the SymPy version and the ftvib version, so any change to the
 derivation invalidates it.  Entries are stored as ``srepr`` text in JSON with a SHA-256
 of the payload in a separate ready-marker written last; a corrupt or foreign file is
@@ -15,9 +17,10 @@ import hashlib
 import json
 import sys
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from importlib import metadata
 from pathlib import Path
+from typing import TypeAlias
 
 import sympy as sp
 
@@ -79,8 +82,109 @@ def _builders() -> dict[str, Callable[[], object]]:
     }
 
 
-#: The names of the derived objects held by :class:`Derived`.
-NAMES: tuple[str, ...] = tuple(_builders())
+Expr: TypeAlias = sp.Expr
+Exprs: TypeAlias = tuple[sp.Expr, ...]
+Equations: TypeAlias = tuple[sp.Equality, ...]
+Matrix: TypeAlias = sp.ImmutableMatrix
+
+
+@dataclass(frozen=True)
+class DerivedEquations:
+    """The derivation's SymPy objects, one named field each: the stage-1 -> stage-2 hand-off.
+
+    Attributes
+    ----------
+    U, T, W : sympy.Expr
+        Strain energy, kinetic energy and load work densities (Sec. 2).
+    eom5, eom16 : tuple of sympy.Equality
+        Equations of motion, free (5a-c) and loaded (16a-c).
+    v8, eq9 : sympy.Expr
+        ``v`` in terms of ``theta`` (8) and the eighth-order equation (9).
+    coeffs10 : tuple of sympy.Expr
+        ``alpha, beta, gamma, delta, epsilon`` of Eq. (10).
+    charpoly11 : sympy.Expr
+        The characteristic polynomial (11).
+    bc12 : tuple of sympy.Equality
+        The boundary conditions (12)-(13).
+    bc_operators : tuple of sympy.Expr
+        The boundary operators of one exponential ``exp(rho x)``.
+    bc_matrix, bc_col_left, bc_col_right : sympy.ImmutableMatrix
+        The 8x8 boundary matrix and one column of it in the bases ``exp(rho x)`` and
+        ``exp(rho (x - l))``.
+    omega_k2 : sympy.Expr
+        omega_kn^2 of the vertical modes (7), in ``k``.
+    K_n, M_n : sympy.ImmutableMatrix
+        Modal stiffness and mass matrices of the coupled modes (energies with ``sin k x``).
+    freq_quadratic : tuple of sympy.Expr
+        Coefficients of the quadratic in omega^2 (11) at ``rho = i k``.
+    omega2_lower, omega2_upper : sympy.Expr
+        Its two roots omega_sigma_n^2.
+    ratio_r : sympy.Expr
+        ``Z_n / Psi_n`` (5b).
+    torsion_S : sympy.Expr
+        ``K22 - K12^2 / K11``, the shear-centre torsional stiffness.
+    torque_flex : tuple of sympy.Expr
+        ``(v, theta)`` per unit modal torque, ``K_n^-1 (0, 1)``.
+    modal18 : tuple of sympy.Equality
+        The modal equations (18a-b).
+    duhamel, duhamel_resonant, duhamel_stable, duhamel_rate_stable, duhamel_free : sympy.Expr
+        The Duhamel integral of Eq. (19): general, at resonance, the form stable at
+        resonance, its rate, and the free vibration after the load left at ``t_e``.
+    amp_vertical, amp_coupled : sympy.Expr
+        Modal amplitudes (19a), (19b).
+    duhamel_damped_exact, duhamel_damped, duhamel_damped_rate : sympy.Expr
+        With modal damping ratio ``zeta < 1``: exact, stable form and its rate.
+    duhamel_damped_free, duhamel_damped_free_rate : sympy.Expr
+        Damped free vibration after the load left, and its rate.
+    duhamel_heavy, duhamel_heavy_rate, duhamel_heavy_free, duhamel_heavy_free_rate : sympy.Expr
+        The same for any ``zeta > 0`` (critical and overdamped included).
+    """
+
+    U: Expr
+    T: Expr
+    W: Expr
+    eom5: Equations
+    eom16: Equations
+    v8: Expr
+    eq9: Expr
+    coeffs10: Exprs
+    charpoly11: Expr
+    bc12: Equations
+    bc_operators: Exprs
+    bc_matrix: Matrix
+    bc_col_left: Matrix
+    bc_col_right: Matrix
+    omega_k2: Expr
+    K_n: Matrix
+    M_n: Matrix
+    freq_quadratic: Exprs
+    omega2_lower: Expr
+    omega2_upper: Expr
+    ratio_r: Expr
+    torsion_S: Expr
+    torque_flex: Exprs
+    modal18: Equations
+    duhamel: Expr
+    duhamel_resonant: Expr
+    duhamel_stable: Expr
+    duhamel_rate_stable: Expr
+    duhamel_free: Expr
+    amp_vertical: Expr
+    amp_coupled: Expr
+    duhamel_damped_exact: Expr
+    duhamel_damped: Expr
+    duhamel_damped_rate: Expr
+    duhamel_damped_free: Expr
+    duhamel_damped_free_rate: Expr
+    duhamel_heavy: Expr
+    duhamel_heavy_rate: Expr
+    duhamel_heavy_free: Expr
+    duhamel_heavy_free_rate: Expr
+
+
+#: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of
+#: :attr:`Derived.expr`, of the cache file and of the builders).
+NAMES: tuple[str, ...] = tuple(f.name for f in fields(DerivedEquations))
 
 
 @dataclass
@@ -100,6 +204,11 @@ class Derived:
     expr: dict[str, object]
     audit: list[dict[str, str]]
     latex: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def equations(self) -> DerivedEquations:
+        """The derived objects as a :class:`DerivedEquations` (named, typed fields)."""
+        return DerivedEquations(**self.expr)  # type: ignore[arg-type]
 
 
 def cache_key() -> str:
@@ -163,6 +272,11 @@ def load(progress: Callable[[str], None] | None = None) -> Derived:
     if data_path not in _MEMO:
         _MEMO[data_path] = _load(progress)
     return _MEMO[data_path]
+
+
+def equations(progress: Callable[[str], None] | None = None) -> DerivedEquations:
+    """The derived objects (from the cache, deriving them if needed), as named fields."""
+    return load(progress).equations
 
 
 def _read_cached(data_path: Path, ready_path: Path) -> Derived | None:

@@ -2,7 +2,8 @@
 
 Coverage: numpy and mpmath backends give the same numbers; kernels are readable source with
 their argument order; a warm cache imports kernels without SymPy; a corrupt cached file is
-detected and regenerated; unknown names and backends are refused.
+detected and regenerated; unknown names and backends are refused; the derivation hands
+the specs a typed, complete and frozen DerivedEquations.
 """
 
 from __future__ import annotations
@@ -108,3 +109,32 @@ def test_unknown_kernel_and_backend() -> None:
 def test_every_spec_generates() -> None:
     for name in SPECS:
         assert callable(kernel(name))
+
+
+def test_hand_off_is_typed_and_complete() -> None:
+    """The derivation hands codegen one DerivedEquations: a field for every builder, no more,
+    and immutable (a spec cannot change what another spec reads)."""
+    import dataclasses
+
+    from ftvib.derivation import results
+
+    assert tuple(results._builders()) == results.NAMES
+    eq = results.equations()
+    assert isinstance(eq, results.DerivedEquations)
+    assert set(results.load().expr) == {f.name for f in dataclasses.fields(eq)}
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        eq.omega_k2 = 0  # type: ignore[misc]
+
+
+def test_specs_read_named_fields() -> None:
+    """Each spec builds from DerivedEquations by attribute: a stand-in without a field the
+    spec needs fails with AttributeError (no string-keyed lookup left to fall back on)."""
+    from ftvib.derivation.results import equations
+
+    eq = equations()
+    for spec in SPECS.values():
+        scalar_args, outputs = spec.build(eq)
+        assert len(scalar_args) == len([a for a in spec.args if a != "beam"]), spec.name
+        assert outputs, spec.name
+    with pytest.raises(AttributeError):
+        SPECS["omega_k2"].build(object())  # type: ignore[arg-type]

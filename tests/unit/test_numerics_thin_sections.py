@@ -21,7 +21,7 @@ from mpref import mp_history
 
 from ftvib.codegen import kernel
 from ftvib.crosssection import section_input, shapes
-from ftvib.derivation.results import load
+from ftvib.derivation.results import equations
 from ftvib.forced.error_bound import rounding_bounds
 from ftvib.forced.response import moving_load_response
 from ftvib.forced.series import modal_series
@@ -57,11 +57,11 @@ def test_tees_have_tiny_warping() -> None:
 
 
 def test_schur_complement_is_derived_exactly() -> None:
-    d = load()
-    K = d.expr["K_n"]
-    S = d.expr["torsion_S"]
+    d = equations()
+    K = d.K_n
+    S = d.torsion_S
     assert sp.simplify(K[0, 0] * S - (K[0, 0] * K[1, 1] - K[0, 1] ** 2)) == 0
-    v, theta = d.expr["torque_flex"]
+    v, theta = d.torque_flex
     # K (v, theta) = (0, 1)
     assert sp.simplify(K[0, 0] * v + K[0, 1] * theta) == 0
     assert sp.simplify(K[0, 1] * v + K[1, 1] * theta - 1) == 0

@@ -24,7 +24,7 @@ import sympy as sp
 
 from ftvib.codegen import kernel
 from ftvib.derivation import damped, forced
-from ftvib.derivation.results import load
+from ftvib.derivation.results import equations
 from ftvib.derivation.symbols import Omega, omega, t
 
 zeta = damped.zeta
@@ -39,7 +39,7 @@ def test_exact_form_solves_the_damped_modal_equation() -> None:
 
 
 def test_undamped_limit_is_eq19() -> None:
-    undamped = load().expr["duhamel"]  # forced.duhamel_integral(), from the cache
+    undamped = equations().duhamel  # forced.duhamel_integral(), from the cache
     diff = damped.damped_exact().subs(zeta, 0) - undamped
     assert sp.cancel(sp.together(diff)) == 0
 
