@@ -52,11 +52,11 @@ def main() -> dict[str, float]:
         beam, train(1, 1e5, d), 1.1 * c_res
     )
     return {
-        "two_lanes_max_w": r2.extremes["w"]["max"].value,
-        "one_tandem_max_w": r1.extremes["w"]["max"].value,
+        "two_lanes_max_w": r2.extremes["w"].max.value,
+        "one_tandem_max_w": r1.extremes["w"].max.value,
         "two_lanes_max_abs_theta": float(np.max(np.abs(r2.theta))),
         "two_lanes_max_abs_v": float(np.max(np.abs(r2.v))),
-        "one_tandem_max_theta": r1.extremes["theta"]["max"].value,
+        "one_tandem_max_theta": r1.extremes["theta"].max.value,
         "omega_1": omega_1,
         "resonant_speed": c_res,
         "build_up_8_axles": build_up,

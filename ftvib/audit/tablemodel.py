@@ -61,9 +61,9 @@ def table_extremes(
     c = np.asarray(cases.speed, dtype=float)
     n_pass = auto_times(series, float(beam.span / c.min()))
     t = time_grid(beam.span, c, n_pass, t_after_exit)
-    ext = batch_extremes(series, cases.P, cases.e, c, t, [N])
+    ext = batch_extremes(series, cases.P, cases.e, c, t, [N])[N]
     return {
-        q: {"value": np.asarray(ext[(q, N)][kind]), "x_load": c * ext[(q, N)][f"t_{kind}"]}
+        q: {"value": np.asarray(ext[q].values().of(kind)), "x_load": c * ext[q].time(kind)}
         for q, kind in COLUMNS.items()
     }
 

@@ -84,8 +84,8 @@ def run_sweep(
         for q, u in UNITS.items():
             amp = sw.amplification[q]
             cols += [
-                sw.extremes[q]["max"],
-                sw.extremes[q]["min"],
+                sw.extremes[q].max,
+                sw.extremes[q].min,
                 amp if amp is not None else np.full(steps, "", dtype=object),
             ]
             head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]

@@ -87,11 +87,11 @@ def run(args: argparse.Namespace) -> int:
         print_json(resp.summary())
     else:
         _print_text(resp)
-    if resp.truncation_estimate["warning"]:
+    if resp.truncation_estimate.warning:
         sys.stderr.write(
             "ftvib: warning: the change from "
             f"{resp.modes // 2} to {resp.modes} modes exceeds "
-            f"{resp.truncation_estimate['tolerance']:.0%} for some extreme; increase --modes\n"
+            f"{resp.truncation_estimate.tolerance:.0%} for some extreme; increase --modes\n"
         )
     return 0
 
@@ -111,8 +111,8 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a Response
     units = {"w": "m", "v": "m", "theta": "rad"}
     for q, u in units.items():
         for kind in ("max", "min"):
-            ex = resp.extremes[q][kind]
-            rel = resp.truncation_estimate[q][kind]["relative"]
+            ex = resp.extremes[q].of(kind)
+            rel = resp.truncation_estimate.changes[q].of(kind).relative
             label = f"{kind} {q} [{u}]"
             print(
                 f"{label:<16}{ex.value:>11.5g}{ex.t:>11.5g}{ex.x_load:>12.5g}  {ex.phase:<8} {rel:>14.2e}"

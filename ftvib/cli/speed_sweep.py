@@ -93,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
         cols = [sw.speeds]
         head = ["speed_m_s"]
         for q, u in (("w", "m"), ("v", "m"), ("theta", "rad")):
-            cols += [sw.extremes[q]["max"], sw.extremes[q]["min"], amp[q]]
+            cols += [sw.extremes[q].max, sw.extremes[q].min, amp[q]]
             head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
         write_csv(args.csv, head, cols)
     if args.json:

@@ -146,12 +146,12 @@ def _summary(cmp: Any) -> dict:
         "bridge_damped": resp.damping is not None,
         "bridge": cmp.table(),
         "body": {
-            "y_max": resp.extremes["y"]["max"].value,
-            "y_min": resp.extremes["y"]["min"].value,
-            "acc_max": resp.extremes["acc"]["max"].value,
-            "acc_min": resp.extremes["acc"]["min"].value,
+            "y_max": resp.extremes["y"].max.value,
+            "y_min": resp.extremes["y"].min.value,
+            "acc_max": resp.extremes["acc"].max.value,
+            "acc_min": resp.extremes["acc"].min.value,
         },
-        "contact_force": {"min": F["min"].value, "max": F["max"].value, "static": veh.weight},
+        "contact_force": {"min": F.min.value, "max": F.max.value, "static": veh.weight},
         "contact_loss": resp.contact_loss,
         "solver": resp.solver,
         "damping": damping_summary(resp.damping),
@@ -187,10 +187,10 @@ def _print_text(cmp: Any) -> None:
     print("(ratio '-': the moving-force extreme is below 1 % of its peak)")
     acc = resp.extremes["acc"]
     F = resp.extremes["F"]
-    peak = max(abs(acc["max"].value), abs(acc["min"].value))
+    peak = max(abs(acc.max.value), abs(acc.min.value))
     print(f"Body: max |acceleration| {peak:.5g} m/s^2")
     print(
-        f"Contact force: min {F['min'].value:.6g} N, max {F['max'].value:.6g} N "
+        f"Contact force: min {F.min.value:.6g} N, max {F.max.value:.6g} N "
         f"(static {veh.weight:.6g} N)"
     )
 

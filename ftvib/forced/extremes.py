@@ -10,12 +10,16 @@ derivative changes sign) and found by the Illinois variant of regula falsi (Dowe
 value is the maximum.  When the probing reaches an end of the time window first, the extreme
 is on the boundary and the end point is kept.
 
-Everything is vectorised over rows (loads) and candidates.
+Everything is vectorised over rows (loads) and candidates.  The results are named records:
+:class:`Extrema` (the refined maxima and minima of the rows) and :class:`Pair` (a maximum
+and a minimum of any kind, e.g. one :class:`ftvib.forced.response.Extreme` each).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Generic, TypeVar
 
 import numpy as np
 
@@ -31,6 +35,70 @@ _MAX_ITER = 60
 _MAX_EXPAND = 12
 
 Fn = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+#: The two senses of an extreme, in output order.
+KINDS = ("max", "min")
+
+T = TypeVar("T")
+
+
+@dataclass(frozen=True)
+class Pair(Generic[T]):
+    """A maximum and a minimum (of values, arrays or :class:`~ftvib.forced.response.Extreme`).
+
+    Attributes
+    ----------
+    max, min : T
+    """
+
+    max: T
+    min: T
+
+    def of(self, kind: str) -> T:
+        """``max`` or ``min`` by the name of its sense (one of :data:`KINDS`)."""
+        if kind not in KINDS:
+            raise KeyError(kind)
+        return self.max if kind == "max" else self.min
+
+    def items(self) -> Iterator[tuple[str, T]]:
+        """``("max", max), ("min", min)``."""
+        yield "max", self.max
+        yield "min", self.min
+
+
+@dataclass(frozen=True)
+class Extrema:
+    """Refined maxima and minima of ``S`` rows and the times they occur.
+
+    Attributes
+    ----------
+    max, t_max, min, t_min : ndarray, shape (S,)
+        Largest value and its time (s), smallest value and its time.
+    """
+
+    max: np.ndarray
+    t_max: np.ndarray
+    min: np.ndarray
+    t_min: np.ndarray
+
+    def time(self, kind: str) -> np.ndarray:
+        """``t_max`` or ``t_min`` (``kind`` one of :data:`KINDS`)."""
+        return self.t_max if kind == "max" else self.t_min
+
+    def values(self) -> Pair[np.ndarray]:
+        """``Pair(max, min)`` of the values."""
+        return Pair(self.max, self.min)
+
+    def peak(self) -> np.ndarray:
+        """Largest magnitude per row, ``max(|max|, |min|)``."""
+        return np.maximum(np.abs(self.max), np.abs(self.min))
+
+
+def join_extrema(parts: list[Extrema]) -> Extrema:
+    """The :class:`Extrema` of the rows of ``parts`` one after another (batches joined)."""
+    return Extrema(
+        *(np.concatenate([getattr(p, f) for p in parts]) for f in ("max", "t_max", "min", "t_min"))
+    )
 
 
 def _candidates(f: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -85,7 +153,7 @@ def refine(
     rate: Fn,
     *,
     n_candidates: int = N_CANDIDATES,
-) -> dict[str, np.ndarray]:
+) -> Extrema:
     """Maximum and minimum of each row of ``f(t)``, refined on the analytic function.
 
     Parameters
@@ -103,7 +171,7 @@ def refine(
 
     Returns
     -------
-    dict
+    Extrema
         ``max``, ``t_max``, ``min``, ``t_min``: arrays of shape (S,).
     """
     S, T = t.shape
@@ -169,9 +237,6 @@ def refine(
         best.append(part.start + np.argmin(np.where(tie, xx, np.inf), axis=1))
     best_max, best_min = best
     r = np.arange(S)
-    return {
-        "max": fx[r, best_max],
-        "t_max": x[r, best_max],
-        "min": fx[r, best_min],
-        "t_min": x[r, best_min],
-    }
+    return Extrema(
+        max=fx[r, best_max], t_max=x[r, best_max], min=fx[r, best_min], t_min=x[r, best_min]
+    )

@@ -23,17 +23,19 @@ Not covered: the mass and suspension of the vehicle, second-order terms.
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.error_bound import check_rounding
-from ftvib.forced.extremes import Fn, refine
+from ftvib.forced.extremes import KINDS, Extrema, Fn, Pair, refine
 from ftvib.forced.series import (
     DEFAULT_MODES,
+    Family,
     ModalSeries,
     check_modes,
     check_section,
@@ -45,7 +47,14 @@ from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
 
 #: The responses, their family of modes and their unit.
-QUANTITIES: dict[str, tuple[str, str]] = {"w": ("w", "m"), "v": ("c", "m"), "theta": ("c", "rad")}
+QUANTITIES: dict[str, tuple[Family, str]] = {
+    "w": (Family.VERTICAL, "m"),
+    "v": (Family.COUPLED, "m"),
+    "theta": (Family.COUPLED, "rad"),
+}
+
+#: Refined extremes of a batch of loads: ``ext[N][q]`` for truncation ``N`` and quantity ``q``.
+BatchExtrema = dict[int, dict[str, Extrema]]
 
 #: Relative change from N/2 to N modes above which the truncation estimate warns.
 TRUNCATION_TOLERANCE = 0.01
@@ -111,11 +120,10 @@ class Response:
     phase : ndarray of str
         ``"passage"`` or ``"free"`` per sample.
     extremes : dict
-        ``extremes[q][kind]`` is an :class:`Extreme` for ``q`` in ``w, v, theta`` and
-        ``kind`` in ``max, min`` (refined, not the sampled values).
-    truncation_estimate : dict
-        ``{q: {kind: {"absolute", "relative", "warning"}}}`` plus ``compared_modes``,
-        ``tolerance`` and ``warning`` (any); see :func:`truncation_estimate`.
+        ``extremes[q]`` is a :class:`~ftvib.forced.extremes.Pair` of :class:`Extreme`
+        (``.max``, ``.min``) for ``q`` in ``w, v, theta`` (refined, not the sampled values).
+    truncation_estimate : TruncationEstimate
+        The change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
     damping : Damping or None
         The modal damping used (``None``: undamped, the paper's model).
     """
@@ -131,25 +139,84 @@ class Response:
     v: np.ndarray
     theta: np.ndarray
     phase: np.ndarray
-    extremes: dict[str, dict[str, Extreme]]
-    truncation_estimate: dict = field(default_factory=dict)
+    extremes: dict[str, Pair[Extreme]]
+    truncation_estimate: TruncationEstimate
     damping: Damping | None = None
 
     def summary(self) -> dict:
         """The JSON summary of ``ftvib response --json`` (SI units: m, rad, s)."""
         out: dict = {}
         for q in QUANTITIES:
-            entry: dict = {}
-            for kind in ("max", "min"):
-                ex = self.extremes[q][kind]
-                entry[kind] = ex.value
-                entry[f"t_at_{kind}"] = ex.t
-                entry[f"x_load_at_{kind}"] = ex.x_load
-                entry[f"phase_at_{kind}"] = ex.phase
-            out[q] = {k: entry[k] for k in _SUMMARY_ORDER}
+            record = extremes_record(self.extremes[q], "x_load")
+            out[q] = {k: record[k] for k in _SUMMARY_ORDER}
         out["modes"] = self.modes
-        out["truncation_estimate"] = self.truncation_estimate
+        out["truncation_estimate"] = self.truncation_estimate.as_dict()
         out["damping"] = damping_summary(self.damping)
+        return out
+
+
+def peak(pair: Pair[Extreme]) -> float:
+    """Largest magnitude of a quantity, ``max(|max|, |min|)``."""
+    return max(abs(pair.max.value), abs(pair.min.value))
+
+
+def extremes_record(pair: Pair[Extreme], position: str) -> dict:
+    """``{kind, t_at_kind, <position>_at_kind, phase_at_kind}`` for kind = max, min (JSON)."""
+    out: dict = {}
+    for kind, ex in pair.items():
+        out[kind] = ex.value
+        out[f"t_at_{kind}"] = ex.t
+        out[f"{position}_at_{kind}"] = ex.x_load
+        out[f"phase_at_{kind}"] = ex.phase
+    return out
+
+
+@dataclass(frozen=True)
+class Change:
+    """Change of one extreme from ``N // 2`` to ``N`` half-wave numbers.
+
+    Attributes
+    ----------
+    absolute : float
+        ``extreme(N) - extreme(N // 2)`` (m or rad).
+    relative : float
+        ``|absolute|`` over the quantity's peak with ``N`` modes (0 if that is 0).
+    warning : bool
+        ``relative > tolerance``.
+    """
+
+    absolute: float
+    relative: float
+    warning: bool
+
+
+@dataclass(frozen=True)
+class TruncationEstimate:
+    """The truncation estimate of a response (:func:`truncation_estimate`).
+
+    Attributes
+    ----------
+    compared_modes : tuple of int
+        ``(N // 2, N)``.
+    tolerance : float
+        Relative change above which an extreme warns.
+    changes : dict
+        ``changes[q]``: a :class:`~ftvib.forced.extremes.Pair` of :class:`Change`.
+    warning : bool
+        Any extreme warns.
+    """
+
+    compared_modes: tuple[int, int]
+    tolerance: float
+    changes: dict[str, Pair[Change]]
+    warning: bool
+
+    def as_dict(self) -> dict:
+        """``{compared_modes, tolerance, q: {kind: {absolute, relative, warning}}, warning}``."""
+        out: dict = {"compared_modes": list(self.compared_modes), "tolerance": self.tolerance}
+        for q, pair in self.changes.items():
+            out[q] = {kind: dataclasses.asdict(ch) for kind, ch in pair.items()}
+        out["warning"] = self.warning
         return out
 
 
@@ -227,7 +294,7 @@ def batch_extremes(
     t: np.ndarray,
     truncations: list[int],
     grid: np.ndarray | None = None,
-) -> dict[tuple[str, int], dict[str, np.ndarray]]:
+) -> BatchExtrema:
     """Refined extremes of ``w, v, theta`` for a batch of loads, at several truncations.
 
     Parameters
@@ -248,27 +315,28 @@ def batch_extremes(
     Returns
     -------
     dict
-        ``(q, N) -> {"max", "t_max", "min", "t_min"}`` arrays of shape (S,).
+        ``ext[N][q]``: the :class:`~ftvib.forced.extremes.Extrema` (arrays of shape (S,)).
     """
     P, e, c = (np.asarray(a, dtype=float) for a in (P, e, c))
-    out: dict[tuple[str, int], dict[str, np.ndarray]] = {}
+    out: BatchExtrema = {}
     if grid is None:
         grid = evaluate(series, c, t, [min(n, GRID_MODES) for n in truncations])
     scale = {"w": P, "v": e * P, "theta": e * P}
     for i, n in enumerate(truncations):
         weights = dict(zip(("w", "v", "theta"), series.weights(n), strict=True))
+        out[n] = {}
         for j, q in enumerate(QUANTITIES):
             fam = QUANTITIES[q][0]
             a = weights[q][None, :]
             s = scale[q]
 
             value, rate = _track(series, fam, a, s, c)
-            out[(q, n)] = refine(t, s[:, None] * grid[i, j], value, rate)
+            out[n][q] = refine(t, s[:, None] * grid[i, j], value, rate)
     return out
 
 
 def _track(
-    series: ModalSeries, fam: str, a: np.ndarray, s: np.ndarray, c: np.ndarray
+    series: ModalSeries, fam: Family, a: np.ndarray, s: np.ndarray, c: np.ndarray
 ) -> tuple[Fn, Fn]:
     """``value(rows, tq)`` and ``rate(rows, tq)`` of one quantity for :func:`refine`."""
 
@@ -282,31 +350,73 @@ def _track(
 
 
 def truncation_estimate(
-    full: dict[str, dict[str, float]],
-    half: dict[str, dict[str, float]],
+    full: dict[str, Pair[float]],
+    half: dict[str, Pair[float]],
     compared: tuple[int, int],
     tolerance: float = TRUNCATION_TOLERANCE,
-) -> dict:
+) -> TruncationEstimate:
     """Change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
 
     ``relative`` is ``|absolute|`` over the larger magnitude of the quantity's max and min
     with ``N`` modes (so a min near zero does not blow up), and 0 for a quantity that is
     identically zero; ``warning`` is ``relative > tolerance``.
     """
-    out: dict = {"compared_modes": list(compared), "tolerance": tolerance}
-    any_warn = False
+    changes: dict[str, Pair[Change]] = {}
     for q in QUANTITIES:
-        scale = max(abs(full[q]["max"]), abs(full[q]["min"]))
+        scale = max(abs(full[q].max), abs(full[q].min))
         entry = {}
-        for kind in ("max", "min"):
-            absolute = full[q][kind] - half[q][kind]
+        for kind in KINDS:
+            absolute = full[q].of(kind) - half[q].of(kind)
             rel = abs(absolute) / scale if scale > 0 else 0.0
-            warn = bool(rel > tolerance)
-            any_warn |= warn
-            entry[kind] = {"absolute": absolute, "relative": rel, "warning": warn}
-        out[q] = entry
-    out["warning"] = any_warn
-    return out
+            entry[kind] = Change(absolute, rel, bool(rel > tolerance))
+        changes[q] = Pair(**entry)
+    warn = any(ch.warning for pair in changes.values() for _, ch in pair.items())
+    return TruncationEstimate(tuple(compared), tolerance, changes, warn)  # type: ignore[arg-type]
+
+
+def passage_extremes(
+    ext: BatchExtrema, N: int, speed: float, t_exit: float
+) -> tuple[dict[str, Pair[Extreme]], TruncationEstimate, dict[str, np.ndarray]]:
+    """The extremes of one passage (row 0 of ``ext``), its truncation estimate and peaks.
+
+    Parameters
+    ----------
+    ext : dict
+        :func:`batch_extremes` (or the convoy's) at the truncations ``N`` and ``N // 2``.
+    N : int
+        Half-wave numbers of the response.
+    speed : float
+        Speed in m/s (``x_load = speed t``).
+    t_exit : float
+        Time the load (the last axle) leaves the span, s: ``phase`` is ``"passage"`` up to it.
+
+    Returns
+    -------
+    (dict, TruncationEstimate, dict)
+        ``extremes[q]`` (a :class:`~ftvib.forced.extremes.Pair` of :class:`Extreme`), the
+        estimate from ``N // 2`` to ``N``, and ``peaks[q]`` = ``[max(|max|, |min|)]`` with
+        ``N`` modes (the input of the rounding check).
+    """
+
+    def at(n: int, q: str) -> Pair[float]:
+        return Pair(float(ext[n][q].max[0]), float(ext[n][q].min[0]))
+
+    extremes: dict[str, Pair[Extreme]] = {}
+    for q in QUANTITIES:
+        pair = {}
+        for kind in KINDS:
+            tq = float(ext[N][q].time(kind)[0])
+            pair[kind] = Extreme(
+                value=at(N, q).of(kind),
+                t=tq,
+                x_load=speed * tq,
+                phase="passage" if tq <= t_exit else "free",
+            )
+        extremes[q] = Pair(**pair)
+    full = {q: at(N, q) for q in QUANTITIES}
+    half = {q: at(N // 2, q) for q in QUANTITIES}
+    peaks = {q: np.array([max(abs(full[q].max), abs(full[q].min))]) for q in QUANTITIES}
+    return extremes, truncation_estimate(full, half, (N // 2, N)), peaks
 
 
 def moving_load_response(
@@ -360,31 +470,8 @@ def moving_load_response(
     truncs = [N, N // 2]
     grid = evaluate(series, c, t, truncs)
     ext = batch_extremes(series, [load.P], [load.e], c, t, truncs, grid=grid)
-    extremes: dict[str, dict[str, Extreme]] = {}
-    values: dict[int, dict[str, dict[str, float]]] = {}
-    for q in QUANTITIES:
-        extremes[q] = {}
-        for n in truncs:
-            values.setdefault(n, {})[q] = {k: float(ext[(q, n)][k][0]) for k in ("max", "min")}
-        for kind in ("max", "min"):
-            tq = float(ext[(q, N)][f"t_{kind}"][0])
-            extremes[q][kind] = Extreme(
-                value=float(ext[(q, N)][kind][0]),
-                t=tq,
-                x_load=load.speed * tq,
-                phase="passage" if tq <= t_e else "free",
-            )
-    check_rounding(
-        series,
-        np.array([load.P]),
-        np.array([load.e]),
-        c,
-        t[:, -1],
-        {
-            q: np.array([max(abs(values[N][q]["max"]), abs(values[N][q]["min"]))])
-            for q in QUANTITIES
-        },
-    )
+    extremes, estimate, peaks = passage_extremes(ext, N, load.speed, t_e)
+    check_rounding(series, np.array([load.P]), np.array([load.e]), c, t[:, -1], peaks)
     tt = t[0]
     return Response(
         beam=beam,
@@ -399,6 +486,6 @@ def moving_load_response(
         theta=load.e * load.P * grid[0, 2, 0],
         phase=np.where(tt <= t_e, "passage", "free"),
         extremes=extremes,
-        truncation_estimate=truncation_estimate(values[N], values[N // 2], (N // 2, N)),
+        truncation_estimate=estimate,
         damping=series.damping,
     )

@@ -31,6 +31,7 @@ Every evaluation is vectorised as (loads x modes x times) arrays.
 
 from __future__ import annotations
 
+import enum
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -60,6 +61,16 @@ HEAVY_RATIO = 0.5
 
 #: Largest number of (load x mode x time) elements evaluated in one array operation.
 _CHUNK = 2_000_000
+
+
+class Family(enum.Enum):
+    """The two families of modes of each half-wave number ``n`` (Eq. 17)."""
+
+    #: The vertical mode, ``omega_kn`` of Eq. (7), weights ``a^w``.
+    VERTICAL = "w"
+    #: The two coupled lateral-torsional modes, ``omega_sigma`` of Eq. (11), weights
+    #: ``a^v``, ``a^theta``.
+    COUPLED = "c"
 
 
 def check_modes(modes: object, field: str = "modes") -> int:
@@ -122,10 +133,16 @@ class ModalSeries:
     zeta_c: np.ndarray | None = None
     damping: Damping | None = None
 
-    def ratios(self, family: str) -> np.ndarray:
-        """Damping ratios of the modes of ``family`` (``"w"`` or ``"c"``), zeros if undamped."""
-        z, k = (self.zeta_w, self.k_w) if family == "w" else (self.zeta_c, self.k_c)
-        return np.zeros(k.shape) if z is None else z
+    def modes(self, family: Family) -> tuple[np.ndarray, np.ndarray]:
+        """Wave numbers ``k`` (1/m) and frequencies ``omega`` (rad/s) of ``family``'s modes."""
+        if Family(family) is Family.VERTICAL:
+            return self.k_w, self.omega_w
+        return self.k_c, self.omega_c
+
+    def ratios(self, family: Family) -> np.ndarray:
+        """Damping ratios of the modes of ``family``, zeros if undamped."""
+        z = self.zeta_w if Family(family) is Family.VERTICAL else self.zeta_c
+        return np.zeros(self.modes(family)[0].shape) if z is None else z
 
     def weights(self, n_max: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Weights ``(a_w, a_v, a_theta)`` with the modes of ``n > n_max`` set to zero."""
@@ -264,7 +281,7 @@ def _kernel_values(
 
 def family_sum(
     series: ModalSeries,
-    family: str,
+    family: Family,
     a: np.ndarray,
     c: np.ndarray,
     t: np.ndarray,
@@ -277,7 +294,7 @@ def family_sum(
     ----------
     series : ModalSeries
         The modal terms.
-    family : {"w", "c"}
+    family : Family
         The vertical modes (weights ``a_w``) or the coupled modes (``a_v`` or ``a_theta``).
     a : ndarray, shape (Q, M)
         Weight sets over the family's modes.
@@ -292,7 +309,7 @@ def family_sum(
     -------
     ndarray, shape (Q, S, T)
     """
-    k, omega = (series.k_w, series.omega_w) if family == "w" else (series.k_c, series.omega_c)
+    k, omega = series.modes(family)
     zeta = series.ratios(family)
     used = np.any(a != 0, axis=0)  # modes with zero weight in every set are not evaluated
     k, omega, a, zeta = k[used], omega[used], a[:, used], zeta[used]
@@ -343,7 +360,8 @@ def evaluate(
         ``w`` per unit ``P`` (m/N), ``v`` and ``theta`` per unit ``e P`` (m/(N m), rad/(N m)).
     """
     sets = [series.weights(n) for n in n_max]
-    w = family_sum(series, "w", np.array([s[0] for s in sets]), c, t, rate=rate)
-    vt = family_sum(series, "c", np.array([a for s in sets for a in (s[1], s[2])]), c, t, rate=rate)
+    w = family_sum(series, Family.VERTICAL, np.array([s[0] for s in sets]), c, t, rate=rate)
+    coupled = np.array([a for s in sets for a in (s[1], s[2])])
+    vt = family_sum(series, Family.COUPLED, coupled, c, t, rate=rate)
     Q = len(n_max)
     return np.concatenate([w[:, None], vt.reshape(Q, 2, *vt.shape[1:])], axis=1)

@@ -14,6 +14,7 @@ amplification curve over the sweep.  All speeds are one vectorised batch.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -21,6 +22,7 @@ import numpy as np
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.error_bound import check_rounding
+from ftvib.forced.extremes import Extrema, Pair, join_extrema
 from ftvib.forced.response import (
     QUANTITIES,
     auto_times,
@@ -41,6 +43,26 @@ _BATCH = 250
 
 
 @dataclass(frozen=True)
+class SweepExtremes(Pair[np.ndarray]):
+    """Extremes of one quantity over the speeds of a sweep.
+
+    Attributes
+    ----------
+    max, min : ndarray
+        Largest and smallest value (m or rad) per speed.
+    x_load_at_max, x_load_at_min : ndarray
+        Load positions (m) where they occur.
+    """
+
+    x_load_at_max: np.ndarray
+    x_load_at_min: np.ndarray
+
+    def as_dict(self) -> dict[str, list[float]]:
+        """``{"max", "min", "x_load_at_max", "x_load_at_min"}`` as lists (JSON)."""
+        return {f.name: getattr(self, f.name).tolist() for f in dataclasses.fields(self)}
+
+
+@dataclass(frozen=True)
 class SpeedSweep:
     """Extremes and amplification over a range of speeds.
 
@@ -51,8 +73,7 @@ class SpeedSweep:
     P, e, x, modes, t_after_exit
         Load (N, m), section (m), half-wave numbers, free-vibration time (s).
     extremes : dict
-        ``extremes[q][kind]`` arrays over the speeds, ``q`` in ``w, v, theta``, ``kind`` in
-        ``max, min``; ``extremes[q]["x_load_at_" + kind]`` the load positions.
+        ``extremes[q]``: the :class:`SweepExtremes` of ``q`` in ``w, v, theta``.
     static : dict
         ``{q: {"value": ..., "x_load": ...}}`` the static reference.
     amplification : dict
@@ -72,7 +93,7 @@ class SpeedSweep:
     x: float
     modes: int
     t_after_exit: float
-    extremes: dict
+    extremes: dict[str, SweepExtremes]
     static: dict
     amplification: dict
     resonant_speeds: list
@@ -88,9 +109,7 @@ class SpeedSweep:
             "modes": self.modes,
             "t_after_exit": self.t_after_exit,
             "speeds": self.speeds.tolist(),
-            "w": {k: v.tolist() for k, v in self.extremes["w"].items()},
-            "v": {k: v.tolist() for k, v in self.extremes["v"].items()},
-            "theta": {k: v.tolist() for k, v in self.extremes["theta"].items()},
+            **{q: self.extremes[q].as_dict() for q in QUANTITIES},
             "static": self.static,
             "amplification": {
                 q: (None if a is None else a.tolist()) for q, a in self.amplification.items()
@@ -186,24 +205,19 @@ def speed_sweep(
     if np.any(c_all <= 0):
         raise InputError("speeds", "must all be positive")
     series = modal_series(beam, N, xs, damping)
-    keys = ("max", "min", "x_load_at_max", "x_load_at_min")
-    ext = {q: {k: np.empty(c_all.size) for k in keys} for q in QUANTITIES}
+    parts: list[dict[str, Extrema]] = []
     for s0 in range(0, c_all.size, _BATCH):
         c = c_all[s0 : s0 + _BATCH]
         n_pass = n_times or auto_times(series, float(beam.span / c.min()))
         t = time_grid(beam.span, c, n_pass, t_after)
-        res = batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])
-        scale = {
-            q: np.maximum(np.abs(res[(q, N)]["max"]), np.abs(res[(q, N)]["min"]))
-            for q in QUANTITIES
-        }
+        res = batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])[N]
+        scale = {q: res[q].peak() for q in QUANTITIES}
         check_rounding(series, np.full(c.size, P), np.full(c.size, e), c, t[:, -1], scale)
-        for q in QUANTITIES:
-            r = res[(q, N)]
-            sl = slice(s0, s0 + c.size)
-            for kind in ("max", "min"):
-                ext[q][kind][sl] = r[kind]
-                ext[q][f"x_load_at_{kind}"][sl] = c * r[f"t_{kind}"]
+        parts.append(res)
+    joined = {q: join_extrema([part[q] for part in parts]) for q in QUANTITIES}
+    ext = {
+        q: SweepExtremes(r.max, r.min, c_all * r.t_max, c_all * r.t_min) for q, r in joined.items()
+    }
     static = static_extremes(beam, P, e, x=xs)
     amp: dict = {}
     peaks: dict = {}
@@ -213,7 +227,7 @@ def speed_sweep(
             amp[q] = None
             peaks[q] = []
             continue
-        dyn = ext[q]["max"] if ref > 0 else ext[q]["min"]
+        dyn = ext[q].max if ref > 0 else ext[q].min
         amp[q] = dyn / ref
         order = np.argsort(c_all)
         peaks[q] = _peaks(c_all[order], amp[q][order])

@@ -30,27 +30,31 @@ unchanged, since the damped equations are still linear in the load.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.error_bound import check_rounding
-from ftvib.forced.extremes import Fn, refine
+from ftvib.forced.extremes import Fn, Pair, refine
 from ftvib.forced.response import (
     GRID_MODES,
     HISTORY_TIMES,
     QUANTITIES,
+    BatchExtrema,
     Extreme,
+    TruncationEstimate,
     auto_times,
     check_after_exit,
     check_times,
     damping_summary,
+    extremes_record,
+    passage_extremes,
     time_grid,
-    truncation_estimate,
 )
 from ftvib.forced.series import (
     DEFAULT_MODES,
+    Family,
     ModalSeries,
     check_modes,
     check_section,
@@ -168,7 +172,7 @@ def unit_histories(
 
 
 def _track(
-    series: ModalSeries, fam: str, a: np.ndarray, s: np.ndarray, d: np.ndarray, c: np.ndarray
+    series: ModalSeries, fam: Family, a: np.ndarray, s: np.ndarray, d: np.ndarray, c: np.ndarray
 ) -> tuple[Fn, Fn]:
     """``value(rows, tq)`` and ``rate(rows, tq)`` of one quantity of the convoy."""
     J = s.size
@@ -199,24 +203,25 @@ def convoy_extremes(
     t: np.ndarray,
     truncations: list[int],
     grid: np.ndarray | None = None,
-) -> dict[tuple[str, int], dict[str, np.ndarray]]:
+) -> BatchExtrema:
     """Refined extremes of ``w, v, theta`` of the convoy at speeds ``c`` (S,) on grids ``t``.
 
     Like :func:`ftvib.forced.response.batch_extremes`: ``grid`` is :func:`unit_histories` at the
     same truncations if already computed, otherwise the candidates are located with
-    ``min(N, GRID_MODES)`` half-wave numbers.  Returns ``(q, N) -> {"max", "t_max", "min",
-    "t_min"}`` arrays of shape (S,).
+    ``min(N, GRID_MODES)`` half-wave numbers.  Returns ``ext[N][q]``, the
+    :class:`~ftvib.forced.extremes.Extrema` (arrays of shape (S,)).
     """
     if grid is None:
         grid = unit_histories(series, axles, c, t, [min(n, GRID_MODES) for n in truncations])
-    out = {}
+    out: BatchExtrema = {}
     for i, n in enumerate(truncations):
         weights = dict(zip(QUANTITIES, series.weights(n), strict=True))
+        out[n] = {}
         for j, q in enumerate(QUANTITIES):
             value, rate = _track(
                 series, QUANTITIES[q][0], weights[q][None, :], axles.scale(q), axles.d, c
             )
-            out[(q, n)] = refine(t, grid[i, j], value, rate)
+            out[n][q] = refine(t, grid[i, j], value, rate)
     return out
 
 
@@ -244,9 +249,10 @@ class ConvoyResponse:
     phase : ndarray of str
         ``"passage"`` (some axle on the span or still to come) or ``"free"``.
     extremes : dict
-        ``extremes[q][kind]``: :class:`ftvib.forced.response.Extreme` whose ``x_load`` is the
-        position of the front axle.
-    truncation_estimate : dict
+        ``extremes[q]``: a :class:`~ftvib.forced.extremes.Pair` of
+        :class:`ftvib.forced.response.Extreme` whose ``x_load`` is the position of the
+        front axle.
+    truncation_estimate : TruncationEstimate
         As :func:`ftvib.forced.response.truncation_estimate`.
     damping : Damping or None
         The modal damping used (``None``: undamped, the paper's model).
@@ -264,8 +270,8 @@ class ConvoyResponse:
     v: np.ndarray
     theta: np.ndarray
     phase: np.ndarray
-    extremes: dict[str, dict[str, Extreme]]
-    truncation_estimate: dict = field(default_factory=dict)
+    extremes: dict[str, Pair[Extreme]]
+    truncation_estimate: TruncationEstimate
     damping: Damping | None = None
 
     def summary(self) -> dict:
@@ -278,16 +284,9 @@ class ConvoyResponse:
             "axles": self.convoy.describe(),
         }
         for q in QUANTITIES:
-            entry: dict = {}
-            for kind in ("max", "min"):
-                ex = self.extremes[q][kind]
-                entry[kind] = ex.value
-                entry[f"t_at_{kind}"] = ex.t
-                entry[f"x_front_at_{kind}"] = ex.x_load
-                entry[f"phase_at_{kind}"] = ex.phase
-            out[q] = entry
+            out[q] = extremes_record(self.extremes[q], "x_front")
         out["modes"] = self.modes
-        out["truncation_estimate"] = self.truncation_estimate
+        out["truncation_estimate"] = self.truncation_estimate.as_dict()
         out["damping"] = damping_summary(self.damping)
         return out
 
@@ -355,21 +354,8 @@ def convoy_response(
     truncs = [N, N // 2]
     grid = unit_histories(series, axles, c, t, truncs)
     ext = convoy_extremes(series, axles, c, t, truncs, grid=grid)
-    extremes: dict[str, dict[str, Extreme]] = {}
-    values: dict[int, dict[str, dict[str, float]]] = {}
-    for q in QUANTITIES:
-        extremes[q] = {}
-        for n in truncs:
-            values.setdefault(n, {})[q] = {k: float(ext[(q, n)][k][0]) for k in ("max", "min")}
-        for kind in ("max", "min"):
-            tq = float(ext[(q, N)][f"t_{kind}"][0])
-            extremes[q][kind] = Extreme(
-                value=float(ext[(q, N)][kind][0]),
-                t=tq,
-                x_load=c0 * tq,
-                phase="passage" if tq <= t_exit else "free",
-            )
-    _check_rounding(series, axles, c, t[:, -1], values[N])
+    extremes, estimate, peaks = passage_extremes(ext, N, c0, t_exit)
+    _check_rounding(series, axles, c, t[:, -1], peaks)
     tt = t[0]
     return ConvoyResponse(
         beam=beam,
@@ -385,13 +371,17 @@ def convoy_response(
         theta=grid[0, 2, 0],
         phase=np.where(tt <= t_exit, "passage", "free"),
         extremes=extremes,
-        truncation_estimate=truncation_estimate(values[N], values[N // 2], (N // 2, N)),
+        truncation_estimate=estimate,
         damping=series.damping,
     )
 
 
 def _check_rounding(
-    series: ModalSeries, axles: _Axles, c: np.ndarray, t_max: np.ndarray, values: dict
+    series: ModalSeries,
+    axles: _Axles,
+    c: np.ndarray,
+    t_max: np.ndarray,
+    peaks: dict[str, np.ndarray],
 ) -> None:
     """The rounding check of one load with ``|P| = sum |P_j|``, ``|e P| = sum |e_j P_j|``.
 
@@ -406,7 +396,7 @@ def _check_rounding(
         np.array([eP / P if P > 0 else 0.0]),
         c,
         t_max,
-        {q: np.array([max(abs(values[q]["max"]), abs(values[q]["min"]))]) for q in QUANTITIES},
+        peaks,
     )
 
 

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ftvib.forced.damping import Damping
+from ftvib.forced.extremes import Pair, join_extrema
 from ftvib.forced.response import QUANTITIES, check_after_exit, damping_summary, time_grid
 from ftvib.forced.series import DEFAULT_MODES, check_modes, check_section
 from ftvib.forced.static import static_response
@@ -98,7 +99,8 @@ class ConvoySweep:
     speeds : ndarray
         m/s.
     extremes : dict
-        ``extremes[q][kind]`` arrays over the speeds (``kind`` in ``max, min``).
+        ``extremes[q]``: a :class:`~ftvib.forced.extremes.Pair` of arrays over the speeds
+        (``.max``, ``.min``).
     static : dict
         :func:`static_envelope`.
     amplification : dict
@@ -110,7 +112,7 @@ class ConvoySweep:
     """
 
     speeds: np.ndarray
-    extremes: dict[str, dict[str, np.ndarray]]
+    extremes: dict[str, Pair[np.ndarray]]
     static: dict[str, dict[str, float]]
     amplification: dict[str, np.ndarray | None]
     damping: Damping | None = None
@@ -120,7 +122,7 @@ class ConvoySweep:
         return {
             "speeds": self.speeds.tolist(),
             "extremes": {
-                q: {k: v.tolist() for k, v in e.items()} for q, e in self.extremes.items()
+                q: {k: v.tolist() for k, v in pair.items()} for q, pair in self.extremes.items()
             },
             "static": self.static,
             "amplification": {
@@ -166,18 +168,16 @@ def convoy_speed_sweep(
     axles = _Axles.of(convoy)
     series = series_for(beam, N, xs, damping)
     reach = beam.span + convoy.length
-    ext = {q: {k: np.empty(c_all.size) for k in ("max", "min")} for q in QUANTITIES}
+    parts = []
     for b0 in range(0, c_all.size, _BATCH):
         c = c_all[b0 : b0 + _BATCH]
         t = time_grid(reach, c, passage_times(series, reach, float(c.min())), t_after)
-        res = convoy_extremes(series, axles, c, t, [N])
-        for q in QUANTITIES:
-            for k in ("max", "min"):
-                ext[q][k][b0 : b0 + c.size] = res[(q, N)][k]
+        parts.append(convoy_extremes(series, axles, c, t, [N])[N])
+    joined = {q: join_extrema([part[q] for part in parts]) for q in QUANTITIES}
+    ext = {q: r.values() for q, r in joined.items()}
     static = static_envelope(beam, convoy, x=xs)
     amp: dict[str, np.ndarray | None] = {}
     for q in QUANTITIES:
         ref = max(abs(static[q]["max"]), abs(static[q]["min"]))
-        dyn = np.maximum(np.abs(ext[q]["max"]), np.abs(ext[q]["min"]))
-        amp[q] = dyn / ref if ref > 0 else None
+        amp[q] = joined[q].peak() / ref if ref > 0 else None
     return ConvoySweep(c_all, ext, static, amp, series.damping)

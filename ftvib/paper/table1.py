@@ -133,13 +133,13 @@ def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[T
     series = modal_series(beam, N, 0.5 * beam.span)
     n_pass = auto_times(series, float(beam.span / c.min()))
     t = time_grid(beam.span, c, n_pass, 0.0)
-    ext = batch_extremes(series, P, e, c, t, [N])
+    ext = batch_extremes(series, P, e, c, t, [N])[N]
     rows = []
     for i, r in enumerate(printed):
         computed, where, paper, dev = {}, {}, {}, {}
         for q, kind in COLUMNS.items():
-            computed[q] = float(ext[(q, N)][kind][i])
-            where[q] = float(c[i] * ext[(q, N)][f"t_{kind}"][i])
+            computed[q] = float(ext[q].values().of(kind)[i])
+            where[q] = float(c[i] * ext[q].time(kind)[i])
             paper[q] = getattr(r, q)
             p = paper[q]
             dev[q] = None if p is None else (computed[q] - p) / abs(p)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ftvib.forced.response import Response, moving_load_response
+from ftvib.forced.response import Response, moving_load_response, peak
 from ftvib.model.beam import MovingLoad
 from ftvib.vehicle.integrate import VehicleResponse
 
@@ -47,22 +47,20 @@ class Comparison:
         for q in BRIDGE:
             out[q] = {}
             ext = self.force.extremes[q]
-            peak = max(abs(ext["max"].value), abs(ext["min"].value))
-            for kind in ("max", "min"):
-                a = self.vehicle.extremes[q][kind].value
-                b = ext[kind].value
+            scale = peak(ext)
+            for kind, ex in ext.items():
+                a = self.vehicle.extremes[q].of(kind).value
+                b = ex.value
                 out[q][kind] = {
                     "vehicle": a,
                     "moving_force": b,
-                    "ratio": a / b if abs(b) > RATIO_FLOOR * peak and b != 0 else None,
+                    "ratio": a / b if abs(b) > RATIO_FLOOR * scale and b != 0 else None,
                 }
         return out
 
     def peak_ratio(self, q: str) -> float:
         """Largest ``|q|`` of the vehicle over that of the moving force (nan if the latter is 0)."""
-        ext_v, ext_f = self.vehicle.extremes[q], self.force.extremes[q]
-        a = max(abs(ext_v["max"].value), abs(ext_v["min"].value))
-        b = max(abs(ext_f["max"].value), abs(ext_f["min"].value))
+        a, b = peak(self.vehicle.extremes[q]), peak(self.force.extremes[q])
         return a / b if b else float("nan")
 
 

@@ -43,7 +43,8 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 from ftvib.forced.damping import Damping
-from ftvib.forced.response import Extreme, check_after_exit, check_times
+from ftvib.forced.extremes import Pair
+from ftvib.forced.response import Extreme, check_after_exit, check_times, extremes_record, peak
 from ftvib.forced.series import check_modes, check_section
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
@@ -117,8 +118,9 @@ class VehicleResponse:
         Contact force on the deck (N, downward; on the road after the exit) and the contact
         point's displacement ``w + e theta`` (m).
     extremes : dict
-        ``extremes[q][kind]`` (:class:`ftvib.forced.response.Extreme`) for ``q`` in
-        :data:`QUANTITIES` and ``kind`` in ``max, min`` (``F`` over the passage only).
+        ``extremes[q]``: a :class:`~ftvib.forced.extremes.Pair` of
+        :class:`ftvib.forced.response.Extreme` for ``q`` in
+        :data:`QUANTITIES` (``F`` over the passage only).
     contact_loss : bool
         True if ``F < 0`` somewhere during the passage.
     solver : dict
@@ -147,7 +149,7 @@ class VehicleResponse:
     acc: np.ndarray
     F: np.ndarray
     u_c: np.ndarray
-    extremes: dict[str, dict[str, Extreme]]
+    extremes: dict[str, Pair[Extreme]]
     contact_loss: bool
     solver: dict = field(default_factory=dict)
     bridge_modes: BridgeModes | None = None
@@ -158,13 +160,7 @@ class VehicleResponse:
         """JSON summary (SI units) of the extremes and the solver."""
         out: dict = {}
         for q in QUANTITIES:
-            out[q] = {}
-            for kind in ("max", "min"):
-                ex = self.extremes[q][kind]
-                out[q][kind] = ex.value
-                out[q][f"t_at_{kind}"] = ex.t
-                out[q][f"x_vehicle_at_{kind}"] = ex.x_load
-                out[q][f"phase_at_{kind}"] = ex.phase
+            out[q] = extremes_record(self.extremes[q], "x_vehicle")
         out["contact_loss"] = self.contact_loss
         out["modes"] = self.modes
         out["solver"] = self.solver
@@ -313,9 +309,9 @@ def vehicle_response(
         t = np.concatenate([t, t_e + t_after * np.arange(1, n_free + 1) / n_free])
     hist = dense(t)
     extremes = {q: _extremes(dense, q, t, hist[q], vehicle.speed, t_e) for q in QUANTITIES}
-    contact_loss = extremes["F"]["min"].value < 0
+    contact_loss = extremes["F"].min.value < 0
     if contact_loss:
-        ex = extremes["F"]["min"]
+        ex = extremes["F"].min
         warnings.warn(
             f"the contact force becomes negative ({ex.value:.4g} N at x = {ex.x_load:.4g} m): "
             "the vehicle would lose contact, which the model does not describe",
@@ -359,7 +355,7 @@ def vehicle_response(
 
 def _extremes(
     dense: _Solution, q: str, t: np.ndarray, values: np.ndarray, speed: float, t_e: float
-) -> dict[str, Extreme]:
+) -> Pair[Extreme]:
     """Grid extremes of ``q`` refined on the dense output (``F``: the passage only)."""
     sel = np.flatnonzero(t <= t_e) if q == "F" else np.arange(t.size)
     out = {}
@@ -383,11 +379,11 @@ def _extremes(
             x_load=speed * best_t,
             phase="passage" if best_t <= t_e else "free",
         )
-    return out
+    return Pair(**out)
 
 
 def _warn_outside_model(
-    beam: Beam, vehicle: SprungVehicle, extremes: dict[str, dict[str, Extreme]]
+    beam: Beam, vehicle: SprungVehicle, extremes: dict[str, Pair[Extreme]]
 ) -> None:
     """One :class:`OutsideModelWarning` listing every input or result outside the model."""
     problems = []
@@ -397,13 +393,13 @@ def _warn_outside_model(
             f"the vehicle (Mv + mw = {vehicle.Mv + vehicle.mw:.4g} kg) is heavier than the "
             f"span (m l = {span_mass:.4g} kg)"
         )
-    peak = {q: max(abs(extremes[q]["max"].value), abs(extremes[q]["min"].value)) for q in extremes}
-    if peak["theta"] > MAX_THETA:
-        problems.append(f"|theta| reaches {peak['theta']:.4g} rad (> {MAX_THETA:g} rad)")
+    peaks = {q: peak(pair) for q, pair in extremes.items()}
+    if peaks["theta"] > MAX_THETA:
+        problems.append(f"|theta| reaches {peaks['theta']:.4g} rad (> {MAX_THETA:g} rad)")
     limit = MAX_DEFLECTION * beam.span
     for q in ("w", "v"):
-        if peak[q] > limit:
-            problems.append(f"|{q}| reaches {peak[q]:.4g} m (> l/100 = {limit:.4g} m)")
+        if peaks[q] > limit:
+            problems.append(f"|{q}| reaches {peaks[q]:.4g} m (> l/100 = {limit:.4g} m)")
     if problems:
         warnings.warn(
             "; ".join(problems)

@@ -169,7 +169,7 @@ def build(data: ReportData) -> Section:
     rows = []
     for q in ("w", "v", "theta"):
         for kind in ("max", "min"):
-            ex, one = resp.extremes[q][kind], single.extremes[q][kind]
+            ex, one = resp.extremes[q].of(kind), single.extremes[q].of(kind)
             rows.append(
                 [
                     f"{kind} ${SYMBOL[q]}$ ({SCALE[q][1]})",

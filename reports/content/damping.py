@@ -122,7 +122,7 @@ def _case_rows(data: ReportData, damping: Damping) -> list[list[Any]]:
         r1 = moving_load_response(data.beam, load, modes=MODES, damping=damping)
         row: list[Any] = [sci(P_kp), sci(e), sci(c)]
         for q, kind in (("w", "max"), ("v", "min"), ("theta", "max")):
-            a, b = r0.extremes[q][kind].value, r1.extremes[q][kind].value
+            a, b = r0.extremes[q].of(kind).value, r1.extremes[q].of(kind).value
             row += [a * SCALE[q][0], b * SCALE[q][0], percent(b / a - 1 if a else None, 2)]
         rows.append(row)
     return rows

@@ -148,10 +148,10 @@ def build(data: ReportData) -> Section:
     )
     damped = resp.damping is not None
     sec.para(
-        f"The contact force ranges from {sci(F['min'].value / veh.weight, 4)} to "
-        f"{sci(F['max'].value / veh.weight, 4)} times the weight "
+        f"The contact force ranges from {sci(F.min.value / veh.weight, 4)} to "
+        f"{sci(F.max.value / veh.weight, 4)} times the weight "
         f"$(M_v + m_w) g$ = {sci(veh.weight, 4)} N; the body's acceleration reaches "
-        f"{sci(max(abs(acc['max'].value), abs(acc['min'].value)), 3)} m/s$^2$."
+        f"{sci(max(abs(acc.max.value), abs(acc.min.value)), 3)} m/s$^2$."
         + (
             "  The contact force becomes negative: the vehicle would lose contact, which the "
             "model (permanent contact) does not describe, so the results after that are not "

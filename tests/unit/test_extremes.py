@@ -38,24 +38,24 @@ def test_interior_extremes(n: int) -> None:
     res = refine(t, f, lambda r, tq: _f(r, tq), lambda r, tq: _df(r, tq))
     dense = _dense(2, t_end)
     # The dense reference has step 4.5e-6: its maximum is within f'' h^2 / 8 ~ 1e-11.
-    np.testing.assert_allclose(res["max"], dense.max(axis=1), atol=1e-10)
-    np.testing.assert_allclose(res["min"], dense.min(axis=1), atol=1e-10)
+    np.testing.assert_allclose(res.max, dense.max(axis=1), atol=1e-10)
+    np.testing.assert_allclose(res.min, dense.min(axis=1), atol=1e-10)
     # At an interior extreme the derivative is zero.
     r = np.arange(2)
-    assert np.all(np.abs(_df(r, res["t_max"])) < 1e-8)
+    assert np.all(np.abs(_df(r, res.t_max)) < 1e-8)
 
 
 def test_boundary_extreme_kept() -> None:
     t = np.linspace(0, 1.0, 11)[None]
     f = t**2
     res = refine(t, f, lambda r, tq: tq**2, lambda r, tq: 2 * tq)
-    assert res["max"][0] == 1.0 and res["t_max"][0] == 1.0
-    assert res["min"][0] == 0.0 and res["t_min"][0] == 0.0
+    assert res.max[0] == 1.0 and res.t_max[0] == 1.0
+    assert res.min[0] == 0.0 and res.t_min[0] == 0.0
 
 
 def test_constant_row() -> None:
     t = np.linspace(0, 1.0, 7)[None]
     res = refine(t, np.zeros_like(t), lambda r, tq: 0 * tq, lambda r, tq: 0 * tq)
-    assert res["max"][0] == 0.0 and res["min"][0] == 0.0
+    assert res.max[0] == 0.0 and res.min[0] == 0.0
     # Ties go to the earliest time.
-    assert res["t_max"][0] == 0.0 and res["t_min"][0] == 0.0
+    assert res.t_max[0] == 0.0 and res.t_min[0] == 0.0

@@ -102,4 +102,4 @@ def test_parsed_convoys_give_finite_responses(vehicles: list[dict], speed: str) 
         assert exc.field == "load"
         return
     for q in ("w", "v", "theta"):
-        assert all(math.isfinite(r.extremes[q][k].value) for k in ("max", "min"))
+        assert all(math.isfinite(r.extremes[q].of(k).value) for k in ("max", "min"))

@@ -236,7 +236,7 @@ def test_zero_zM_response_has_no_lateral_deflection(zM: float) -> None:
     beam = paper_beam().with_(zM=zM)
     resp = moving_load_response(beam, MovingLoad(P_PAPER, 1.0, 20.0), modes=8)
     assert np.all(resp.v == 0.0)
-    assert np.all(np.isfinite(resp.theta)) and resp.extremes["theta"]["max"].value > 0
+    assert np.all(np.isfinite(resp.theta)) and resp.extremes["theta"].max.value > 0
 
 
 def test_zero_zM_determinant_refused() -> None:
@@ -357,9 +357,7 @@ def test_response_is_continuous_across_resonance() -> None:
         near = moving_load_response(beam, MovingLoad(P_PAPER, 1.0, c * (1 + detune)), modes=16)
         for q in ("w", "v", "theta"):
             # The extremes move by O(detune); 1e-10 leaves room for the refinement tolerance.
-            assert near.extremes[q]["max"].value == pytest.approx(
-                at.extremes[q]["max"].value, rel=1e-10
-            )
+            assert near.extremes[q].max.value == pytest.approx(at.extremes[q].max.value, rel=1e-10)
 
 
 @pytest.mark.parametrize("speed", [1e3, 1e4, 1e6])

@@ -74,9 +74,9 @@ def test_response_is_linear_in_P(beam: Beam, load: MovingLoad, alpha: float) -> 
         assert close(getattr(scaled, q), alpha * getattr(base, q)), q
         # The maximum of alpha q is alpha times the max (alpha > 0) or min (alpha < 0) of q;
         # 1e-9: both extremes are refined to about that (ftvib.forced.extremes).
-        source = base.extremes[q]["max" if alpha > 0 else "min"].value
-        scale = max(abs(base.extremes[q]["max"].value), abs(base.extremes[q]["min"].value))
-        assert abs(scaled.extremes[q]["max"].value - alpha * source) <= 1e-9 * abs(alpha) * scale
+        source = base.extremes[q].of("max" if alpha > 0 else "min").value
+        scale = max(abs(base.extremes[q].max.value), abs(base.extremes[q].min.value))
+        assert abs(scaled.extremes[q].max.value - alpha * source) <= 1e-9 * abs(alpha) * scale
 
 
 @settings(max_examples=examples(15))

@@ -15,7 +15,7 @@ import math
 import numpy as np
 import pytest
 
-from ftvib.forced.series import check_modes, check_section, family_sum, modal_series
+from ftvib.forced.series import Family, check_modes, check_section, family_sum, modal_series
 from ftvib.free.sine_modes import coupled_modes, vertical_omegas
 from ftvib.model.beam import paper_beam
 from ftvib.model.errors import InputError
@@ -62,11 +62,11 @@ def test_zm_zero_drops_pure_lateral_modes() -> None:
     assert np.all(np.isfinite(s.a_theta))
 
 
-@pytest.mark.parametrize("fam", ["w", "c"])
-def test_rates_are_derivatives(fam: str) -> None:
+@pytest.mark.parametrize("fam", list(Family))
+def test_rates_are_derivatives(fam: Family) -> None:
     beam = paper_beam()
     s = modal_series(beam, 6, 20.0)
-    a = (s.a_w if fam == "w" else s.a_theta)[None]
+    a = (s.a_w if fam is Family.VERTICAL else s.a_theta)[None]
     c = np.array([30.0])
     t_e = beam.span / c[0]
     t = np.array([[0.3 * t_e, 0.9 * t_e, 1.4 * t_e]])
@@ -97,5 +97,5 @@ def test_response_at_a_support_is_zero() -> None:
 
     r = moving_load_response(paper_beam(), MovingLoad(1e4, 1.0, 20.0), x=0.0, n_times=11)
     assert np.all(r.w == 0) and np.all(r.v == 0) and np.all(r.theta == 0)
-    assert r.extremes["w"]["max"].t == 0.0
-    assert not r.truncation_estimate["warning"]
+    assert r.extremes["w"].max.t == 0.0
+    assert not r.truncation_estimate.warning

@@ -120,7 +120,7 @@ def test_contact_loss_warns() -> None:
     with pytest.warns(OutsideModelWarning, match=r"\|w\| reaches"):
         with pytest.warns(ContactLossWarning, match="negative"):
             resp = vehicle_response(beam, veh, modes=2, rtol=1e-6, atol=1e-6)
-    assert resp.contact_loss and resp.extremes["F"]["min"].value < 0
+    assert resp.contact_loss and resp.extremes["F"].min.value < 0
 
 
 def test_bad_solver_arguments() -> None:

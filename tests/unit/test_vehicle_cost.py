@@ -16,9 +16,9 @@ import warnings
 from pathlib import Path
 
 import pytest
+from cli_tools import run
 from vehicle_tools import table
 
-from ftvib.cli.main import main
 from ftvib.model.beam import paper_beam
 from ftvib.model.errors import InputError
 from ftvib.vehicle import SprungVehicle
@@ -82,13 +82,9 @@ def test_api_refuses_before_integrating() -> None:
 # -- the command ---------------------------------------------------------------------------
 
 
-def run(capsys: pytest.CaptureFixture[str], path: Path, *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(["vehicle", "--config", str(path), *argv])
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
+def run_vehicle(capsys: pytest.CaptureFixture[str], path: Path, *argv: str) -> tuple[int, str, str]:
+    """``ftvib vehicle --config path *argv`` in this process."""
+    return run(capsys, "vehicle", "--config", str(path), *argv)
 
 
 def write(tmp_path: Path, **lines: str) -> Path:
@@ -102,7 +98,7 @@ def test_command_stiff_suspension_runs_implicitly(
 ) -> None:
     # 20 t on 1e15 N/m: omega_v = 2.2e5 rad/s, 5.6e5 rad explicitly; BDF instead.
     path = write(tmp_path, stiffness='"1e15 N/m"', e='"1 m"')
-    code, out, err = run(capsys, path, "--modes", "4", "--json")
+    code, out, err = run_vehicle(capsys, path, "--modes", "4", "--json")
     assert (code, err) == (0, "")
     data = json.loads(out)
     assert data["solver"]["method"] == "BDF"
@@ -125,7 +121,7 @@ def test_command_refuses_expensive_runs(
     argv: list[str],
     field: str,
 ) -> None:
-    code, out, err = run(capsys, write(tmp_path, **lines), *argv)
+    code, out, err = run_vehicle(capsys, write(tmp_path, **lines), *argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith(f"ftvib: error: {field}: ")
     assert "budget" in err
@@ -142,7 +138,7 @@ def test_heavy_vehicle_warns() -> None:
     messages = [str(w.message) for w in record if issubclass(w.category, OutsideModelWarning)]
     assert len(messages) == 1
     assert "heavier than the span" in messages[0] and "|theta| reaches" in messages[0]
-    assert abs(resp.extremes["theta"]["max"].value) > 0.1
+    assert abs(resp.extremes["theta"].max.value) > 0.1
 
 
 def test_large_deflection_alone_warns() -> None:
@@ -164,7 +160,7 @@ def test_ordinary_vehicle_does_not_warn() -> None:
 
 def test_command_warns_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = write(tmp_path, mass='"5e9 kg"', stiffness='"2e12 N/m"', e='"1 m"')
-    code, out, err = run(capsys, path, "--modes", "1")
+    code, out, err = run_vehicle(capsys, path, "--modes", "1")
     assert code == 0 and "max w" in out
     # Every stderr line is a warning; the model-range one is a single line (this absurd
     # vehicle also bounces off the deck, which is a second, separate warning line).

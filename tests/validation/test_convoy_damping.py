@@ -64,7 +64,7 @@ def test_one_damped_axle_is_the_damped_moving_load(
     for q in Q:
         np.testing.assert_array_equal(getattr(conv, q), getattr(single, q))
         for kind in ("max", "min"):
-            assert conv.extremes[q][kind] == single.extremes[q][kind]
+            assert conv.extremes[q].of(kind) == single.extremes[q].of(kind)
     assert conv.truncation_estimate == single.truncation_estimate
     assert conv.summary()["damping"] == single.summary()["damping"]
 
@@ -81,9 +81,11 @@ def test_two_coincident_damped_axles_are_one_load_2P(name: str) -> None:
     )
     for q in Q:
         assert _rel(getattr(a, q), getattr(b, q)) < ROUNDING
-        scale = max(abs(b.extremes[q]["max"].value), abs(b.extremes[q]["min"].value))
+        scale = max(abs(b.extremes[q].max.value), abs(b.extremes[q].min.value))
         for kind in ("max", "min"):
-            assert abs(a.extremes[q][kind].value - b.extremes[q][kind].value) <= ROUNDING * scale
+            assert (
+                abs(a.extremes[q].of(kind).value - b.extremes[q].of(kind).value) <= ROUNDING * scale
+            )
 
 
 @pytest.mark.parametrize("name", list(DAMPINGS))
@@ -154,8 +156,8 @@ def test_damped_sweep_at_one_speed_has_the_damped_extremes() -> None:
     resp = convoy_response(BEAM, convoy, speed=20.0, modes=8, damping=damping)
     assert sw.damping == damping and sw.as_json()["damping"]["ratio"] == 0.02
     for q in Q:
-        scale = max(abs(resp.extremes[q]["max"].value), abs(resp.extremes[q]["min"].value))
+        scale = max(abs(resp.extremes[q].max.value), abs(resp.extremes[q].min.value))
         for kind in ("max", "min"):
             # Both are refined to the analytic extreme of the same function (1e-9 relative
             # is far above the refinement's rounding, far below the damping's effect).
-            assert abs(sw.extremes[q][kind][0] - resp.extremes[q][kind].value) < 1e-9 * scale
+            assert abs(sw.extremes[q].of(kind)[0] - resp.extremes[q].of(kind).value) < 1e-9 * scale

@@ -58,8 +58,8 @@ def test_coincident_axles_are_one_load() -> None:
     for q in Q:
         assert _rel(getattr(a, q), getattr(b, q)) < ROUNDING
         for kind in ("max", "min"):
-            ea, eb = a.extremes[q][kind], b.extremes[q][kind]
-            scale = max(abs(a.extremes[q]["max"].value), abs(a.extremes[q]["min"].value))
+            ea, eb = a.extremes[q].of(kind), b.extremes[q].of(kind)
+            scale = max(abs(a.extremes[q].max.value), abs(a.extremes[q].min.value))
             assert abs(ea.value - eb.value) <= ROUNDING * scale
 
 
@@ -71,7 +71,7 @@ def test_one_axle_is_the_paper_model(P: float, e: float, c: float, x: float | No
     for q in Q:
         np.testing.assert_array_equal(getattr(conv, q), getattr(single, q))
         for kind in ("max", "min"):
-            assert conv.extremes[q][kind] == single.extremes[q][kind]
+            assert conv.extremes[q].of(kind) == single.extremes[q].of(kind)
     assert conv.truncation_estimate == single.truncation_estimate
 
 
@@ -225,10 +225,10 @@ def test_two_lanes_cancel_torsion() -> None:
     r1 = convoy_response(BEAM, one, speed=25.0, t_after_exit=1.0)
     assert np.all(r2.v == 0.0) and np.all(r2.theta == 0.0)
     for kind in ("max", "min"):
-        assert r2.extremes["v"][kind].value == 0.0
-        assert r2.extremes["theta"][kind].value == 0.0
+        assert r2.extremes["v"].of(kind).value == 0.0
+        assert r2.extremes["theta"].of(kind).value == 0.0
     np.testing.assert_array_equal(r2.w, 2 * r1.w)
-    assert r2.extremes["w"]["max"].value == 2 * r1.extremes["w"]["max"].value
+    assert r2.extremes["w"].max.value == 2 * r1.extremes["w"].max.value
 
 
 def test_two_lanes_cancel_when_evaluated_separately() -> None:

@@ -68,7 +68,7 @@ def test_free_vibration_after_exit() -> None:
     r = moving_load_response(beam, load, t_after_exit=after)
     free = f.t > beam.span / load.speed
     for q in ("w", "v", "theta"):
-        scale = max(abs(r.extremes[q]["max"].value), abs(r.extremes[q]["min"].value))
+        scale = max(abs(r.extremes[q].max.value), abs(r.extremes[q].min.value))
         fq = getattr(f, q)[free]
         # Closed-form free phase on a ~1e-4 accurate FE history: 1 % of the range.
         rq = r.t > beam.span / load.speed

@@ -25,7 +25,7 @@ import pytest
 from ftvib.codegen import kernel
 from ftvib.forced.damping import Damping
 from ftvib.forced.response import moving_load_response
-from ftvib.forced.series import family_sum, modal_series
+from ftvib.forced.series import Family, family_sum, modal_series
 from ftvib.forced.speed_sweep import speed_sweep
 from ftvib.free.sine_modes import vertical_omegas
 from ftvib.model.beam import MovingLoad, paper_beam
@@ -45,7 +45,7 @@ def test_logarithmic_decrement_of_the_free_phase(zeta: float) -> None:
     t_e = beam.span / LOAD.speed
     t0 = t_e + np.array([0.1, 0.37, 0.8]) * T_D
     t = np.concatenate([t0, t0 + T_D, t0 + 5 * T_D])[None, :]
-    w = family_sum(series, "w", series.a_w[None, :], c, t)[0, 0]
+    w = family_sum(series, Family.VERTICAL, series.a_w[None, :], c, t)[0, 0]
     decrement = 2 * math.pi * zeta / math.sqrt(1 - zeta**2)
     # Exact for one mode at any phase; 1e-10 allows the rounding of the phase omega_D t.
     np.testing.assert_allclose(w[3:6] / w[:3], math.exp(-decrement), rtol=1e-10)

@@ -42,7 +42,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from ftvib.forced.response import moving_load_response
-from ftvib.forced.series import family_sum, modal_series
+from ftvib.forced.series import Family, family_sum, modal_series
 from ftvib.free.sine_modes import coupled_modes, vertical_omegas
 from ftvib.model.beam import MovingLoad, paper_beam
 from ftvib.model.units import KP
@@ -96,7 +96,7 @@ def test_resonant_amplification_is_48_over_pi_cubed() -> None:
     for modes in (1, 8, 32):
         for after in (0.0, 4 * 2 * math.pi / om1):
             r = moving_load_response(beam, MovingLoad(P, 0.0, c), modes=modes, t_after_exit=after)
-            amp = r.extremes["w"]["max"].value / w_static
+            amp = r.extremes["w"].max.value / w_static
             # Exact for every truncation (module docstring); 1e-12 is rounding.
             assert amp == pytest.approx(48 / math.pi**3, rel=1e-12)
 
@@ -128,9 +128,9 @@ def test_low_speed_tends_to_static() -> None:
         r = moving_load_response(beam, MovingLoad(P, e, c))
         err = np.array(
             [
-                r.extremes["w"]["max"].value / w_s - 1,
-                r.extremes["v"]["min"].value / v_s - 1,
-                r.extremes["theta"]["max"].value / th_s - 1,
+                r.extremes["w"].max.value / w_s - 1,
+                r.extremes["v"].min.value / v_s - 1,
+                r.extremes["theta"].max.value / th_s - 1,
             ]
         )
         alpha = math.pi * c / (om1 * beam.span)
@@ -153,8 +153,8 @@ def test_linear_in_P_and_e() -> None:
     np.testing.assert_allclose(scaled.v, -6 * base.v, rtol=1e-13, atol=1e-20)
     np.testing.assert_allclose(scaled.theta, -6 * base.theta, rtol=1e-13, atol=1e-20)
     # A negative factor swaps the extremes.
-    assert scaled.extremes["theta"]["min"].value == pytest.approx(
-        -6 * base.extremes["theta"]["max"].value, rel=1e-12
+    assert scaled.extremes["theta"].min.value == pytest.approx(
+        -6 * base.extremes["theta"].max.value, rel=1e-12
     )
 
 
@@ -176,7 +176,9 @@ def test_continuous_across_resonance() -> None:
     vals = []
     for c in (c_res * (1 - 1e-9), c_res, c_res * (1 + 1e-9)):
         r = moving_load_response(beam, MovingLoad(P, 1.0, c), t_after_exit=1.0, n_times=501)
-        vals.append([r.extremes[q][k].value for q in ("w", "v", "theta") for k in ("max", "min")])
+        vals.append(
+            [r.extremes[q].of(k).value for q in ("w", "v", "theta") for k in ("max", "min")]
+        )
     vals = np.array(vals)
     assert np.all(np.isfinite(vals))
     # A relative change of 1e-9 in speed changes the response by O(1e-9) (the stable form
@@ -192,7 +194,7 @@ def test_free_phase_continuous_at_exit() -> None:
     t_e = beam.span / c
     eps = 1e-9 * t_e
     t = np.array([[t_e - eps, t_e, t_e + eps]])
-    for fam, a in (("w", s.a_w), ("c", s.a_v), ("c", s.a_theta)):
+    for fam, a in ((Family.VERTICAL, s.a_w), (Family.COUPLED, s.a_v), (Family.COUPLED, s.a_theta)):
         for rate in (False, True):
             f = family_sum(s, fam, a[None], np.array([c]), t, rate=rate)[0, 0]
             scale = np.max(
@@ -212,9 +214,9 @@ def _printed_extremes(r) -> np.ndarray:
     """max w, min v, max theta: the columns of the paper's Table 1."""
     return np.array(
         [
-            r.extremes["w"]["max"].value,
-            r.extremes["v"]["min"].value,
-            r.extremes["theta"]["max"].value,
+            r.extremes["w"].max.value,
+            r.extremes["v"].min.value,
+            r.extremes["theta"].max.value,
         ]
     )
 
@@ -238,14 +240,14 @@ def test_mode_convergence() -> None:
     assert all(b < a / 2 for a, b in zip(errs, errs[1:], strict=False))
     assert errs[-1] < 1e-4
     est = ref.truncation_estimate
-    assert not est["warning"] and est["compared_modes"] == [32, 64]
+    assert not est.warning and est.compared_modes == (32, 64)
 
 
 def test_truncation_warning_with_one_mode() -> None:
     r = moving_load_response(paper_beam(), MovingLoad(P, 1.0, 20.0), modes=1)
     # N // 2 = 0 modes: the estimate is the whole response, far above 1 %.
-    assert r.truncation_estimate["warning"]
-    assert r.truncation_estimate["w"]["max"]["relative"] == pytest.approx(1.0)
+    assert r.truncation_estimate.warning
+    assert r.truncation_estimate.changes["w"].max.relative == pytest.approx(1.0)
 
 
 def test_extremes_do_not_depend_on_grid() -> None:
@@ -255,13 +257,15 @@ def test_extremes_do_not_depend_on_grid() -> None:
     b = moving_load_response(beam, load, n_times=6001, t_after_exit=1.5)
     for q in ("w", "v", "theta"):
         for k in ("max", "min"):
-            scale = abs(b.extremes[q]["max"].value) + abs(b.extremes[q]["min"].value)
+            scale = abs(b.extremes[q].max.value) + abs(b.extremes[q].min.value)
             # Refined on the analytic function; differences remain only where ripples of high
             # modes make several local extremes within ~1e-6 of each other.
-            assert a.extremes[q][k].value == pytest.approx(b.extremes[q][k].value, abs=1e-6 * scale)
+            assert a.extremes[q].of(k).value == pytest.approx(
+                b.extremes[q].of(k).value, abs=1e-6 * scale
+            )
             # and the refined extremes bound every sample
-        assert np.max(getattr(b, q)) <= b.extremes[q]["max"].value + 1e-15 * scale
-        assert np.min(getattr(b, q)) >= b.extremes[q]["min"].value - 1e-15 * scale
+        assert np.max(getattr(b, q)) <= b.extremes[q].max.value + 1e-15 * scale
+        assert np.min(getattr(b, q)) >= b.extremes[q].min.value - 1e-15 * scale
 
 
 def test_modal_equations_by_solve_ivp() -> None:

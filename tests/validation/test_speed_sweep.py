@@ -33,10 +33,10 @@ def test_static_reference_and_amplification() -> None:
     w_s = P * beam.span**3 / (48 * beam.E * beam.Jy)
     assert sw.static["w"]["value"] == pytest.approx(w_s, rel=1e-8)  # series, 2000 terms
     assert sw.static["v"]["value"] < 0 < sw.static["theta"]["value"]
-    np.testing.assert_allclose(sw.amplification["w"], sw.extremes["w"]["max"] / w_s, rtol=1e-8)
+    np.testing.assert_allclose(sw.amplification["w"], sw.extremes["w"].max / w_s, rtol=1e-8)
     # v is negative: its amplification uses min v.
     np.testing.assert_allclose(
-        sw.amplification["v"], sw.extremes["v"]["min"] / sw.static["v"]["value"], rtol=1e-14
+        sw.amplification["v"], sw.extremes["v"].min / sw.static["v"]["value"], rtol=1e-14
     )
 
 
@@ -62,11 +62,11 @@ def test_sweep_matches_single_responses() -> None:
     for i, c in enumerate(speeds):
         r = moving_load_response(beam, MovingLoad(P, 2.0, c), x=18.0, t_after_exit=1.0)
         for q in ("w", "v", "theta"):
-            scale = abs(r.extremes[q]["max"].value) + abs(r.extremes[q]["min"].value)
+            scale = abs(r.extremes[q].max.value) + abs(r.extremes[q].min.value)
             for k in ("max", "min"):
                 # Different grids: agreement to the ~1e-6 ripple level (test_response.py).
-                assert sw.extremes[q][k][i] == pytest.approx(
-                    r.extremes[q][k].value, abs=1e-6 * scale
+                assert sw.extremes[q].of(k)[i] == pytest.approx(
+                    r.extremes[q].of(k).value, abs=1e-6 * scale
                 )
 
 

@@ -41,9 +41,9 @@ def test_rows_match_single_responses() -> None:
         resp = moving_load_response(beam, MovingLoad(r.P_kp * KP, r.e, r.speed))
         # Same closed form, different time grids: the refined extremes agree to ~1e-6 of the
         # range (ripples of high modes, see test_response.py).
-        assert r.computed["w"] == pytest.approx(resp.extremes["w"]["max"].value, rel=1e-6)
-        assert r.computed["v"] == pytest.approx(resp.extremes["v"]["min"].value, rel=1e-6)
-        assert r.computed["theta"] == pytest.approx(resp.extremes["theta"]["max"].value, rel=1e-6)
+        assert r.computed["w"] == pytest.approx(resp.extremes["w"].max.value, rel=1e-6)
+        assert r.computed["v"] == pytest.approx(resp.extremes["v"].min.value, rel=1e-6)
+        assert r.computed["theta"] == pytest.approx(resp.extremes["theta"].max.value, rel=1e-6)
 
 
 def test_structure_of_the_table() -> None:
