@@ -13,13 +13,7 @@ time of each audit step and the number of findings.  Run with
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-
-import numpy as np
-from _results import write_result
+from _results import best_of, show, write_result
 
 from ftvib import paper_beam
 from ftvib.audit import run_audit
@@ -32,23 +26,13 @@ REPEAT_AUDIT = 2
 def time_baseline(repeat: int = REPEAT_BASELINE) -> float:
     """Best wall time of one Table 1 evaluation for a beam not seen before (no cache hit)."""
     beam = paper_beam()
-    best = float("inf")
-    for i in range(repeat):
-        b = beam.with_(E=beam.E * (1.0 + 1e-6 * (i + 1)))
-        t0 = time.perf_counter()
-        compute_table1(b)
-        best = min(best, time.perf_counter() - t0)
-    return best
+    fresh = (beam.with_(E=beam.E * (1.0 + 1e-6 * (i + 1))) for i in range(repeat))
+    return best_of(lambda: compute_table1(next(fresh)), repeat)[0]
 
 
 def time_audit(repeat: int = REPEAT_AUDIT) -> tuple[float, object]:
     """Best wall time of the whole audit, and the last report."""
-    best, report = float("inf"), None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        report = run_audit(paper_beam())
-        best = min(best, time.perf_counter() - t0)
-    return best, report
+    return best_of(lambda: run_audit(paper_beam()), repeat)
 
 
 def main() -> dict:
@@ -67,14 +51,9 @@ def main() -> dict:
         "step_seconds": report.seconds,
         "counts": {k: len(v) for k, v in doc.items()},
         "repeat": {"audit": REPEAT_AUDIT, "baseline": REPEAT_BASELINE},
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("audit", result)
-    return result
+    return write_result("audit", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())

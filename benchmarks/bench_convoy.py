@@ -18,13 +18,8 @@ Run with ``python benchmarks/bench_convoy.py``.
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-
 import numpy as np
-from _results import write_result
+from _results import best_time, show, write_result
 
 from ftvib import MovingLoad, paper_beam
 from ftvib.forced.response import moving_load_response
@@ -38,17 +33,6 @@ from ftvib.loads.speed_sweep import convoy_speed_sweep
 REPEAT = 5
 SPEED = 20.0
 SWEEP = np.linspace(5.0, 50.0, 100)
-
-
-def best_time(fn, repeat: int = REPEAT) -> float:
-    """Best wall time of ``repeat`` calls (after one untimed warm-up call)."""
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def convoys() -> dict[str, Convoy]:
@@ -72,10 +56,10 @@ def main() -> dict:
     """Run the benchmark and write ``benchmarks/results/convoy.json``."""
     beam = paper_beam()
     load = MovingLoad(P=145e3, e=1.0, speed=SPEED)
-    t_single = best_time(lambda: moving_load_response(beam, load))
+    t_single = best_time(lambda: moving_load_response(beam, load), REPEAT)
     runs = []
     for label, cv in convoys().items():
-        sec = best_time(lambda cv=cv: convoy_response(beam, cv, speed=SPEED))
+        sec = best_time(lambda cv=cv: convoy_response(beam, cv, speed=SPEED), REPEAT)
         runs.append(
             {
                 "convoy": label,
@@ -101,14 +85,9 @@ def main() -> dict:
         },
         "modes": DEFAULT_MODES,
         "repeat": REPEAT,
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("convoy", result)
-    return result
+    return write_result("convoy", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())

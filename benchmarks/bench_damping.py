@@ -15,14 +15,8 @@ Writes ``benchmarks/results/damping.json``.  Run with ``python benchmarks/bench_
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-from collections.abc import Callable
-
 import numpy as np
-from _results import write_result
+from _results import best_time, show, write_result
 
 from ftvib import paper_beam
 from ftvib.forced.damping import Damping
@@ -32,17 +26,6 @@ from ftvib.model.units import KP
 REPEAT = 3
 SWEEP = np.linspace(5.0, 100.0, 1000)
 RATIO = 0.02
-
-
-def best_time(fn: Callable[[], object], repeat: int = REPEAT) -> float:
-    """Best wall time of ``repeat`` calls (after one untimed warm-up call)."""
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def main() -> dict:
@@ -57,9 +40,9 @@ def main() -> dict:
         def run(d: Damping | None, after: float = after) -> object:
             return speed_sweep(beam, P, e, SWEEP, t_after_exit=after, damping=d)
 
-        undamped = best_time(lambda: run(None))
-        damped = best_time(lambda: run(damping))
-        with_rayleigh = best_time(lambda: run(rayleigh))
+        undamped = best_time(lambda: run(None), REPEAT)
+        damped = best_time(lambda: run(damping), REPEAT)
+        with_rayleigh = best_time(lambda: run(rayleigh), REPEAT)
         a0 = np.max(run(None).amplification["w"])  # type: ignore[attr-defined]
         a1 = np.max(run(damping).amplification["w"])  # type: ignore[attr-defined]
         result[label] = {
@@ -82,14 +65,8 @@ def main() -> dict:
         "modes_total": int(zc.size + zw.size),
         "max_ratio": float(max(zc.max(), zw.max())),
     }
-    result["machine"] = {
-        "python": platform.python_version(),
-        "cpus": os.cpu_count(),
-        "machine": platform.machine(),
-    }
-    write_result("damping", result)
-    return result
+    return write_result("damping", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())

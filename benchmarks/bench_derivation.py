@@ -16,13 +16,11 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
-import time
 
-from _results import write_result
+from _results import timed, write_result
 
 CODE = {
     "import_sympy": "import sympy",
@@ -36,9 +34,7 @@ CODE = {
 
 def _run(code: str, cache: str) -> float:
     env = dict(os.environ, FTVIB_CACHE_DIR=cache)
-    t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", code], env=env, check=True)
-    return time.perf_counter() - t0
+    return timed(lambda: subprocess.run([sys.executable, "-c", code], env=env, check=True))[1]
 
 
 def main() -> dict:
@@ -50,7 +46,6 @@ def main() -> dict:
         kernels_cold = _run(CODE["kernels"], cache)
         kernels_warm = _run(CODE["kernels"], cache)
     result = {
-        "machine": {"python": platform.python_version(), "cpus": os.cpu_count()},
         "seconds": {
             "baseline_import_sympy": round(baseline, 3),
             "derivation_cold": round(cold, 3),
@@ -66,7 +61,9 @@ def main() -> dict:
         "goals": {"derivation_cold_below_s": 20.0, "derivation_cached_below_s": 1.0},
         "met": {"cold": cold < 20.0, "cached": cached < 1.0},
     }
-    write_result("derivation", result)
+    write_result(
+        "derivation", result, timing="wall clock (time.perf_counter) of one fresh process each"
+    )
     print(json.dumps(result, indent=2))
     return result
 

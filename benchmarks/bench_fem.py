@@ -13,13 +13,8 @@ extremes at both resolutions.  Run with ``python benchmarks/bench_fem.py``.
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-
 import numpy as np
-from _results import write_result
+from _results import best_of, show, write_result
 
 from ftvib import MovingLoad, paper_beam
 from ftvib.checks.beam_fe import fem_response
@@ -33,11 +28,9 @@ def time_case(n_elements: int, steps: int, repeat: int = REPEAT) -> tuple[float,
     """Best wall time of ``repeat`` runs and the midspan extremes."""
     beam = paper_beam()
     load = MovingLoad(1500.0 * KP, 1.0, 20.0)
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        res = fem_response(beam, load, n_elements=n_elements, steps_per_pass=steps)
-        best = min(best, time.perf_counter() - t0)
+    best, res = best_of(
+        lambda: fem_response(beam, load, n_elements=n_elements, steps_per_pass=steps), repeat
+    )
     extremes = {
         "max_w": float(np.max(res.w)),
         "min_v": float(np.min(res.v)),
@@ -59,14 +52,9 @@ def main() -> dict:
         "runs": runs,
         "time_ratio": runs[1]["seconds"] / runs[0]["seconds"],
         "repeat": REPEAT,
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("fem", result)
-    return result
+    return write_result("fem", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())

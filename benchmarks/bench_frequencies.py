@@ -18,14 +18,10 @@ Run from the repository root: ``python benchmarks/bench_frequencies.py``.
 from __future__ import annotations
 
 import json
-import os
-import platform
 import sys
-import time
 
-import mpmath
 import numpy as np
-from _results import write_result
+from _results import best_of, write_result
 
 from ftvib.codegen import kernel
 from ftvib.free.determinant.roots import find_roots
@@ -33,16 +29,6 @@ from ftvib.free.sine_modes import beam_args
 from ftvib.model.beam import paper_beam
 
 SETS = 1_000_000
-
-
-def best_of(fn, repeats: int) -> tuple[float, object]:
-    """Smallest wall time of ``repeats`` calls of ``fn`` and its last result."""
-    best, out = float("inf"), None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def random_args(count: int) -> tuple[np.ndarray | float, ...]:
@@ -83,13 +69,6 @@ def main() -> int:
 
     result = {
         "description": __doc__.splitlines()[0],
-        "machine": {
-            "python": sys.version.split()[0],
-            "numpy": np.__version__,
-            "mpmath": mpmath.__version__,
-            "platform": platform.platform(),
-            "cpus": os.cpu_count(),
-        },
         "closed_form": {
             "parameter_sets": SETS,
             "seconds": t_cf,

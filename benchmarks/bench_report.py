@@ -22,7 +22,6 @@ times are not) and the load average before and after.  Run with
 from __future__ import annotations
 
 import os
-import platform
 import re
 import resource
 import subprocess
@@ -113,11 +112,13 @@ def main() -> dict:
         "cold_steps": _steps(cold_err),
         "warm_steps": _steps(warm_err),
         "recompute_steps": _steps(recompute_err),
-        "python": platform.python_version(),
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("report", result)
+    write_result(
+        "report",
+        result,
+        timing="wall clock (time.perf_counter) and CPU time (getrusage of the children: user + "
+        "system) of one fresh `ftvib report` process per run",
+    )
     return result
 
 

@@ -22,13 +22,8 @@ Writes ``benchmarks/results/response.json``.  Run with ``python benchmarks/bench
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-
 import numpy as np
-from _results import write_result
+from _results import best_time, show, timed, write_result
 from scipy.integrate import solve_ivp
 
 from ftvib import MovingLoad, paper_beam
@@ -44,17 +39,6 @@ IVP_TABLE_CASES = (0, 10)  # rows of Table 1 integrated with solve_ivp (20 and 1
 IVP_SWEEP_SPEEDS = (50.0, 100.0)
 
 
-def best_time(fn, repeat: int = REPEAT) -> float:
-    """Best wall time of ``repeat`` calls (after one untimed warm-up call)."""
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def ivp_case(beam, load: MovingLoad) -> tuple[float, float, float]:
     """solve_ivp of the modal equations for one load: (seconds, simulated s, rel. difference)."""
     s = modal_series(beam, DEFAULT_MODES, beam.span / 2)
@@ -67,11 +51,11 @@ def ivp_case(beam, load: MovingLoad) -> tuple[float, float, float]:
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
         return np.concatenate([y[M:], om * np.sin(k * load.speed * t) - om**2 * y[:M]])
 
-    t0 = time.perf_counter()
-    sol = solve_ivp(
-        rhs, (0.0, t_e), np.zeros(2 * M), t_eval=t_eval, method="DOP853", rtol=1e-8, atol=1e-12
+    sol, seconds = timed(
+        lambda: solve_ivp(
+            rhs, (0.0, t_e), np.zeros(2 * M), t_eval=t_eval, method="DOP853", rtol=1e-8, atol=1e-12
+        )
     )
-    seconds = time.perf_counter() - t0
     ref = moving_load_response(beam, load, n_times=t_eval.size)
     hist = {
         "w": load.P * s.a_w @ sol.y[: s.k_w.size],
@@ -88,7 +72,7 @@ def main() -> dict:
     """Run the benchmark and write ``benchmarks/results/response.json``."""
     beam = paper_beam()
     P = 1500.0 * KP
-    t_table = best_time(lambda: compute_table1(beam))
+    t_table = best_time(lambda: compute_table1(beam), REPEAT)
     t_sweep = best_time(lambda: speed_sweep(beam, P, 1.0, SWEEP), repeat=3)
 
     rows = printed_table1()
@@ -132,14 +116,9 @@ def main() -> dict:
         },
         "modes": DEFAULT_MODES,
         "repeat": REPEAT,
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("response", result)
-    return result
+    return write_result("response", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())

@@ -22,14 +22,8 @@ Writes ``benchmarks/results/vehicle.json``.  Run with ``python benchmarks/bench_
 
 from __future__ import annotations
 
-import json
-import os
-import platform
-import time
-
 import numpy as np
-import scipy
-from _results import write_result
+from _results import best_time, show, timed, write_result
 
 from ftvib import MovingLoad, paper_beam
 from ftvib.forced.response import moving_load_response
@@ -43,23 +37,6 @@ REPEAT = 5
 SPEED, ECC = 20.0, 1.0
 
 
-def best_time(fn, repeat: int = REPEAT) -> float:
-    """Best wall time of ``repeat`` calls after one untimed warm-up call."""
-    fn()
-    best = float("inf")
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
-def timed(fn):  # noqa: ANN001, ANN201
-    t0 = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - t0
-
-
 def limit_case(beam, N: int, rtol: float, method: str) -> dict:
     """One integration of the negligible-mass vehicle and its errors."""
     Mv = 1e-12 * beam.m * beam.span
@@ -69,13 +46,13 @@ def limit_case(beam, N: int, rtol: float, method: str) -> dict:
     )
     load = MovingLoad(P=veh.weight, e=ECC, speed=SPEED)
     cf = moving_load_response(beam, load, modes=N, n_times=resp.t.size)
-    t_cf = best_time(lambda: moving_load_response(beam, load, modes=N, n_times=resp.t.size))
+    t_cf = best_time(lambda: moving_load_response(beam, load, modes=N, n_times=resp.t.size), REPEAT)
     hist, ext = {}, {}
     for q in ("w", "v", "theta"):
         a, b = getattr(resp, q), getattr(cf, q)
         hist[q] = float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
-        kind = "max" if cf.extremes[q]["max"].value >= -cf.extremes[q]["min"].value else "min"
-        ext[q] = abs(resp.extremes[q][kind].value / cf.extremes[q][kind].value - 1)
+        kind = "max" if cf.extremes[q].max.value >= -cf.extremes[q].min.value else "min"
+        ext[q] = abs(resp.extremes[q].of(kind).value / cf.extremes[q].of(kind).value - 1)
     return {
         "method": method,
         "modes": N,
@@ -105,7 +82,8 @@ def main() -> dict:
         load = MovingLoad(P=truck.weight, e=truck.e, speed=SPEED)
         n_t = resp.t.size
         t_cf = best_time(
-            lambda N=N, ld=load, n_t=n_t: moving_load_response(beam, ld, modes=N, n_times=n_t)
+            lambda N=N, ld=load, n_t=n_t: moving_load_response(beam, ld, modes=N, n_times=n_t),
+            REPEAT,
         )
         realistic.append(
             {
@@ -114,9 +92,9 @@ def main() -> dict:
                 "closed_form_seconds": t_cf,
                 "ratio": seconds / t_cf,
                 "nfev": resp.solver["nfev"],
-                "max_w": resp.extremes["w"]["max"].value,
-                "min_v": resp.extremes["v"]["min"].value,
-                "max_theta": resp.extremes["theta"]["max"].value,
+                "max_w": resp.extremes["w"].max.value,
+                "min_v": resp.extremes["v"].min.value,
+                "max_theta": resp.extremes["theta"].max.value,
             }
         )
     ref = moving_load_response(beam, MovingLoad(1.0, ECC, SPEED), modes=32)
@@ -124,7 +102,7 @@ def main() -> dict:
     for N in MODES:
         r = moving_load_response(beam, MovingLoad(1.0, ECC, SPEED), modes=N)
         truncation[str(N)] = {
-            q: abs(r.extremes[q][k].value / ref.extremes[q][k].value - 1)
+            q: abs(r.extremes[q].of(k).value / ref.extremes[q].of(k).value - 1)
             for q, k in (("w", "max"), ("v", "min"), ("theta", "max"))
         }
     result = {
@@ -145,15 +123,9 @@ def main() -> dict:
         },
         "closed_form_truncation_vs_32": truncation,
         "repeat_closed_form": REPEAT,
-        "python": platform.python_version(),
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "machine": platform.machine(),
-        "cpu_count": os.cpu_count(),
     }
-    write_result("vehicle", result)
-    return result
+    return write_result("vehicle", result)
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    show(main())
