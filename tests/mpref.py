@@ -61,3 +61,21 @@ def mp_history(
             out["theta"].append(float(e * P * theta))
             out["v"].append(float(e * P * v))
     return out
+
+
+def damped_kernel_pairs(
+    family: str, Om: float, om: float, zeta: float, t: float, t_e: float
+) -> list[tuple[str, float, float]]:
+    """``(name, double, 30 digits)`` of the four ``duhamel_<family>*`` kernels at one point.
+
+    ``family`` is ``"damped"`` or ``"heavy"``; the free-vibration kernels are evaluated at
+    ``t_e + t`` (``t`` after the load left at ``t_e``).
+    """
+    out = []
+    for suffix, free in (("", False), ("_rate", False), ("_free", True), ("_free_rate", True)):
+        name = f"duhamel_{family}{suffix}"
+        args = (Om, om, zeta, t_e + t, t_e) if free else (Om, om, zeta, t)
+        with mpmath.workdps(30):
+            ref = float(kernel(name, "mpmath")(*(mpmath.mpf(float(v)) for v in args)))
+        out.append((name, float(kernel(name)(*args)), ref))
+    return out

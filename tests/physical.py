@@ -36,30 +36,30 @@ def log_uniform(lo: float, hi: float) -> st.SearchStrategy[float]:
     return st.floats(0.0, 1.0).map(lambda u: min(max(10 ** (a + (b - a) * u), lo), hi))
 
 
+#: Log-uniform ranges (m) of the dimensions of :func:`i_girders`: span, top flange width
+#: and thickness, bottom flange width and thickness, depth, web thickness.
+I_GIRDER_RANGES = (
+    (5.0, 150.0), (0.1, 1.5), (0.008, 0.08), (0.1, 1.5), (0.008, 0.08), (0.3, 4.0), (0.006, 0.04)
+)  # fmt: skip
+
+#: The same for :func:`u_girders`: span, flange width and thickness, web depth and thickness.
+U_GIRDER_RANGES = ((5.0, 60.0), (0.1, 1.0), (0.008, 0.05), (0.3, 3.0), (0.006, 0.04))
+
+
+def _dimensions(draw: st.DrawFn, ranges: tuple[tuple[float, float], ...]) -> list[float]:
+    return [draw(log_uniform(lo, hi)) for lo, hi in ranges]
+
+
 @st.composite
 def i_girders(draw: st.DrawFn) -> Beam:
     """A monosymmetric plate girder (``zM`` of either sign: the bigger flange is on top or below)."""
-    return monosymmetric_i(
-        draw(log_uniform(5.0, 150.0)),
-        draw(log_uniform(0.1, 1.5)),
-        draw(log_uniform(0.008, 0.08)),
-        draw(log_uniform(0.1, 1.5)),
-        draw(log_uniform(0.008, 0.08)),
-        draw(log_uniform(0.3, 4.0)),
-        draw(log_uniform(0.006, 0.04)),
-    )
+    return monosymmetric_i(*_dimensions(draw, I_GIRDER_RANGES))
 
 
 @st.composite
 def u_girders(draw: st.DrawFn) -> Beam:
     """A channel used as a U-girder."""
-    return channel(
-        draw(log_uniform(5.0, 60.0)),
-        draw(log_uniform(0.1, 1.0)),
-        draw(log_uniform(0.008, 0.05)),
-        draw(log_uniform(0.3, 3.0)),
-        draw(log_uniform(0.006, 0.04)),
-    )
+    return channel(*_dimensions(draw, U_GIRDER_RANGES))
 
 
 @st.composite

@@ -17,6 +17,23 @@ from __future__ import annotations
 from ftvib.crosssection import section_input, shapes
 from ftvib.model.beam import Beam
 
+#: The ``[beam]`` table of an input file with a ``[section]``: span and steel.
+BEAM_TOML = '[beam]\nspan = "30 m"\nE = "210 GPa"\nG = "81 GPa"\n'
+
+#: The plate girder of the input-file documentation (``ftvib.input.section``): dimensions.
+GIRDER_DIMENSIONS = {
+    "shape": "I",
+    "depth": "1860 mm",
+    "top_width": "400 mm",
+    "top_thickness": "25 mm",
+    "bottom_width": "700 mm",
+    "bottom_thickness": "35 mm",
+    "web_thickness": "14 mm",
+}
+
+#: That girder as a ``[section]`` table.
+GIRDER_TOML = "[section]\n" + "".join(f'{k} = "{v}"\n' for k, v in GIRDER_DIMENSIONS.items())
+
 #: Steel: E, G (Pa) and density (kg/m^3).
 E_STEEL = 210e9
 G_STEEL = 81e9

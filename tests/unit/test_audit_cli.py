@@ -12,11 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_tools import run
 
 import ftvib.audit
 from ftvib.audit.cases import LoadCases
 from ftvib.audit.findings import AuditReport, run_audit
-from ftvib.cli.main import main
 from ftvib.model.beam import Beam, paper_beam
 
 
@@ -32,20 +32,11 @@ def report() -> AuditReport:
     return run_audit(paper_beam(), model=synthetic, variants=False)
 
 
-def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 def test_json_shape(
     report: AuditReport, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     monkeypatch.setattr(ftvib.audit, "run_audit", lambda config: report)
-    code, out, err = run_main(capsys, "audit", "--json")
+    code, out, err = run(capsys, "audit", "--json")
     assert (code, err) == (0, "")
     doc = json.loads(out)
     assert list(doc) == ["consistency", "dependencies", "fits", "claims", "variants"]
@@ -79,7 +70,7 @@ def test_text_sections(
     report: AuditReport, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     monkeypatch.setattr(ftvib.audit, "run_audit", lambda config: report)
-    code, out, err = run_main(capsys, "audit")
+    code, out, err = run(capsys, "audit")
     assert (code, err) == (0, "")
     for heading in (
         "1. Internal consistency of Table 1",
@@ -94,6 +85,6 @@ def test_text_sections(
 
 
 def test_bad_config_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "audit", "--config", str(tmp_path / "missing.toml"))
+    code, out, err = run(capsys, "audit", "--config", str(tmp_path / "missing.toml"))
     assert code == 2 and out == ""
     assert err.startswith("ftvib: error: ") and err.count("\n") == 1

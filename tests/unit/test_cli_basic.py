@@ -16,20 +16,11 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_tools import run
 
 import ftvib.cli.cache as cache_command
-from ftvib.cli.main import main
 from ftvib.input.config import default_config_text, load_config
 from ftvib.model.beam import paper_beam
-
-
-def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:  # argparse errors and --help exit via SystemExit
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def run_subprocess(
@@ -50,7 +41,7 @@ def run_subprocess(
 
 
 def test_config_show_prints_default(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "config", "--show")
+    code, out, err = run(capsys, "config", "--show")
     assert (code, err) == (0, "")
     assert out == default_config_text()
 
@@ -69,7 +60,7 @@ def test_config_show_to_file_reproduces_beam(tmp_path: Path) -> None:
 def test_config_check_text(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = tmp_path / "b.toml"
     path.write_text(default_config_text(), encoding="utf-8")
-    code, out, err = run_main(capsys, "config", "--check", str(path))
+    code, out, err = run(capsys, "config", "--check", str(path))
     assert (code, err) == (0, "")
     rows = {line.split()[0]: line for line in out.splitlines() if line.strip()}
     assert "2.1e+10 kp/m^2" in rows["E"] and "Pa" in rows["E"]
@@ -80,7 +71,7 @@ def test_config_check_text(capsys: pytest.CaptureFixture[str], tmp_path: Path) -
 def test_config_check_json(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = tmp_path / "b.toml"
     path.write_text(default_config_text(), encoding="utf-8")
-    code, out, err = run_main(capsys, "config", "--check", str(path), "--json")
+    code, out, err = run(capsys, "config", "--check", str(path), "--json")
     assert (code, err) == (0, "")
     data = json.loads(out)
     assert data["beam_si"] == paper_beam().as_dict()
@@ -89,7 +80,7 @@ def test_config_check_json(capsys: pytest.CaptureFixture[str], tmp_path: Path) -
 
 
 def test_config_needs_an_action(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "config")
+    code, out, err = run(capsys, "config")
     assert code == 2 and out == "" and len(err.splitlines()) == 1
 
 
@@ -97,7 +88,7 @@ def test_config_needs_an_action(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_cache_path(capsys: pytest.CaptureFixture[str], ftvib_cache_dir: Path) -> None:
-    code, out, err = run_main(capsys, "cache", "path")
+    code, out, err = run(capsys, "cache", "path")
     assert (code, out, err) == (0, f"{ftvib_cache_dir}\n", "")
 
 
@@ -109,11 +100,11 @@ def test_cache_clear(
     (root / "kernels" / "a.py").write_text("x = 1\n")
     (root / "b.json").write_text("{}\n")
     monkeypatch.setenv("FTVIB_CACHE_DIR", str(root))
-    code, out, err = run_main(capsys, "cache", "clear")
+    code, out, err = run(capsys, "cache", "clear")
     assert (code, err) == (0, "")
     assert out == f"removed 2 files from {root}\n"
     assert not root.exists()
-    code, out, err = run_main(capsys, "cache", "clear")
+    code, out, err = run(capsys, "cache", "clear")
     assert code == 0 and out.startswith("removed 0 files") and "did not exist" in out
 
 
@@ -139,7 +130,7 @@ def test_cache_clear_refuses_root_and_home(
     monkeypatch.setattr(cache_command, "clear_cache", must_not_delete)
     target = "/" if where == "/" else str(Path.home())
     monkeypatch.setenv("FTVIB_CACHE_DIR", target)
-    code, out, err = run_main(capsys, "cache", "clear")
+    code, out, err = run(capsys, "cache", "clear")
     assert code == 2 and out == ""
     assert err.startswith("ftvib: error: FTVIB_CACHE_DIR: refusing")
     assert Path(target).exists()
@@ -182,7 +173,7 @@ def check_one_line_error(code: int, out: str, err: str, field: str) -> None:
 def test_bad_file_in_process(capsys: pytest.CaptureFixture[str], tmp_path: Path, kind: str) -> None:
     path = tmp_path / f"{kind}.toml"
     path.write_bytes(BAD_FILES[kind])
-    check_one_line_error(*run_main(capsys, "config", "--check", str(path)), EXPECTED_FIELD[kind])
+    check_one_line_error(*run(capsys, "config", "--check", str(path)), EXPECTED_FIELD[kind])
 
 
 @pytest.mark.parametrize("kind", ["malformed", "binary", "bare-number", "negative"])

@@ -16,6 +16,7 @@ import pytest
 from cli_tools import run
 
 BASE = ["response", "--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"]
+SWEEP = ["speed-sweep", "--load", "1500 kp", "--eccentricity", "1 m"]
 EXTREME_KEYS = [
     "max",
     "min",
@@ -71,19 +72,7 @@ def test_table1_json_shape(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_speed_sweep_json(capsys: pytest.CaptureFixture[str]) -> None:
-    argv = [
-        "speed-sweep",
-        "--load",
-        "1500 kp",
-        "--eccentricity",
-        "1 m",
-        "--from",
-        "5 m/s",
-        "--to",
-        "100 m/s",
-        "--steps",
-        "20",
-    ]
+    argv = [*SWEEP, "--from", "5 m/s", "--to", "100 m/s", "--steps", "20"]
     code, out, err = run(capsys, *argv, "--json")
     assert (code, err) == (0, "")
     data = json.loads(out)
@@ -130,17 +119,7 @@ def test_bare_number_names_the_unit(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_speed_sweep_bad_range(capsys: pytest.CaptureFixture[str]) -> None:
-    argv = [
-        "speed-sweep",
-        "--load",
-        "1500 kp",
-        "--eccentricity",
-        "1 m",
-        "--from",
-        "50 m/s",
-        "--to",
-        "10 m/s",
-    ]
+    argv = [*SWEEP, "--from", "50 m/s", "--to", "10 m/s"]
     code, out, err = run(capsys, *argv)
     assert code == 2 and out == "" and err.startswith("ftvib: error: --to: ")
     code, out, err = run(capsys, *argv[:-4], "--from", "5 m/s", "--to", "10 m/s", "--steps", "1")

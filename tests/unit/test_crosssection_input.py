@@ -18,9 +18,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_tools import run
+from sections import BEAM_TOML, GIRDER_TOML
 
 import ftvib.checks.section_fe as fe_check
-from ftvib.cli.main import main
 from ftvib.crosssection import ExtraMass, Plate, shapes, thin_walled_properties
 from ftvib.crosssection.mass import frequency_shift, mass_properties
 from ftvib.free.sine_modes import coupled_modes
@@ -28,16 +29,7 @@ from ftvib.input.config import parse_config
 from ftvib.model.beam import paper_beam
 from ftvib.model.errors import InputError
 
-BEAM = '[beam]\nspan = "30 m"\nE = "210 GPa"\nG = "81 GPa"\n'
-GIRDER = """[section]
-shape = "I"
-depth = "1860 mm"
-top_width = "400 mm"
-top_thickness = "25 mm"
-bottom_width = "700 mm"
-bottom_thickness = "35 mm"
-web_thickness = "14 mm"
-"""
+BEAM, GIRDER = BEAM_TOML, GIRDER_TOML
 
 
 def tee_plates(split: bool) -> list[Plate]:
@@ -230,15 +222,6 @@ def test_frequency_shift_without_offset_is_the_model() -> None:
 # ------------------------------------------------------------------ CLI
 
 
-def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 @pytest.fixture
 def girder_file(tmp_path: Path) -> Path:
     path = tmp_path / "girder.toml"
@@ -250,10 +233,10 @@ def girder_file(tmp_path: Path) -> Path:
 
 
 def test_cli_section_text_and_json(capsys: pytest.CaptureFixture[str], girder_file: Path) -> None:
-    code, out, err = run_main(capsys, "section", "--config", str(girder_file))
+    code, out, err = run(capsys, "section", "--config", str(girder_file))
     assert (code, err) == (0, "")
     assert "zM" in out and "above S" in out and "warning: the mass centre" in out
-    code, out, err = run_main(capsys, "section", "--config", str(girder_file), "--json")
+    code, out, err = run(capsys, "section", "--config", str(girder_file), "--json")
     assert (code, err) == (0, "")
     doc = json.loads(out)
     assert doc["shape"] == "I" and doc["check"] is None
@@ -262,7 +245,7 @@ def test_cli_section_text_and_json(capsys: pytest.CaptureFixture[str], girder_fi
 
 
 def test_cli_section_without_table(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "section")
+    code, out, err = run(capsys, "section")
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and "no [section] table" in err
 
@@ -270,7 +253,7 @@ def test_cli_section_without_table(capsys: pytest.CaptureFixture[str]) -> None:
 def test_cli_section_bad_table(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = tmp_path / "bad.toml"
     path.write_text(BEAM + GIRDER.replace('"14 mm"', '"0 mm"'), encoding="utf-8")
-    code, out, err = run_main(capsys, "section", "--config", str(path))
+    code, out, err = run(capsys, "section", "--config", str(path))
     assert code == 2 and out == ""
     assert err == "ftvib: error: section.web_thickness: must be positive\n"
 
@@ -279,14 +262,14 @@ def test_cli_check_without_sectionproperties(
     capsys: pytest.CaptureFixture[str], girder_file: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setattr(fe_check, "available", lambda: False)
-    code, out, err = run_main(capsys, "section", "--config", str(girder_file), "--check")
+    code, out, err = run(capsys, "section", "--config", str(girder_file), "--check")
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and "pip install ftvib[sections]" in err
 
 
 def test_cli_check(capsys: pytest.CaptureFixture[str], girder_file: Path) -> None:
     pytest.importorskip("sectionproperties")
-    code, out, err = run_main(capsys, "section", "--config", str(girder_file), "--check", "--json")
+    code, out, err = run(capsys, "section", "--config", str(girder_file), "--check", "--json")
     assert (code, err) == (0, "")
     check = json.loads(out)["check"]
     assert [c["name"] for c in check] == list(fe_check.QUANTITIES)

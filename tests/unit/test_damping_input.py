@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cli_tools import run
 
-from ftvib.cli.main import main
 from ftvib.forced.damping import Damping
 from ftvib.input.config import parse_config
 from ftvib.input.damping import damping_option, parse_damping
@@ -139,15 +139,6 @@ def test_config_table_reaches_the_config() -> None:
     assert err.value.field == "damping.ratio"
 
 
-def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 BASE = ["response", "--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"]
 SWEEP = ["speed-sweep", "--load", "1500 kp", "--eccentricity", "1 m", "--from", "10 m/s"]
 
@@ -157,17 +148,17 @@ def test_cli_damping_from_config_and_override(
 ) -> None:
     cfg = tmp_path / "damped.toml"
     cfg.write_text(CONFIG_HEAD + "\n[damping]\nratio = 0.05\n")
-    code, out, err = _run(capsys, *BASE, "--modes", "8", "--config", str(cfg), "--json")
+    code, out, err = run(capsys, *BASE, "--modes", "8", "--config", str(cfg), "--json")
     assert (code, err) == (0, "")
     from_config = json.loads(out)
     assert from_config["damping"] == {"model": "modal", "ratio": 0.05}
-    code, out, _ = _run(capsys, *BASE, "--modes", "8", "--config", str(cfg), "--damping", "0")
+    code, out, _ = run(capsys, *BASE, "--modes", "8", "--config", str(cfg), "--damping", "0")
     assert code == 0 and "undamped" in out
-    code, out, _ = _run(capsys, *BASE, "--modes", "8", "--json")
+    code, out, _ = run(capsys, *BASE, "--modes", "8", "--json")
     undamped = json.loads(out)
     assert undamped["damping"] == {"model": "undamped"}
     assert from_config["w"]["max"] < undamped["w"]["max"]
-    code, out, err = _run(
+    code, out, err = run(
         capsys,
         *SWEEP,
         "--to",
@@ -189,7 +180,7 @@ def test_cli_bad_damping_exits_2_with_one_line(
     capsys: pytest.CaptureFixture[str], value: str
 ) -> None:
     for argv in (BASE, [*SWEEP, "--to", "40 m/s"]):
-        code, out, err = _run(capsys, *argv, "--damping", value)
+        code, out, err = run(capsys, *argv, "--damping", value)
         assert code == 2 and out == ""
         assert err.count("\n") == 1 and err.startswith("ftvib: error: --damping:"), err
 
@@ -197,6 +188,6 @@ def test_cli_bad_damping_exits_2_with_one_line(
 def test_cli_bad_config_table_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     cfg = tmp_path / "bad.toml"
     cfg.write_text(CONFIG_HEAD + '\n[damping]\nrayleigh = "0.02"\n')
-    code, out, err = _run(capsys, *BASE, "--config", str(cfg))
+    code, out, err = run(capsys, *BASE, "--config", str(cfg))
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("ftvib: error: damping.rayleigh:"), err

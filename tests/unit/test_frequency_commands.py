@@ -16,24 +16,15 @@ from pathlib import Path
 
 import mpmath
 import pytest
+from cli_tools import run
 
-from ftvib.cli.main import main
 from ftvib.input.config import beam_to_toml
 from ftvib.model.beam import paper_beam
 from ftvib.model.units import KP
 
 
-def run_main(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(argv))
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 def test_frequencies_json_shape(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "frequencies", "--count", "7", "--digits", "25", "--json")
+    code, out, err = run(capsys, "frequencies", "--count", "7", "--digits", "25", "--json")
     assert (code, err) == (0, "")
     data = json.loads(out)
     assert list(data) == ["vertical", "coupled"]
@@ -55,7 +46,7 @@ def test_frequencies_json_shape(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_frequencies_text_has_units(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "frequencies", "--count", "3")
+    code, out, err = run(capsys, "frequencies", "--count", "3")
     assert (code, err) == (0, "")
     assert "omega [rad/s]" in out and "f [Hz]" in out and "Z/Psi [m/rad]" in out
     assert "6.29948666186972628086248151396" in out  # 30 digits by default
@@ -63,8 +54,8 @@ def test_frequencies_text_has_units(capsys: pytest.CaptureFixture[str]) -> None:
 
 def test_determinant_method_matches_closed_form(capsys: pytest.CaptureFixture[str]) -> None:
     args = ("frequencies", "--count", "4", "--digits", "20", "--json")
-    _, out_cf, _ = run_main(capsys, *args)
-    code, out_det, err = run_main(capsys, *args, "--method", "determinant")
+    _, out_cf, _ = run(capsys, *args)
+    code, out_det, err = run(capsys, *args, "--method", "determinant")
     assert (code, err) == (0, "")
     cf, det = json.loads(out_cf), json.loads(out_det)
     assert det["vertical"] == cf["vertical"]
@@ -87,9 +78,7 @@ def test_zero_zM_closed_form_json_has_null_ratio(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     path = _zero_zM_config(tmp_path)
-    code, out, err = run_main(
-        capsys, "frequencies", "--config", str(path), "--json", "--count", "4"
-    )
+    code, out, err = run(capsys, "frequencies", "--config", str(path), "--json", "--count", "4")
     assert (code, err) == (0, "")
     coupled = json.loads(out)["coupled"]
     for c in coupled:
@@ -101,9 +90,7 @@ def test_zero_zM_closed_form_json_has_null_ratio(
 
 def test_zero_zM_determinant_refused(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = _zero_zM_config(tmp_path)
-    code, out, err = run_main(
-        capsys, "frequencies", "--config", str(path), "--method", "determinant"
-    )
+    code, out, err = run(capsys, "frequencies", "--config", str(path), "--method", "determinant")
     assert (code, out) == (2, "")
     assert err.startswith("ftvib: error: beam.zM: ") and err.count("\n") == 1
 
@@ -139,7 +126,7 @@ def test_zero_zM_determinant_refused(capsys: pytest.CaptureFixture[str], tmp_pat
 def test_bad_input_exits_2_with_one_line(
     capsys: pytest.CaptureFixture[str], argv: list[str], field: str
 ) -> None:
-    code, out, err = run_main(capsys, *argv)
+    code, out, err = run(capsys, *argv)
     assert (code, out) == (2, "")
     assert err.startswith(f"ftvib: error: {field}: "), err
     assert err.count("\n") == 1 and "Traceback" not in err
@@ -147,7 +134,7 @@ def test_bad_input_exits_2_with_one_line(
 
 def test_sweep_json_and_csv(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = tmp_path / "m.csv"
-    code, out, err = run_main(
+    code, out, err = run(
         capsys, "sweep", "--parameter", "m", "--from", "2000 kp*s^2/m^2",
         "--to", "2740 kp*s^2/m^2", "--steps", "5", "--json", "--csv", str(path),
     )  # fmt: skip
@@ -166,7 +153,7 @@ def test_sweep_json_and_csv(capsys: pytest.CaptureFixture[str], tmp_path: Path) 
 
 
 def test_sweep_default_range_text(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run_main(capsys, "sweep", "--parameter", "Jz", "--steps", "3")
+    code, out, err = run(capsys, "sweep", "--parameter", "Jz", "--steps", "3")
     assert (code, err) == (0, "")
     assert "Jz [m^4]" in out and "omega_sigma_1 [rad/s]" in out
     assert "0.827" in out and "3.308" in out  # 0.5x and 2x the basic 1.654 m^4

@@ -24,21 +24,19 @@ run builds the whole report).
 from __future__ import annotations
 
 import argparse
-import contextlib
-import io
 import os
 import subprocess
 import sys
-import warnings
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from cli_tools import run_captured
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from physical import examples
 
-from ftvib.cli.main import build_parser, main
+from ftvib.cli.main import build_parser
 from ftvib.input.config import default_config_text
 
 #: A cheap valid invocation of each command (fuzzed options are appended: the last wins).
@@ -156,29 +154,9 @@ OPTIONS = options()
 
 def run(argv: list[str], cache: Path | None = None) -> tuple[int, str, str, list]:
     """``main(argv)`` in-process: exit status, stdout, stderr, warnings raised."""
-    out, err = io.StringIO(), io.StringIO()
-    old = os.environ.get("FTVIB_CACHE_DIR")
-    if cache is not None:
-        os.environ["FTVIB_CACHE_DIR"] = str(cache)
-    try:
-        with (
-            contextlib.redirect_stdout(out),
-            contextlib.redirect_stderr(err),
-            warnings.catch_warnings(record=True) as caught,
-        ):
-            warnings.simplefilter("always")
-            try:
-                code = main(argv)
-            except SystemExit as exc:
-                code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
-    finally:
-        if cache is not None:
-            if old is None:
-                os.environ.pop("FTVIB_CACHE_DIR", None)
-            else:
-                os.environ["FTVIB_CACHE_DIR"] = old
+    code, out, err, caught = run_captured(argv, cache)
     ours = [w for w in caught if issubclass(w.category, (RuntimeWarning, UserWarning))]
-    return code, out.getvalue(), err.getvalue(), ours
+    return code, out, err, ours
 
 
 def check(argv: list[str], tmp_cache: Path) -> int:

@@ -13,19 +13,13 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from physical import examples
+from sections import BEAM_TOML, GIRDER_DIMENSIONS
 
 from ftvib.input.config import parse_config
 from ftvib.model.errors import InputError
 
-BEAM = '[beam]\nspan = "30 m"\nE = "210 GPa"\nG = "81 GPa"\n'
-KEYS = {
-    "depth": "1860 mm",
-    "top_width": "400 mm",
-    "top_thickness": "25 mm",
-    "bottom_width": "700 mm",
-    "bottom_thickness": "35 mm",
-    "web_thickness": "14 mm",
-}
+BEAM = BEAM_TOML
+KEYS = {k: v for k, v in GIRDER_DIMENSIONS.items() if k != "shape"}
 hostile = st.one_of(
     st.sampled_from(['"0 m"', '"-1 m"', '"1e308 m"', '"1e-300 m"', '"nan m"', '"1 kg"', "3",
                      "true", '["1 m"]', "{a = 1}", '"m"', '""', '"1e4 km"']),

@@ -21,9 +21,7 @@ is what is tested) and use a private cache folder.
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
-import io
 import os
 import stat
 from collections.abc import Callable
@@ -31,10 +29,10 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
+from cli_tools import run_captured
 
 from ftvib import cache as store
 from ftvib.cache import atomic_write_bytes, atomic_write_text
-from ftvib.cli.main import main
 from ftvib.codegen import cache as kcache
 from ftvib.codegen import kernel, kernel_path
 from ftvib.derivation import results
@@ -94,10 +92,17 @@ def test_new_file_has_the_usual_mode(tmp_path: Path) -> None:
 
 
 def run(argv: list[str]) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = main(argv)
-    return code, out.getvalue(), err.getvalue()
+    """Exit status, stdout and stderr of ``ftvib *argv`` in this process."""
+    return run_captured(argv)[:3]
+
+
+def run_cold(argv: list[str]) -> tuple[int, str, str]:
+    """:func:`run` with the in-memory kernel table emptied before and after (cold kernels)."""
+    kernel.cache_clear()
+    try:
+        return run(argv)
+    finally:
+        kernel.cache_clear()
 
 
 CSV_COMMANDS = [
@@ -213,12 +218,8 @@ def test_full_disk_while_caching_names_the_file(
 ) -> None:
     """A cache that cannot be written is an environment error: one line naming the file
     (the first write of a cold cache is the derivation's JSON)."""
-    kernel.cache_clear()
     monkeypatch.setattr(store.os, "replace", fail_replace(OSError(28, "No space left on device")))
-    try:
-        code, out, err = run(["frequencies", "--count", "1"])
-    finally:
-        kernel.cache_clear()
+    code, out, err = run_cold(["frequencies", "--count", "1"])
     assert code == 2 and out == "" and len(err.splitlines()) == 1
     assert err.startswith(f"ftvib: error: {tmp_path / 'derivation'}") and "No space left" in err
 
@@ -326,11 +327,7 @@ def test_cache_folder_that_is_a_file(
     blocker = tmp_path / "a-file"
     blocker.write_text("not a folder")
     monkeypatch.setenv("FTVIB_CACHE_DIR", str(blocker))
-    kernel.cache_clear()
-    try:
-        code, out, err = run(["frequencies", "--count", "1"])
-    finally:
-        kernel.cache_clear()
+    code, out, err = run_cold(["frequencies", "--count", "1"])
     assert code == 2 and out == "" and len(err.splitlines()) == 1
     assert err.startswith(f"ftvib: error: {blocker}") and "Not a directory" in err
     assert blocker.read_text() == "not a folder"

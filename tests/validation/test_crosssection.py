@@ -30,6 +30,7 @@ from __future__ import annotations
 import math
 
 import pytest
+from sections import BEAM_TOML, GIRDER_TOML
 
 from ftvib.crosssection import closed_form, section_input, shapes, thin_walled_properties
 from ftvib.crosssection.plates import SectionProperties
@@ -136,20 +137,7 @@ def test_doubly_symmetric_i_has_zM_exactly_zero() -> None:
 
 def test_section_gives_the_same_frequencies_as_the_numbers_in_beam() -> None:
     """A [section] table and [beam] with its computed numbers (repr, exact) are one beam."""
-    section = """
-[beam]
-span = "30 m"
-E = "210 GPa"
-G = "81 GPa"
-[section]
-shape = "I"
-depth = "1860 mm"
-top_width = "400 mm"
-top_thickness = "25 mm"
-bottom_width = "700 mm"
-bottom_thickness = "35 mm"
-web_thickness = "14 mm"
-"""
+    section = BEAM_TOML + GIRDER_TOML
     from_section = parse_config(section, "section.toml")
     fields = from_section.section.fields()
     si = {"Jy": "m^4", "Jz": "m^4", "Jd": "m^4", "CM": "m^6", "zM": "m", "m": "kg/m"}

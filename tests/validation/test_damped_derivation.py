@@ -21,6 +21,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
+from mpref import damped_kernel_pairs
 
 from ftvib.codegen import kernel
 from ftvib.derivation import damped, forced
@@ -123,14 +124,6 @@ def test_numpy_and_mpmath_kernels_agree() -> None:
     for _ in range(20):
         Om, om = rng.uniform(0.1, 20.0, 2)
         z, tt, te = rng.uniform(1e-4, 0.9), rng.uniform(0.0, 10.0), rng.uniform(0.0, 5.0)
-        for name, args in (
-            ("duhamel_damped", (Om, om, z, tt)),
-            ("duhamel_damped_rate", (Om, om, z, tt)),
-            ("duhamel_damped_free", (Om, om, z, te + tt, te)),
-            ("duhamel_damped_free_rate", (Om, om, z, te + tt, te)),
-        ):
-            a = float(kernel(name)(*args))
-            with mp.workdps(30):
-                b = float(kernel(name, "mpmath")(*(mp.mpf(float(v)) for v in args)))
+        for name, a, b in damped_kernel_pairs("damped", Om, om, z, tt, te):
             # Same expression in double and 30-digit arithmetic, arguments of order 10.
             assert a == pytest.approx(b, rel=1e-11, abs=1e-12), name

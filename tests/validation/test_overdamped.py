@@ -26,6 +26,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
+from mpref import damped_kernel_pairs
 from sympy.codegen.cfunctions import expm1
 
 from ftvib.codegen import kernel
@@ -164,15 +165,7 @@ def test_numpy_and_mpmath_kernels_agree_across_regimes() -> None:
     for z in (0.6, 1.0, 1.0 + 1e-9, 2.5, 40.0):
         Om, om = rng.uniform(0.1, 20.0, 2)
         tt, te = rng.uniform(0.0, 10.0), rng.uniform(0.0, 5.0)
-        for name, args in (
-            ("duhamel_heavy", (Om, om, z, tt)),
-            ("duhamel_heavy_rate", (Om, om, z, tt)),
-            ("duhamel_heavy_free", (Om, om, z, te + tt, te)),
-            ("duhamel_heavy_free_rate", (Om, om, z, te + tt, te)),
-        ):
-            a = float(kernel(name)(*args))
-            with mp.workdps(30):
-                b = float(kernel(name, "mpmath")(*(mp.mpf(float(v)) for v in args)))
+        for name, a, b in damped_kernel_pairs("heavy", Om, om, z, tt, te):
             # Same expression in double and 30-digit arithmetic, arguments of order 10.
             assert a == pytest.approx(b, rel=1e-11, abs=1e-12), (name, z)
 
