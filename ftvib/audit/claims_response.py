@@ -13,7 +13,9 @@ itself shows, where it bears on the statement.
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,11 +123,24 @@ def _prepare(
     return ctx.model, beam, scope.cases(ctx.table)
 
 
-def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    ready = _prepare(ctx, scope)
-    if isinstance(ready, Outcome):
-        return ready
-    model, beam, cases = ready
+Check = Callable[[ClaimContext, TableModel, Beam, LoadCases], Outcome]
+
+
+def _on_model(check: Check) -> Callable[[ClaimContext, ResponseScope], Outcome]:
+    """The claim ``check(ctx, model, beam, cases)`` on the scope, or why it cannot be checked."""
+
+    @functools.wraps(check)
+    def claim(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
+        ready = _prepare(ctx, scope)
+        if isinstance(ready, Outcome):
+            return ready
+        return check(ctx, *ready)
+
+    return claim
+
+
+@_on_model
+def _linear_in_P(ctx: ClaimContext, model: TableModel, beam: Beam, cases: LoadCases) -> Outcome:
     base, double = model(beam, cases), model(beam, cases.scaled(P=2.0))
     dev = {
         c: _ratio(np.max(np.abs(double[c] - 2.0 * base[c])), np.max(np.abs(2.0 * base[c])))
@@ -139,11 +154,8 @@ def _linear_in_P(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     return Outcome(holds, text + " (relative); all three are nonzero" * nonzero)
 
 
-def _e_coupled_only(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    ready = _prepare(ctx, scope)
-    if isinstance(ready, Outcome):
-        return ready
-    model, beam, cases = ready
+@_on_model
+def _e_coupled_only(ctx: ClaimContext, model: TableModel, beam: Beam, cases: LoadCases) -> Outcome:
     base, double = model(beam, cases), model(beam, cases.scaled(e=2.0))
     rel = {c: _ratio(np.max(np.abs(double[c] - base[c])), np.max(np.abs(base[c]))) for c in COLUMNS}
     holds = rel["w"] < LINEAR_TOL and rel["v"] > CONSIDERABLE and rel["theta"] > CONSIDERABLE
@@ -168,11 +180,8 @@ def _printed_decreases(table: PrintedTable) -> list[str]:
     return out
 
 
-def _speed_increases(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    ready = _prepare(ctx, scope)
-    if isinstance(ready, Outcome):
-        return ready
-    model, beam, cases = ready
+@_on_model
+def _speed_increases(ctx: ClaimContext, model: TableModel, beam: Beam, cases: LoadCases) -> Outcome:
     out = model(beam, cases)
     falls = []
     for (P, e), _ in _groups(cases).items():
@@ -216,11 +225,8 @@ def _positions_differ(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     return Outcome(same == 0, text)
 
 
-def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    ready = _prepare(ctx, scope)
-    if isinstance(ready, Outcome):
-        return ready
-    model, beam, cases = ready
+@_on_model
+def _worst_case(ctx: ClaimContext, model: TableModel, beam: Beam, cases: LoadCases) -> Outcome:
     out = model(beam, cases)
     heavy, large = float(np.max(cases.P)), float(np.max(cases.e))
     speeds = cases.speed[cases.P == heavy]
@@ -247,11 +253,10 @@ def _worst_case(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
     return Outcome(holds, text)
 
 
-def _speed_considerable(ctx: ClaimContext, scope: ResponseScope) -> Outcome:
-    ready = _prepare(ctx, scope)
-    if isinstance(ready, Outcome):
-        return ready
-    model, beam, cases = ready
+@_on_model
+def _speed_considerable(
+    ctx: ClaimContext, model: TableModel, beam: Beam, cases: LoadCases
+) -> Outcome:
     out = model(beam, cases)
     parts, holds = [], True
     for (P, e), _ in _groups(cases).items():

@@ -68,6 +68,11 @@ def _speeds(P: float, e: float, speeds: Sequence[float], symbols: Sequence[tuple
     )
 
 
+def _eccentricities(P: float, speed: float) -> tuple[Curve, ...]:
+    """The curves of ``e = 1 m`` (continuous) and ``e = 2 m`` (dashed) of Figs. 10, 11."""
+    return tuple(Curve(P, e, speed, s, sym) for e, (s, sym) in zip((1.0, 2.0), _TWO, strict=True))
+
+
 _FIVE = (
     ("solid", "\u2014"),
     ("long dashes", "\u2014 \u2014 \u2014"),
@@ -132,19 +137,13 @@ def paper_figure_cases() -> dict[int, FigureCase]:
             "Dynamic influence lines of the beam's midspan deformations v and theta for "
             "P = 50000 kp, v = 10 m/s and e = 1.00 m (continuous line), 2.00 m (dashed line)",
             vt,
-            tuple(
-                Curve(50000.0, e, 10.0, s, sym)
-                for e, (s, sym) in zip((1.0, 2.0), _TWO, strict=True)
-            ),
+            _eccentricities(50000.0, 10.0),
         ),
         FigureCase(
             11,
             "As in Fig. 10 for v = 25 m/s",
             vt,
-            tuple(
-                Curve(50000.0, e, 25.0, s, sym)
-                for e, (s, sym) in zip((1.0, 2.0), _TWO, strict=True)
-            ),
+            _eccentricities(50000.0, 25.0),
         ),
         FigureCase(
             12,

@@ -177,12 +177,9 @@ class Change:
 
     Attributes
     ----------
-    absolute : float
-        ``extreme(N) - extreme(N // 2)`` (m or rad).
-    relative : float
-        ``|absolute|`` over the quantity's peak with ``N`` modes (0 if that is 0).
-    warning : bool
-        ``relative > tolerance``.
+    absolute, relative, warning : float, float, bool
+        ``extreme(N) - extreme(N // 2)`` (m or rad); ``|absolute|`` over the quantity's
+        peak with ``N`` modes (0 if that is 0); ``relative > tolerance``.
     """
 
     absolute: float
@@ -227,16 +224,7 @@ def damping_summary(damping: Damping | None) -> dict:
     return {"model": "modal", **damping.as_dict()}
 
 
-_SUMMARY_ORDER = (
-    "max",
-    "min",
-    "t_at_max",
-    "x_load_at_max",
-    "phase_at_max",
-    "t_at_min",
-    "x_load_at_min",
-    "phase_at_min",
-)
+_SUMMARY_ORDER = (*KINDS, *(f"{p}_at_{k}" for k in KINDS for p in ("t", "x_load", "phase")))
 
 
 def check_times(n_times: object, field: str = "n_times") -> int | None:
