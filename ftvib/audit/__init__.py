@@ -9,7 +9,7 @@ other way round: nothing is tuned to the paper):
 2. :mod:`~ftvib.audit.dependencies`: the inputs each column depends on, from the free
    symbols of the derived expressions, confirmed by perturbation.
 3. :mod:`~ftvib.audit.fits`: each column against each single input it depends on, fitted
-   by least squares (:mod:`~ftvib.audit.minimise`, no SciPy).
+   by least squares (:mod:`~ftvib.audit.minimise`).
 4. :mod:`~ftvib.audit.claims` (and :mod:`~ftvib.audit.claims_response`): the statements
    of Sec. 3.1, 3.2 and the Conclusions with verdicts and evidence, over several ranges
    (:mod:`~ftvib.audit.freqstudy`).

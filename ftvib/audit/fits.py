@@ -9,7 +9,7 @@ residual
     S(p) = \\sum_i \\left(\\frac{f_i(p) - y_i}{y_i}\\right)^2
 
 over the printed entries is found by a grid scan in ``ln p`` over ``[p_0/F, p_0 F]``
-(:data:`FIT_FACTOR`) refined by golden-section search (:mod:`ftvib.audit.minimise`).
+(:data:`FIT_FACTOR`) refined by SciPy's bounded Brent method (:mod:`ftvib.audit.minimise`).
 Relative residuals weigh the light and the heavy load alike.
 
 Uncertainty from the rounding of the printed digits: each ``y_i`` is known to ``+-h_i``
@@ -46,7 +46,7 @@ FIT_FACTOR = 10.0
 #: Grid points of the scan in ``ln p`` (step ``2 ln(FIT_FACTOR) / (GRID - 1)``).
 GRID = 33
 
-#: Tolerance of the golden-section refinement in ``ln p``.
+#: Tolerance of the refinement in ``ln p``.
 LOG_TOL = 1e-5
 
 #: Relative step in ``ln p`` of the finite-difference Jacobian.

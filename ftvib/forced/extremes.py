@@ -10,7 +10,10 @@ derivative changes sign) and found by the Illinois variant of regula falsi (Dowe
 value is the maximum.  When the probing reaches an end of the time window first, the extreme
 is on the boundary and the end point is kept.
 
-Everything is vectorised over rows (loads) and candidates.  The results are named records:
+Everything is vectorised over rows (loads) and candidates.  :func:`minimise_bracketed` is the
+package's one minimiser of a scalar function on an interval (SciPy's bounded Brent method),
+for the refinements that are not time histories (static influence lines, the vehicle's
+dense output, the audit's fits).  The results are named records:
 :class:`Extrema` (the refined maxima and minima of the rows) and :class:`Pair` (a maximum
 and a minimum of any kind, e.g. one :class:`ftvib.forced.response.Extreme` each).
 """
@@ -22,6 +25,7 @@ from dataclasses import dataclass
 from typing import Generic, TypeVar
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
 #: Number of grid local maxima (per row) refined as candidates for the global maximum.
 N_CANDIDATES = 3
@@ -92,6 +96,30 @@ class Extrema:
     def peak(self) -> np.ndarray:
         """Largest magnitude per row, ``max(|max|, |min|)``."""
         return np.maximum(np.abs(self.max), np.abs(self.min))
+
+
+def minimise_bracketed(
+    f: Callable[[float], float], lo: float, hi: float, xatol: float
+) -> tuple[float, float]:
+    """Minimum of ``f`` on ``[lo, hi]`` by :func:`scipy.optimize.minimize_scalar` (bounded).
+
+    Parameters
+    ----------
+    f : callable
+        Objective of one float.
+    lo, hi : float
+        The bracket, ``lo < hi``.
+    xatol : float
+        Absolute tolerance in ``x``.
+
+    Returns
+    -------
+    (x, f(x))
+        The minimiser found and its value (the caller compares it with its grid point:
+        Brent's method may end at a local minimum if ``f`` is not unimodal on the bracket).
+    """
+    res = minimize_scalar(f, bounds=(lo, hi), method="bounded", options={"xatol": xatol})
+    return float(res.x), float(res.fun)
 
 
 def join_extrema(parts: list[Extrema]) -> Extrema:

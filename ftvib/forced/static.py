@@ -28,14 +28,13 @@ import math
 import numpy as np
 
 from ftvib.codegen import kernel
+from ftvib.forced.extremes import minimise_bracketed
 from ftvib.forced.series import check_section
 from ftvib.free.sine_modes import beam_args, vertical_omegas
 from ftvib.model.beam import Beam
 
 #: Default number of sine terms of the static series.
 STATIC_TERMS = 2000
-
-_GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 
 
 def _coefficients(
@@ -105,7 +104,8 @@ def static_extremes(
     """The largest static response at section ``x`` over all load positions.
 
     For each quantity the signed extreme of largest magnitude of the static influence line
-    (sampled at ``n_positions`` load positions, then refined by golden-section search).
+    (sampled at ``n_positions`` load positions, then refined by
+    :func:`ftvib.forced.extremes.minimise_bracketed` between the best sample's neighbours).
 
     Returns
     -------
@@ -116,30 +116,22 @@ def static_extremes(
     k, cw, cv, ct = _coefficients(beam, n_terms)
     coef = np.stack([cw * P, cv * e * P, ct * e * P]) * np.sin(k * xs)  # (3, n)
 
-    def line(a: np.ndarray) -> np.ndarray:  # a: (3, K) -> (3, K)
-        return np.einsum("qn,qkn->qk", coef, np.sin(a[..., None] * k))
-
     grid = np.linspace(0.0, beam.span, n_positions)
     vals = coef @ np.sin(np.multiply.outer(k, grid))
     i = np.argmax(np.abs(vals), axis=1)
-    sign = np.sign(vals[np.arange(3), i])
-    sign[sign == 0] = 1.0
     h = beam.span / (n_positions - 1)
-    lo = np.clip(grid[i] - h, 0.0, beam.span)
-    hi = np.clip(grid[i] + h, 0.0, beam.span)
-    for _ in range(80):  # golden section: bracket shrinks by 0.618 per step
-        x1 = hi - _GOLDEN * (hi - lo)
-        x2 = lo + _GOLDEN * (hi - lo)
-        f = sign[:, None] * line(np.stack([x1, x2], axis=1))
-        left = f[:, 0] >= f[:, 1]
-        hi = np.where(left, x2, hi)
-        lo = np.where(left, lo, x1)
-    best = 0.5 * (lo + hi)
-    val = line(best[:, None])[:, 0]
     out = {}
     for j, q in enumerate(("w", "v", "theta")):
-        if abs(val[j]) < abs(vals[j, i[j]]):  # keep the grid point if refinement lost
+        sign = 1.0 if vals[j, i[j]] >= 0 else -1.0
+        lo = max(grid[i[j]] - h, 0.0)
+        hi = min(grid[i[j]] + h, beam.span)
+
+        def downhill(a: float, j: int = j, sign: float = sign) -> float:
+            return -sign * float(coef[j] @ np.sin(a * k))
+
+        x_best, f_best = minimise_bracketed(downhill, float(lo), float(hi), 1e-10 * beam.span)
+        if abs(f_best) < abs(vals[j, i[j]]):  # keep the grid point if refinement lost
             out[q] = {"value": float(vals[j, i[j]]), "x_load": float(grid[i[j]])}
         else:
-            out[q] = {"value": float(val[j]), "x_load": float(best[j])}
+            out[q] = {"value": -sign * f_best, "x_load": x_best}
     return out

@@ -14,7 +14,7 @@ Tolerances: ``rtol`` as given, ``atol`` times a per-component scale (the static 
 the family's first mode to the vehicle's weight, :meth:`CoupledSystem.scales`), so the
 absolute tolerance is a fraction of the response and independent of the units and of the
 size of the vehicle.  Histories come from the integrator's dense output; extremes are
-located on the grid and refined on the dense output (:func:`scipy.optimize.minimize_scalar`).
+located on the grid and refined on the dense output (:func:`ftvib.forced.extremes.minimise_bracketed`).
 
 Paper's equations: the beam part is the modal expansion of Eq. (17), whose modal equations
 (18) are driven by the contact force instead of the constant ``P`` (frequencies of Eq. 7,
@@ -40,10 +40,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.optimize import minimize_scalar
 
 from ftvib.forced.damping import Damping
-from ftvib.forced.extremes import Pair
+from ftvib.forced.extremes import Pair, minimise_bracketed
 from ftvib.forced.response import Extreme, check_after_exit, check_times, extremes_record, peak
 from ftvib.forced.series import check_modes, check_section
 from ftvib.model.beam import Beam
@@ -364,15 +363,14 @@ def _extremes(
         best_t, best = float(t[i]), float(values[i])
         lo, hi = t[max(i - 1, sel[0])], t[min(i + 1, sel[-1])]
         if hi > lo:
-            res = minimize_scalar(
-                lambda tt, sign=sign: -sign * float(dense(np.array([tt]))[q][0]),
-                bounds=(float(lo), float(hi)),
-                method="bounded",
-                options={"xatol": 1e-9 * max(t_e, 1.0)},
-            )
-            cand = -sign * float(res.fun)
+
+            def downhill(tt: float, sign: float = sign) -> float:
+                return -sign * float(dense(np.array([tt]))[q][0])
+
+            t_ref, f_ref = minimise_bracketed(downhill, float(lo), float(hi), 1e-9 * max(t_e, 1.0))
+            cand = -sign * f_ref
             if sign * cand > sign * best:
-                best_t, best = float(res.x), cand
+                best_t, best = t_ref, cand
         out[kind] = Extreme(
             value=best,
             t=best_t,

@@ -1,8 +1,8 @@
 """Unit tests of the single-input fits (:mod:`ftvib.audit.fits`, :mod:`ftvib.audit.minimise`).
 
-Coverage: golden-section search finds a known minimum; on a synthetic moving-force model
-(quasi-static deflection times the dynamic factor ``1 / (1 - alpha^2)``, regression-free:
-the model is defined here) a table computed with ``m`` changed by 30 % and rounded like
+Coverage: the scan and refinement find the global one of two known minima; on a synthetic
+moving-force model (quasi-static deflection times the dynamic factor ``1 / (1 - alpha^2)``,
+regression-free: the model is defined here) a table computed with ``m`` changed by 30 % and rounded like
 Table 1 leads the fit of ``w`` to ``m`` and its true value, explained to the rounding level
 and standing out; a uniformly scaled table is explained by no frequency-changing input;
 inputs the synthetic ``w`` contains only as ``E Jy`` are reported as equivalent and told
@@ -19,7 +19,7 @@ import pytest
 from ftvib.audit.cases import LoadCases, at_cases, cases_of
 from ftvib.audit.explain import column_verdicts, numeral, one_digit_edits
 from ftvib.audit.fits import fit_columns, fit_parameter
-from ftvib.audit.minimise import golden_section
+from ftvib.audit.minimise import scan_then_refine
 from ftvib.model.beam import Beam, paper_beam
 from ftvib.model.units import KP
 from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, load_table1
@@ -45,10 +45,19 @@ def rounded_table(beam: Beam) -> PrintedTable:
     return t
 
 
-def test_golden_section_finds_minimum() -> None:
-    x, fx = golden_section(lambda s: (s - 0.3) ** 2 + 1.0, -2.0, 2.0, tol=1e-8)
-    assert x == pytest.approx(0.3, abs=1e-7)
-    assert fx == pytest.approx(1.0)
+def test_scan_then_refine_finds_the_global_minimum() -> None:
+    """The scan picks the deeper of two minima (x = 0.3, not -1.2); the refinement then
+    finds it to its tolerance; a minimum at the end of the grid is flagged."""
+
+    def f(s: float) -> float:
+        return min((s - 0.3) ** 2 + 1.0, 2.0 * (s + 1.2) ** 2 + 1.5)
+
+    grid = np.linspace(-2.0, 2.0, 17)
+    x, fx, at_bound = scan_then_refine(np.array([f(s) for s in grid]), grid, f, tol=1e-8)
+    assert x == pytest.approx(0.3, abs=1e-7) and fx == pytest.approx(1.0)
+    assert not at_bound
+    g = np.linspace(0.5, 2.0, 7)
+    assert scan_then_refine(np.array([f(s) for s in g]), g, f)[2]
 
 
 def test_fit_recovers_changed_mass() -> None:

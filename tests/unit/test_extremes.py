@@ -1,8 +1,9 @@
-"""Unit tests of :func:`ftvib.forced.extremes.refine` on functions with known extremes.
+"""Unit tests of :mod:`ftvib.forced.extremes` on functions with known extremes.
 
-Coverage: an interior maximum and minimum found to rounding from a coarse grid; the result
-does not depend on the grid; boundary extremes are kept at the end of the window; a
-constant row; several rows at once.
+Coverage: :func:`refine` finds an interior maximum and minimum to rounding from a coarse
+grid; the result does not depend on the grid; boundary extremes are kept at the end of the
+window; a constant row; several rows at once.  The 1-D minimiser finds a known minimum;
+the records (:class:`Pair`, :class:`Extrema`) name their fields and join batches.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ftvib.forced.extremes import refine
+from ftvib.forced.extremes import Extrema, Pair, join_extrema, minimise_bracketed, refine
 
 OM = np.array([1.0, 1.7, 2.9])
 AMP = np.array([1.0, 0.3, 0.1])
@@ -59,3 +60,23 @@ def test_constant_row() -> None:
     assert res.max[0] == 0.0 and res.min[0] == 0.0
     # Ties go to the earliest time.
     assert res.t_max[0] == 0.0 and res.t_min[0] == 0.0
+
+
+def test_minimise_bracketed_finds_a_known_minimum() -> None:
+    """The one 1-D minimiser: ``cos`` on [2, 4] has its minimum -1 at pi."""
+    x, fx = minimise_bracketed(np.cos, 2.0, 4.0, xatol=1e-10)
+    assert abs(x - np.pi) < 1e-8 and fx == pytest.approx(-1.0, abs=1e-15)
+
+
+def test_pair_and_joined_extrema() -> None:
+    """``Pair.of`` names the sense (and refuses any other name); batches join row-wise."""
+    pair = Pair(max=3.0, min=-1.0)
+    assert pair.of("max") == 3.0 and pair.of("min") == -1.0
+    assert list(pair.items()) == [("max", 3.0), ("min", -1.0)]
+    with pytest.raises(KeyError):
+        pair.of("t_max")
+    a = Extrema(np.array([1.0]), np.array([0.1]), np.array([-2.0]), np.array([0.2]))
+    b = Extrema(np.array([3.0]), np.array([0.3]), np.array([-1.0]), np.array([0.4]))
+    joined = join_extrema([a, b])
+    np.testing.assert_array_equal(joined.t_min, [0.2, 0.4])
+    np.testing.assert_array_equal(joined.peak(), [2.0, 3.0])
