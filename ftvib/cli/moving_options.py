@@ -199,8 +199,8 @@ def print_extremes(resp: Any, position: str) -> None:
     print(f"{'':16}{'extreme':>11}{'t [s]':>11}{position:>12}  phase    {'change N/2->N':>14}")
     for q, u in UNITS.items():
         for kind in ("max", "min"):
-            ex = resp.extremes[q][kind]
-            rel = resp.truncation_estimate[q][kind]["relative"]
+            ex = resp.extremes[q].of(kind)
+            rel = resp.truncation_estimate.changes[q].of(kind).relative
             label = f"{kind} {q} [{u}]"
             print(
                 f"{label:<16}{ex.value:>11.5g}{ex.t:>11.5g}{ex.x_load:>12.5g}  {ex.phase:<8} {rel:>14.2e}"
@@ -209,10 +209,10 @@ def print_extremes(resp: Any, position: str) -> None:
 
 def warn_truncation(resp: Any) -> None:
     """The stderr warning when the change from ``N/2`` to ``N`` modes exceeds the tolerance."""
-    if resp.truncation_estimate["warning"]:
+    if resp.truncation_estimate.warning:
         sys.stderr.write(
             f"ftvib: warning: the change from {resp.modes // 2} to {resp.modes} modes exceeds "
-            f"{resp.truncation_estimate['tolerance']:.0%} for some extreme; increase --modes\n"
+            f"{resp.truncation_estimate.tolerance:.0%} for some extreme; increase --modes\n"
         )
 
 
@@ -231,8 +231,8 @@ def sweep_csv(path: str, sw: Any, field: str) -> None:
     for q, u in UNITS.items():
         amp = sw.amplification[q]
         cols += [
-            sw.extremes[q]["max"],
-            sw.extremes[q]["min"],
+            sw.extremes[q].max,
+            sw.extremes[q].min,
             amp if amp is not None else np.full(sw.speeds.size, "", dtype=object),
         ]
         head += [f"max_{q}_{u}", f"min_{q}_{u}", f"amplification_{q}"]
