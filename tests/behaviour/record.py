@@ -13,7 +13,7 @@ This is a regression record of the code's own outputs, not a validation: a chang
 output on purpose (a fixed bug, a new report section) changes its hash, and the record is
 taken again.  SHA-256 digests inside the outputs (the derivation's cache key hashes its
 source files) and names of the package's modules (a moved module is not a change of
-behaviour) are masked.  It takes about two minutes on two cores (two cold reports).
+behaviour) are masked, and so is the checkout's location (outputs name the example files).  It takes about two minutes on two cores (two cold reports).
 """
 
 from __future__ import annotations
@@ -82,6 +82,8 @@ _MODULE = re.compile(rb"\bftvib(?:[./][A-Za-z_][A-Za-z0-9_]*)+(?:\.py)?")
 
 
 def _digest(data: bytes) -> str:
+    # The checkout's location appears in outputs that name an example input file.
+    data = data.replace(str(ROOT).encode(), b"<checkout>")
     data = _MODULE.sub(b"<module>", _SHA256.sub(b"<sha256>", data))
     return hashlib.sha256(data).hexdigest()
 
