@@ -145,8 +145,6 @@ def build_report(
     check_out_dir(out)
     config = load_config(config_path)
     built = build_context(config, say, formats=formats)
-    for module in built.missing:
-        say(f"warning: {module} is missing; its section says so")
     for failure in built.failures:
         say(f"warning: section {failure}")
     if failures is not None:

@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     N = modes(args.modes)
     beam = beam_from_args(args)
     cases = printed_table1()
-    cost.check_histories(beam, [min(c.speed for c in cases)], N, 0.0, histories=len(cases))
+    cost.check_histories(beam, [float(cases.speed.min())], N, 0.0, histories=len(cases))
     rows = compute_table1(beam, modes=N)
     summary = {"rows": [r.as_json() for r in rows]}
     if args.json:

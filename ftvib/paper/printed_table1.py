@@ -50,6 +50,8 @@ class PrintedTable:
         is missing or illegible.
     half_units : dict of str to ndarray
         Half a unit of the last printed digit of each entry (NaN where missing).
+    texts : dict of str to tuple of str
+        Each entry exactly as printed (``""`` where missing), for showing it verbatim.
     """
 
     P_kp: np.ndarray
@@ -57,6 +59,7 @@ class PrintedTable:
     speed: np.ndarray
     values: dict[str, np.ndarray]
     half_units: dict[str, np.ndarray]
+    texts: dict[str, tuple[str, ...]]
 
     def __len__(self) -> int:
         return int(self.P_kp.size)
@@ -70,10 +73,13 @@ class PrintedTable:
         return np.isfinite(self.values[column])
 
     def with_values(self, column: str, values: np.ndarray) -> PrintedTable:
-        """A copy with one column replaced (the half-units are kept)."""
+        """A copy with one column replaced (the half-units are kept; the replaced column's
+        texts become the new values' ``repr``, as they were not printed)."""
         new = dict(self.values)
         new[column] = np.asarray(values, dtype=float)
-        return PrintedTable(self.P_kp, self.e, self.speed, new, dict(self.half_units))
+        texts = dict(self.texts)
+        texts[column] = tuple(repr(float(v)) if np.isfinite(v) else "" for v in new[column])
+        return PrintedTable(self.P_kp, self.e, self.speed, new, dict(self.half_units), texts)
 
 
 def parse_table(text: str, source: str = "table") -> PrintedTable:
@@ -93,6 +99,7 @@ def parse_table(text: str, source: str = "table") -> PrintedTable:
     P, e, speed = [], [], []
     values: dict[str, list[float]] = {c: [] for c in COLUMNS}
     halves: dict[str, list[float]] = {c: [] for c in COLUMNS}
+    texts: dict[str, list[str]] = {c: [] for c in COLUMNS}
     for number, rec in enumerate(reader, start=1):
         try:
             P.append(float(rec["P_kp"]))
@@ -102,6 +109,7 @@ def parse_table(text: str, source: str = "table") -> PrintedTable:
                 cell = (rec[key] or "").strip()
                 values[col].append(float(cell) if cell else float("nan"))
                 halves[col].append(_half_unit(cell) if cell else float("nan"))
+                texts[col].append(cell)
         except ValueError as exc:
             raise InputError(source, f"row {number}: {exc}") from None
     return PrintedTable(
@@ -110,6 +118,7 @@ def parse_table(text: str, source: str = "table") -> PrintedTable:
         speed=np.array(speed),
         values={c: np.array(v) for c, v in values.items()},
         half_units={c: np.array(h) for c, h in halves.items()},
+        texts={c: tuple(t) for c, t in texts.items()},
     )
 
 

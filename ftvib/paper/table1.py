@@ -18,11 +18,7 @@ damping section).
 
 from __future__ import annotations
 
-import csv
-import io
 from dataclasses import dataclass
-from functools import lru_cache
-from importlib import resources
 
 import numpy as np
 
@@ -30,21 +26,10 @@ from ftvib.forced.response import auto_times, batch_extremes, time_grid
 from ftvib.forced.series import DEFAULT_MODES, check_modes, modal_series
 from ftvib.model.beam import Beam, paper_beam
 from ftvib.model.units import KP
+from ftvib.paper.printed_table1 import PrintedTable, load_table1
 
 #: The printed column of each quantity: which extreme the paper tabulates.
 COLUMNS = {"w": "max", "v": "min", "theta": "max"}
-
-
-@dataclass(frozen=True)
-class PrintedRow:
-    """One printed row of Table 1 (the paper's units: kp, m, m/s, m, m, rad)."""
-
-    P_kp: float
-    e: float
-    speed: float
-    w: float
-    v: float
-    theta: float | None
 
 
 @dataclass(frozen=True)
@@ -59,6 +44,8 @@ class Table1Row:
         ``{"w": max w, "v": min v, "theta": max theta}`` at midspan (m, m, rad).
     paper : dict
         The printed values (``theta`` is ``None`` where the print is illegible).
+    printed : dict
+        The same, exactly as printed (decimal strings, ``None`` where illegible).
     deviation : dict
         ``(computed - paper) / |paper|``, ``None`` where there is no printed value.
     x_load : dict
@@ -72,6 +59,7 @@ class Table1Row:
     speed: float
     computed: dict[str, float]
     paper: dict[str, float | None]
+    printed: dict[str, str | None]
     deviation: dict[str, float | None]
     x_load: dict[str, float]
     modes: int
@@ -88,25 +76,9 @@ class Table1Row:
         }
 
 
-@lru_cache(maxsize=1)
-def printed_table1() -> tuple[PrintedRow, ...]:
-    """The 18 printed rows, read from the package data ``data/table1.csv``."""
-    text = resources.files("ftvib").joinpath("data/table1.csv").read_text(encoding="utf-8")
-    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
-    rows = []
-    for rec in csv.DictReader(io.StringIO("\n".join(lines))):
-        theta = rec["theta_rad"].strip()
-        rows.append(
-            PrintedRow(
-                P_kp=float(rec["P_kp"]),
-                e=float(rec["e_m"]),
-                speed=float(rec["speed_m_s"]),
-                w=float(rec["w_m"]),
-                v=float(rec["v_m"]),
-                theta=float(theta) if theta else None,
-            )
-        )
-    return tuple(rows)
+def printed_table1() -> PrintedTable:
+    """The printed Table 1 (the package's one reader, :func:`ftvib.paper.printed_table1.load_table1`)."""
+    return load_table1()
 
 
 def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[Table1Row]:
@@ -127,29 +99,32 @@ def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[T
     beam = paper_beam() if beam is None else beam
     N = DEFAULT_MODES if modes is None else check_modes(modes)
     printed = printed_table1()
-    P = np.array([r.P_kp * KP for r in printed])
-    e = np.array([r.e for r in printed])
-    c = np.array([r.speed for r in printed])
+    P = printed.P_kp * KP
+    e = np.asarray(printed.e, dtype=float)
+    c = np.asarray(printed.speed, dtype=float)
     series = modal_series(beam, N, 0.5 * beam.span)
     n_pass = auto_times(series, float(beam.span / c.min()))
     t = time_grid(beam.span, c, n_pass, 0.0)
     ext = batch_extremes(series, P, e, c, t, [N])[N]
     rows = []
-    for i, r in enumerate(printed):
-        computed, where, paper, dev = {}, {}, {}, {}
+    for i in range(len(printed)):
+        computed, where, paper, text, dev = {}, {}, {}, {}, {}
         for q, kind in COLUMNS.items():
             computed[q] = float(ext[q].values().of(kind)[i])
             where[q] = float(c[i] * ext[q].time(kind)[i])
-            paper[q] = getattr(r, q)
+            shown = printed.present(q)[i]
+            paper[q] = float(printed.values[q][i]) if shown else None
+            text[q] = printed.texts[q][i] if shown else None
             p = paper[q]
             dev[q] = None if p is None else (computed[q] - p) / abs(p)
         rows.append(
             Table1Row(
-                P_kp=r.P_kp,
-                e=r.e,
-                speed=r.speed,
+                P_kp=float(printed.P_kp[i]),
+                e=float(printed.e[i]),
+                speed=float(printed.speed[i]),
                 computed=computed,
                 paper=paper,
+                printed=text,
                 deviation=dev,
                 x_load=where,
                 modes=N,

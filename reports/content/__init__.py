@@ -52,7 +52,6 @@ class BuiltReport:
     """A report context and what could not be computed in this build."""
 
     context: dict[str, Any]
-    missing: list[str]
     data: ReportData
     #: ``"section: error"`` for every section that failed.
     failures: list[str] = field(default_factory=list)
@@ -141,7 +140,6 @@ def build_context(
         store.store_section(config, name, built[name])
     sections = [built[n] for n in names]
     figures = [f for s in sections for f in s.figures]
-    missing = sorted({m for s in sections for m in s.missing})
     context = {
         "title": config.title,
         "authors_note": (
@@ -157,7 +155,7 @@ def build_context(
         "appendix": appendix.build(data),
     }
     failures = [f"{s.id}: {f}" for s in sections for f in s.failures]
-    return BuiltReport(context=context, missing=missing, data=data, failures=failures)
+    return BuiltReport(context=context, data=data, failures=failures)
 
 
 def _abstract(sections: list[Section]) -> Text:

@@ -12,15 +12,15 @@ from __future__ import annotations
 
 from typing import Any
 
+from ftvib.audit import AuditReport, run_audit
+from ftvib.paper.table1 import compute_table1
 from ftvib.reports.content.base import (
     ReportData,
     Section,
     mixed_text,
     note_text,
-    optional_module,
     percent,
     sci,
-    unavailable,
     unit_text,
 )
 from ftvib.reports.content.forced import SCALE, table1_cells
@@ -33,13 +33,10 @@ TITLE = "Audit of the paper"
 COLUMN_NAMES = {"w": "max $w$", "v": "min $v$", "theta": "max $\\vartheta$"}
 
 
-def audit_report(data: ReportData) -> Any | None:
-    """:func:`ftvib.audit.run_audit` for the input (memoised), or None if not in this build."""
-    mod = optional_module("ftvib.audit")
-    if mod is None or optional_module("ftvib.forced.response") is None:
-        return None
-    return data.step(
-        "audit: Table 1 consistency, fits, claims, variants", lambda: mod.run_audit(data.config)
+def audit_report(data: ReportData) -> AuditReport:
+    """:func:`ftvib.audit.run_audit` for the input (memoised)."""
+    return data.step(  # type: ignore[no-any-return]
+        "audit: Table 1 consistency, fits, claims, variants", lambda: run_audit(data.config)
     )
 
 
@@ -239,10 +236,7 @@ def _reconciliation(sec: Section, data: ReportData, rep: Any) -> None:
 
 
 def _reconciled_table1(sec: Section, data: ReportData, beam: Any) -> None:
-    mod = optional_module("ftvib.paper.table1")
-    if mod is None:
-        return
-    rows = data.step("Table 1 with the reconciled inputs", lambda: mod.compute_table1(beam))
+    rows = data.step("Table 1 with the reconciled inputs", lambda: compute_table1(beam))
     cells = table1_cells(rows)
     cols = ["$P_z$ (kp)", "$e$ (m)", "$c$ (m/s)"]
     for q in ("w", "v", "theta"):
@@ -313,12 +307,6 @@ def build(data: ReportData) -> Section:
     sec = Section("audit", TITLE)
     _equations(sec, data)
     rep = audit_report(data)
-    if rep is None:
-        module = (
-            "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.forced.response"
-        )
-        unavailable(sec, "The audit of Table 1 and of the paper's statements", module)
-        return sec
     _consistency(sec, rep)
     _fits(sec, rep)
     _reconciliation(sec, data, rep)

@@ -9,13 +9,11 @@ step).  A section whose solver module is not part of this build says so
 
 from __future__ import annotations
 
-import importlib
 import math
 import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from types import ModuleType
 from typing import Any
 
 from ftvib.input.config import Config
@@ -35,8 +33,6 @@ class Section:
     title: str
     blocks: list[dict[str, Any]] = field(default_factory=list)
     figures: list[Figure] = field(default_factory=list)
-    #: Parts that could not be computed in this build (module names), for the summary.
-    missing: list[str] = field(default_factory=list)
     #: Findings for the abstract (texts), one sentence each.
     summary: list[Text] = field(default_factory=list)
     #: Errors that stopped the section (plain text), empty when it was computed.
@@ -62,22 +58,6 @@ class Section:
     def as_context(self) -> dict[str, Any]:
         """The section as the dict :func:`ftvib.reports.normalize_context` expects."""
         return {"id": self.id, "title": self.title, "blocks": list(self.blocks)}
-
-
-def optional_module(name: str) -> ModuleType | None:
-    """Import ``name``; ``None`` only if that module itself is not in this build."""
-    try:
-        return importlib.import_module(name)
-    except ModuleNotFoundError as exc:
-        if exc.name is not None and (name == exc.name or name.startswith(exc.name + ".")):
-            return None
-        raise
-
-
-def unavailable(section: Section, what: str, module: str) -> None:
-    """Say in ``section`` that ``what`` is not available (``module`` is missing)."""
-    section.missing.append(module)
-    section.para(f"{what}: not available in this build (the module {module} is missing).")
 
 
 class ReportData:

@@ -15,15 +15,14 @@ from typing import Any
 import numpy as np
 
 from ftvib.checks.beam_fe import fem_extremes, fem_response
+from ftvib.forced.response import moving_load_response
 from ftvib.model.beam import MovingLoad
 from ftvib.model.units import KP
 from ftvib.reports.content.base import (
     ReportData,
     Section,
-    optional_module,
     percent,
     sci,
-    unavailable,
 )
 from ftvib.reports.content.forced import SCALE, history_spec, sampled, table1_rows
 from ftvib.reports.figcache import spec_figure
@@ -100,15 +99,12 @@ def _refined_difference(data: ReportData, row: Any) -> float:
     return _largest_difference(row, fe)
 
 
-def _history_figure(data: ReportData) -> Figure | None:
-    resp = optional_module("ftvib.forced.response")
-    if resp is None:
-        return None
+def _history_figure(data: ReportData) -> Figure:
     P_kp, e, c = HISTORY_CASE
     load = MovingLoad(P=P_kp * KP, e=e, speed=c)
     cf = data.step(
         "closed-form time history",
-        lambda: resp.moving_load_response(data.beam, load, n_times=HISTORY_TIMES),
+        lambda: moving_load_response(data.beam, load, n_times=HISTORY_TIMES),
     )
     fe = data.step(
         "finite-element time history",
@@ -146,9 +142,6 @@ def build(data: ReportData) -> Section:
         "beam and load data."
     )
     rows = table1_rows(data)
-    if rows is None:
-        unavailable(sec, "The closed-form side of the comparison", "ftvib.paper.table1")
-        return sec
     fe = _fe_extremes(data, rows)
     cells = []
     worst = 0.0

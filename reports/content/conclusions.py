@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import Any
 
 from ftvib.reports.content.audit import audit_report, claims_table
-from ftvib.reports.content.base import ReportData, Section, optional_module, unavailable
+from ftvib.reports.content.base import ReportData, Section
 
 #: The paper's conclusions (Sec. 4), quoted, and the audit claims each consists of.
 CONCLUSIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
@@ -64,12 +64,6 @@ def build(data: ReportData) -> Section:
     """The conclusions section."""
     sec = Section("conclusions", TITLE)
     rep = audit_report(data)
-    if rep is None:
-        module = (
-            "ftvib.audit" if optional_module("ftvib.audit") is None else "ftvib.forced.response"
-        )
-        unavailable(sec, "The verdicts on the paper's conclusions", module)
-        return sec
     by_key = {r.claim.key: r for r in rep.claims}
     summary = []
     for number, (text, keys) in enumerate(CONCLUSIONS, start=1):

@@ -11,19 +11,22 @@ load, as the paper's Sec. 3.2 says.  The speed sweep shows the dynamic amplifica
 
 from __future__ import annotations
 
+import math
+from decimal import Decimal
 from typing import Any
 
 import numpy as np
 
+from ftvib.forced.influence import LINESTYLES, influence_lines, paper_figure_cases
+from ftvib.forced.speed_sweep import speed_sweep
 from ftvib.model.beam import ASSUMED_FIELDS, paper_beam
 from ftvib.model.units import KP
+from ftvib.paper.table1 import compute_table1
 from ftvib.reports.content.base import (
     ReportData,
     Section,
-    optional_module,
     percent,
     sci,
-    unavailable,
 )
 from ftvib.reports.figcache import spec_figure
 from ftvib.reports.figures import Figure
@@ -99,14 +102,11 @@ def history_spec(
     return spec
 
 
-def table1_rows(data: ReportData) -> list[Any] | None:
-    """Table 1 recomputed for the input beam (memoised), or None without the solver."""
-    mod = optional_module("ftvib.paper.table1")
-    if mod is None:
-        return None
+def table1_rows(data: ReportData) -> list[Any]:
+    """Table 1 recomputed for the input beam (memoised)."""
     return data.step(  # type: ignore[no-any-return]
         "Table 1: 18 load cases (modal closed form)",
-        lambda: mod.compute_table1(data.beam),
+        lambda: compute_table1(data.beam),
     )
 
 
@@ -116,17 +116,29 @@ def changed_inputs(data: ReportData) -> list[str]:
     return [f for f, v in data.beam.as_dict().items() if v != getattr(ref, f)]
 
 
+def printed_in(text: str | None, scale: float) -> str | None:
+    """A printed decimal number in the table's unit, every printed digit kept.
+
+    ``scale`` is a power of ten (m -> mm, rad -> mrad), so the conversion only moves the
+    decimal point: ``"0.01560"`` rad is ``"15.60"`` mrad, not 15.6.
+    """
+    if text is None:
+        return None
+    shift = round(math.log10(scale))
+    if 10.0**shift != scale:
+        raise ValueError(f"scale {scale} is not a power of ten")
+    return format(Decimal(text).scaleb(shift), "f")
+
+
 def table1_cells(rows: list[Any]) -> list[list[Any]]:
     """Table 1 rows as cells: P, e, c, then computed, printed and deviation per column."""
     cells = []
     for r in rows:
         row: list[Any] = [sci(r.P_kp), sci(r.e), sci(r.speed)]
         for q in ("w", "v", "theta"):
-            scale = SCALE[q][0]
-            paper = r.paper[q]
             row += [
-                r.computed[q] * scale,
-                None if paper is None else paper * scale,
+                r.computed[q] * SCALE[q][0],
+                printed_in(r.printed[q], SCALE[q][0]),
                 percent(r.deviation[q], 1),
             ]
         cells.append(row)
@@ -263,11 +275,7 @@ def _style_text(case: Any) -> str:
 
 
 def _influence(sec: Section, data: ReportData) -> None:
-    infl = optional_module("ftvib.forced.influence")
-    if infl is None:
-        unavailable(sec, "The influence lines (Figs. 4-12)", "ftvib.forced.influence")
-        return
-    cases = infl.paper_figure_cases()
+    cases = paper_figure_cases()
     sec.para(
         "Figs. 4-12 repeat the paper's influence lines: the midspan deformations against "
         "the load position, for the cases and with the line styles of the paper's captions "
@@ -277,23 +285,19 @@ def _influence(sec: Section, data: ReportData) -> None:
         case = cases[number]
         lines = data.step(
             f"influence lines, Fig. {number}",
-            lambda case=case: infl.influence_lines(
+            lambda case=case: influence_lines(
                 data.beam, case.curves, n_points=INFLUENCE_POINTS, abscissa="slowest"
             ),
         )
-        sec.figure(_influence_figure(number, case, lines, infl.LINESTYLES))
+        sec.figure(_influence_figure(number, case, lines, LINESTYLES))
 
 
 def _sweep(sec: Section, data: ReportData) -> None:
-    mod = optional_module("ftvib.forced.speed_sweep")
-    if mod is None:
-        unavailable(sec, "The speed sweep", "ftvib.forced.speed_sweep")
-        return
     P_kp, e = SWEEP_LOAD
     speeds = np.linspace(*SWEEP_RANGE, SWEEP_STEPS)
     sw = data.step(
         f"speed sweep ({SWEEP_STEPS} speeds)",
-        lambda: mod.speed_sweep(data.beam, P_kp * KP, e, speeds),
+        lambda: speed_sweep(data.beam, P_kp * KP, e, speeds),
     )
 
     series = []
@@ -345,10 +349,7 @@ def build(data: ReportData) -> Section:
     sec = Section("forced", TITLE)
     rows = table1_rows(data)
     sec.sub("Table 1")
-    if rows is None:
-        unavailable(sec, "Table 1", "ftvib.paper.table1")
-    else:
-        _table1(sec, data, rows)
+    _table1(sec, data, rows)
     sec.sub("Influence lines")
     _influence(sec, data)
     _sweep(sec, data)

@@ -13,15 +13,14 @@ from __future__ import annotations
 
 from typing import Any
 
+import mpmath
+import numpy as np
+
+from ftvib.free import frequencies
 from ftvib.free.determinant.modes import energy_branch
-from ftvib.reports.content.base import (
-    ReportData,
-    Section,
-    agreeing_digits,
-    optional_module,
-    sci,
-    unavailable,
-)
+from ftvib.free.determinant.roots import find_roots
+from ftvib.free.orthogonality import orthogonality_matrix
+from ftvib.reports.content.base import ReportData, Section, agreeing_digits, sci
 
 #: The section's title.
 TITLE = "Free vibration"
@@ -35,25 +34,20 @@ VERTICAL_COUNT = 5
 COUPLED_COUNT = 6
 
 
-def coupled_results(data: ReportData) -> dict[str, Any] | None:
-    """Closed-form and determinant frequencies of the coupled modes (memoised), or None."""
-    freq = optional_module("ftvib.free.frequencies")
-    det = optional_module("ftvib.free.determinant.roots")
-    shapes = optional_module("ftvib.free.determinant.modes")
+def coupled_results(data: ReportData) -> dict[str, Any]:
+    """Closed-form and determinant frequencies of the coupled modes (memoised)."""
 
     def closed() -> Any:
-        return freq.coupled_frequencies(data.beam, COUPLED_COUNT, DIGITS)  # type: ignore[union-attr]
+        return frequencies.coupled_frequencies(data.beam, COUPLED_COUNT, DIGITS)
 
     def determinant() -> Any:
-        return det.find_roots(data.beam, COUPLED_COUNT, DIGITS)  # type: ignore[union-attr]
+        return find_roots(data.beam, COUPLED_COUNT, DIGITS)
 
-    if freq is None:
-        return None
     out: dict[str, Any] = {
         "closed": data.step(f"coupled frequencies, closed form ({DIGITS} digits)", closed),
         "determinant": None,
     }
-    if det is not None and shapes is not None and data.beam.zM != 0.0:
+    if data.beam.zM != 0.0:
         out["determinant"] = data.step(
             f"coupled frequencies, 8x8 determinant roots ({DIGITS} digits)", determinant
         )
@@ -63,8 +57,6 @@ def coupled_results(data: ReportData) -> dict[str, Any] | None:
 def _shown(digits: str | None, value: float) -> str:
     if digits is None:
         return sci(value, SHOWN_DIGITS)
-    import mpmath
-
     with mpmath.workdps(DIGITS + 5):
         return mpmath.nstr(mpmath.mpf(digits), SHOWN_DIGITS, strip_zeros=False)
 
@@ -169,14 +161,9 @@ def _coupled(sec: Section, data: ReportData, res: dict[str, Any], freq: Any) -> 
 
 
 def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
-    ortho = optional_module("ftvib.free.orthogonality")
-    if ortho is None:
-        return
-    import numpy as np
-
     G = data.step(
         "orthogonality of the determinant modes (Eq. 15)",
-        lambda: ortho.orthogonality_matrix(dets, data.beam),
+        lambda: orthogonality_matrix(dets, data.beam),
     )
     off = float(np.max(np.abs(G - np.diag(np.diag(G)))))
     sec.para(
@@ -191,10 +178,7 @@ def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
 def build(data: ReportData) -> Section:
     """The free-vibration section."""
     sec = Section("free", TITLE)
-    freq = optional_module("ftvib.free.frequencies")
-    if freq is None:
-        unavailable(sec, "The frequency tables", "ftvib.free.frequencies")
-        return sec
+    freq = frequencies
     sec.para(
         "The vertical modes are uncoupled from the lateral-torsional ones (Eq. 5a).  The "
         "paper prints no frequency table for its bridge; its Fig. 3 (reproduced in the next section) shows the first "
@@ -202,12 +186,7 @@ def build(data: ReportData) -> Section:
     )
     _vertical(sec, data, freq)
     res = coupled_results(data)
-    if res is None:
-        return sec
     if res["determinant"] is None:
-        if data.beam.zM == 0.0:
-            sec.para("With $z_M = 0$ Eq. (8) is singular; the determinant route is not used.")
-        else:
-            unavailable(sec, "The determinant route", "ftvib.free.determinant")
+        sec.para("With $z_M = 0$ Eq. (8) is singular; the determinant route is not used.")
     _coupled(sec, data, res, freq)
     return sec

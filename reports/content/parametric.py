@@ -11,13 +11,12 @@ from __future__ import annotations
 
 from typing import Any
 
+from ftvib.free.parametric import fig3_study
 from ftvib.reports.content.base import (
     ReportData,
     Section,
-    optional_module,
     percent,
     sci,
-    unavailable,
     unit_text,
 )
 from ftvib.reports.content.inputs import symbol_latex
@@ -122,13 +121,9 @@ def figure3(study: dict[str, Any]) -> Figure:
 def build(data: ReportData) -> Section:
     """The parametric-study section."""
     sec = Section("parametric", TITLE)
-    par = optional_module("ftvib.free.parametric")
-    if par is None:
-        unavailable(sec, "The parametric study (Fig. 3)", "ftvib.free.parametric")
-        return sec
     study = data.step(
         f"parametric study, Fig. 3 ({STEPS} points per parameter)",
-        lambda: par.fig3_study(data.beam, steps=STEPS, count=3),
+        lambda: fig3_study(data.beam, steps=STEPS, count=3),
     )
     sec.para(
         "The paper varies $J_z$, $J_d$, $C_M$, $m$ and $\\Theta_M$ one at a time, the other "

@@ -76,7 +76,6 @@ def section_to_json(sec: Section) -> str:
         "title": sec.title,
         "blocks": sec.blocks,
         "figures": figs,
-        "missing": sec.missing,
         "summary": sec.summary,
         "failures": sec.failures,
     }
@@ -92,7 +91,6 @@ def section_from_json(text: str) -> Section:
         title=doc["title"],
         blocks=doc["blocks"],
         figures=figs,
-        missing=doc["missing"],
         summary=doc["summary"],
         failures=doc.get("failures", []),
     )

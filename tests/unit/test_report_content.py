@@ -160,7 +160,7 @@ def fake_content(monkeypatch: pytest.MonkeyPatch) -> list[list[str]]:
         calls.append(list(formats or []))
         if progress:
             progress("computing (fake)")
-        return BuiltReport(context=minimal_context(), missing=[], data=None)  # type: ignore[arg-type]
+        return BuiltReport(context=minimal_context(), data=None)  # type: ignore[arg-type]
 
     monkeypatch.setattr("ftvib.reports.content.build_context", build_context)
     return calls
@@ -317,7 +317,6 @@ def test_a_failing_section_says_so_and_the_command_exits_1(
     def build_context(config, progress=None, formats=None):  # type: ignore[no-untyped-def]
         return BuiltReport(
             context=minimal_context(),
-            missing=[],
             data=None,
             failures=["audit: boom"],  # type: ignore[arg-type]
         )

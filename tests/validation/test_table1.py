@@ -22,16 +22,16 @@ from ftvib.paper.table1 import compute_table1, printed_table1
 
 
 def test_printed_table_is_complete() -> None:
-    rows = printed_table1()
-    assert len(rows) == 18
-    assert sum(r.theta is None for r in rows) == 1
-    assert {(r.P_kp, r.e) for r in rows} == {
+    table = printed_table1()
+    assert len(table) == 18
+    assert int((~table.present("theta")).sum()) == 1
+    assert set(zip(table.P_kp.tolist(), table.e.tolist(), strict=True)) == {
         (1500.0, 1.0),
         (1500.0, 2.0),
         (50000.0, 1.0),
         (50000.0, 2.0),
     }
-    assert all(r.v < 0 < r.w for r in rows)
+    assert all(table.values["v"] < 0) and all(table.values["w"] > 0)
 
 
 def test_rows_match_single_responses() -> None:
