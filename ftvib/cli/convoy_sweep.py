@@ -11,6 +11,7 @@ resonant_speeds, peaks, damping``), with the convoy's ``axles`` and ``length`` i
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from ftvib.cli.moving_options import UNITS, origins_line, sweep_csv
@@ -75,9 +76,24 @@ def run_sweep(
         damping=damping,
     )
     peaks: dict[str, list[dict]] = {}
+    memo: dict[float, dict] = {}
     for q in UNITS:
         amp = sw.amplification[q]
-        peaks[q] = [] if amp is None else _peaks(sw.speeds, amp)
+        if amp is None:
+            peaks[q] = []
+            continue
+
+        def at(c: float, q: str = q) -> float:
+            if c not in memo:  # one evaluation per speed for all q
+                memo[c] = convoy_speed_sweep(
+                    beam, convoy, np.array([c]), x=xs, modes=N, t_after_exit=t_after,
+                    damping=damping,
+                ).amplification  # fmt: skip
+            return float(np.asarray(memo[c][q])[0])
+
+        peaks[q], warnings = _peaks(sw.speeds, amp, at)
+        for warning in warnings:
+            sys.stderr.write(f"ftvib: warning: {q}: {warning}\n")
     res = resonant_speeds(beam, N, c1)
     out = sweep_json(sw, convoy, xs, N, t_after, peaks, res)
     out["inputs"] = {"config": cfg.source_name, **origins}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
@@ -92,6 +93,8 @@ def run(args: argparse.Namespace) -> int:
         damping=damping,
     )
     summary = sw.as_json()
+    for warning in sw.warnings:
+        sys.stderr.write(f"ftvib: warning: {warning}\n")
     if args.csv:
         sweep_csv(args.csv, sw, FIELD)
     if args.json:
@@ -117,7 +120,10 @@ def run(args: argparse.Namespace) -> int:
             ", ".join(f"{p['speed']:.4g} m/s ({p['amplification']:.4f})" for p in sw.peaks[q])
             or "none"
         )
-        print(f"{q}: largest amplification {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; peaks: {peaks}")
+        print(
+            f"{q}: largest amplification on the grid {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; "
+            f"peaks (refined between grid points): {peaks}"
+        )
     print(
         "Resonant speeds (n pi c / l = omega_n): "
         + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in sw.resonant_speeds)

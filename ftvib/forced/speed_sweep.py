@@ -10,19 +10,27 @@ ways: the resonant speeds ``c = omega l / (n pi)`` at which the load frequency
 ``n pi c / l`` of half-wave ``n`` equals a natural frequency of that ``n`` (the classical
 ``alpha = 1`` of Fryba 1972 for ``n = 1``), and the peaks (local maxima) of each
 amplification curve over the sweep.  All speeds are one vectorised batch.
+
+Peaks are refined, not read off the grid: each interior local maximum of the sampled
+amplification is maximised over the speed between its two grid neighbours (one bounded
+Brent search, :func:`ftvib.forced.extremes.minimise_bracketed`, of the same amplification
+computed at one speed) to :data:`PEAK_XTOL` of the speed.  Where the refined peak is more
+than :data:`COARSE_GRID` above the best grid value next to it, the grid is too coarse to
+resolve that resonance and :attr:`SpeedSweep.warnings` says so.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.error_bound import check_rounding
-from ftvib.forced.extremes import Extrema, Pair, join_extrema
+from ftvib.forced.extremes import Extrema, Pair, join_extrema, minimise_bracketed
 from ftvib.forced.response import (
     QUANTITIES,
     auto_times,
@@ -82,7 +90,9 @@ class SpeedSweep:
         ``{"mode", "n", "omega", "speed"}`` for the n = 1 modes and any other
         ``c = omega_n l / (n pi)`` inside the sweep.
     peaks : dict
-        ``{q: [{"speed", "amplification"}]}``: local maxima of the amplification curves.
+        ``{q: [{"speed", "amplification", "grid_amplification"}]}``: the local maxima of the
+        amplification curves, refined between grid points (``grid_amplification``: the
+        largest sampled value next to it).
     damping : Damping or None
         The modal damping used (``None``: undamped).
     """
@@ -99,6 +109,8 @@ class SpeedSweep:
     resonant_speeds: list
     peaks: dict
     damping: Damping | None = None
+    #: One sentence per peak the grid resolves too coarsely (see the module docstring).
+    warnings: tuple[str, ...] = ()
 
     def as_json(self) -> dict:
         """The sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
@@ -117,27 +129,41 @@ class SpeedSweep:
             "resonant_speeds": self.resonant_speeds,
             "peaks": self.peaks,
             "damping": damping_summary(self.damping),
+            "warnings": list(self.warnings),
         }
 
 
-def _peaks(speeds: np.ndarray, amp: np.ndarray) -> list[dict]:
-    """Interior local maxima of ``amp(speeds)``, refined by a parabola through 3 points."""
-    out = []
+#: Relative tolerance in speed of a refined peak: at a smooth maximum the amplification is
+#: then within about its curvature times 1e-10 of the peak, far below the 1e-4 it is shown to.
+PEAK_XTOL = 1e-5
+
+#: A refined peak more than this (relative) above the grid's values next to it means that
+#: the grid is too coarse for that resonance.
+COARSE_GRID = 1e-3
+
+
+def _peaks(
+    speeds: np.ndarray, amp: np.ndarray, at: Callable[[float], float]
+) -> tuple[list[dict], list[str]]:
+    """Interior local maxima of ``amp(speeds)``, each refined by maximising ``at(c)`` (the
+    amplification at one speed) between its grid neighbours; and the coarse-grid warnings."""
+    out: list[dict] = []
+    warnings: list[str] = []
     for i in range(1, len(speeds) - 1):
-        if amp[i] > amp[i - 1] and amp[i] >= amp[i + 1]:
-            x0, x1, x2 = speeds[i - 1 : i + 2]
-            y0, y1, y2 = amp[i - 1 : i + 2]
-            denom = (x0 - x1) * (x0 - x2) * (x1 - x2)
-            A = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denom
-            B = (x2**2 * (y0 - y1) + x1**2 * (y2 - y0) + x0**2 * (y1 - y2)) / denom
-            if A < 0:
-                xv = -B / (2 * A)
-                yv = y1 + A * (xv - x1) ** 2 + (2 * A * x1 + B) * (xv - x1)
-                if x0 <= xv <= x2:
-                    out.append({"speed": float(xv), "amplification": float(max(yv, y1))})
-                    continue
-            out.append({"speed": float(x1), "amplification": float(y1)})
-    return out
+        if not (amp[i] > amp[i - 1] and amp[i] >= amp[i + 1]):
+            continue
+        lo, hi = float(speeds[i - 1]), float(speeds[i + 1])
+        c, neg = minimise_bracketed(lambda v: -at(v), lo, hi, PEAK_XTOL * hi)
+        best, value = (c, -neg) if -neg > amp[i] else (float(speeds[i]), float(amp[i]))
+        out.append({"speed": best, "amplification": value, "grid_amplification": float(amp[i])})
+        if value - amp[i] > COARSE_GRID * abs(value):
+            step = max(float(speeds[i] - speeds[i - 1]), float(speeds[i + 1] - speeds[i]))
+            warnings.append(
+                f"the speed grid (step {step:.3g} m/s) is too coarse for the peak near "
+                f"{best:.4g} m/s: refined {value:.5g}, on the grid {float(amp[i]):.5g}; "
+                "use more steps"
+            )
+    return out, warnings
 
 
 def resonant_speeds(beam: Beam, modes: int, c_max: float) -> list[dict]:
@@ -205,15 +231,16 @@ def speed_sweep(
     if np.any(c_all <= 0):
         raise InputError("speeds", "must all be positive")
     series = modal_series(beam, N, xs, damping)
-    parts: list[dict[str, Extrema]] = []
-    for s0 in range(0, c_all.size, _BATCH):
-        c = c_all[s0 : s0 + _BATCH]
+
+    def extremes_at(c: np.ndarray) -> dict[str, Extrema]:
         n_pass = n_times or auto_times(series, float(beam.span / c.min()))
         t = time_grid(beam.span, c, n_pass, t_after)
         res = batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])[N]
         scale = {q: res[q].peak() for q in QUANTITIES}
         check_rounding(series, np.full(c.size, P), np.full(c.size, e), c, t[:, -1], scale)
-        parts.append(res)
+        return res
+
+    parts = [extremes_at(c_all[s0 : s0 + _BATCH]) for s0 in range(0, c_all.size, _BATCH)]
     joined = {q: join_extrema([part[q] for part in parts]) for q in QUANTITIES}
     ext = {
         q: SweepExtremes(r.max, r.min, c_all * r.t_max, c_all * r.t_min) for q, r in joined.items()
@@ -221,6 +248,14 @@ def speed_sweep(
     static = static_extremes(beam, P, e, x=xs)
     amp: dict = {}
     peaks: dict = {}
+    warnings: list[str] = []
+    memo: dict[float, dict[str, Extrema]] = {}  # one evaluation per speed for all q
+
+    def extremes_once(c: float) -> dict[str, Extrema]:
+        if c not in memo:
+            memo[c] = extremes_at(np.array([c]))
+        return memo[c]
+
     for q in QUANTITIES:
         ref = static[q]["value"]
         if ref == 0.0 or not math.isfinite(ref):
@@ -229,8 +264,14 @@ def speed_sweep(
             continue
         dyn = ext[q].max if ref > 0 else ext[q].min
         amp[q] = dyn / ref
+
+        def at(c: float, q: str = q, ref: float = ref) -> float:
+            one = extremes_once(c)[q]
+            return float((one.max if ref > 0 else one.min)[0] / ref)
+
         order = np.argsort(c_all)
-        peaks[q] = _peaks(c_all[order], amp[q][order])
+        peaks[q], found = _peaks(c_all[order], amp[q][order], at)
+        warnings += [f"{q}: {w}" for w in found]
     return SpeedSweep(
         speeds=c_all,
         P=float(P),
@@ -244,4 +285,5 @@ def speed_sweep(
         resonant_speeds=resonant_speeds(beam, N, float(c_all.max())),
         peaks=peaks,
         damping=series.damping,
+        warnings=tuple(warnings),
     )

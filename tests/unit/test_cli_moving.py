@@ -74,8 +74,10 @@ def test_table1_json_shape(capsys: pytest.CaptureFixture[str]) -> None:
 def test_speed_sweep_json(capsys: pytest.CaptureFixture[str]) -> None:
     argv = [*SWEEP, "--from", "5 m/s", "--to", "100 m/s", "--steps", "20"]
     code, out, err = run(capsys, *argv, "--json")
-    assert (code, err) == (0, "")
+    assert code == 0
     data = json.loads(out)
+    # stderr holds only the coarse-grid warnings, which the JSON lists too
+    assert err.splitlines() == [f"ftvib: warning: {w}" for w in data["warnings"]]
     assert len(data["speeds"]) == 20
     assert set(data["amplification"]) == {"w", "v", "theta"}
     assert len(data["w"]["max"]) == 20

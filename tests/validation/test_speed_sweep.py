@@ -73,11 +73,13 @@ def test_sweep_matches_single_responses() -> None:
 def test_peaks_of_a_parabola() -> None:
     x = np.linspace(0, 10, 11)
     y = -((x - 4.3) ** 2)
-    peaks = _peaks(x, y)
+    peaks, warnings = _peaks(x, y, lambda c: -((c - 4.3) ** 2))
     assert len(peaks) == 1
-    # A parabola through three points of a parabola is exact.
-    assert peaks[0]["speed"] == pytest.approx(4.3, abs=1e-12)
-    assert peaks[0]["amplification"] == pytest.approx(0.0, abs=1e-12)
+    # Brent's search of the function itself, to its tolerance 1e-5 x 5 in speed.
+    assert peaks[0]["speed"] == pytest.approx(4.3, abs=1e-4)
+    assert peaks[0]["amplification"] == pytest.approx(0.0, abs=1e-8)
+    assert peaks[0]["grid_amplification"] == pytest.approx(-0.09, abs=1e-12)
+    assert len(warnings) == 1  # the grid misses the peak by 0.09
 
 
 def test_bad_speeds() -> None:
