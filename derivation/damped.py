@@ -1,4 +1,4 @@
-"""Modal damping in the closed-form Duhamel solutions of Eqs. (18)-(19) (beyond the paper).
+r"""Modal damping in the closed-form Duhamel solutions of Eqs. (18)-(19) (beyond the paper).
 
 With a viscous modal damping ratio ``zeta`` (``0 < zeta < 1``) each modal equation (18)
 becomes, in the normalisation of Eq. (19) (``I`` is ``omega`` times the response to a unit
@@ -6,8 +6,8 @@ becomes, in the normalisation of Eq. (19) (``I`` is ``omega`` times the response
 
 .. math::
 
-    \\ddot I + 2\\zeta\\omega\\dot I + \\omega^2 I = \\omega\\sin\\Omega t,\\qquad
-    I(0) = \\dot I(0) = 0,
+    \ddot I + 2\zeta\omega\dot I + \omega^2 I = \omega\sin\Omega t,\qquad
+    I(0) = \dot I(0) = 0,
 
 whose solution is Duhamel's integral with the damped impulse response (Chopra, *Dynamics of
 Structures*, 4th ed., 2012, Ch. 4 (Duhamel's integral) and Ch. 3 (harmonic excitation);
@@ -16,9 +16,9 @@ integral; chapter-level citations, equation numbers not checked against the book
 
 .. math::
 
-    I_\\zeta(\\Omega,\\omega,t) = \\frac{\\omega}{\\omega_D}\\int_0^t \\sin\\Omega\\tau\\,
-        e^{-\\zeta\\omega(t-\\tau)}\\sin\\omega_D(t-\\tau)\\,d\\tau,\\qquad
-    \\omega_D = \\omega\\sqrt{1-\\zeta^2}.
+    I_\zeta(\Omega,\omega,t) = \frac{\omega}{\omega_D}\int_0^t \sin\Omega\tau\,
+        e^{-\zeta\omega(t-\tau)}\sin\omega_D(t-\tau)\,d\tau,\qquad
+    \omega_D = \omega\sqrt{1-\zeta^2}.
 
 :func:`damped_exact` is its closed form (steady state plus transient, by undetermined
 coefficients; Chopra Ch. 3), with ``D = (omega^2 - Omega^2)^2 + (2 zeta omega Omega)^2``.
@@ -30,10 +30,10 @@ without cancellation or overflow: with ``a = zeta omega``, ``b = omega_D`` and `
 
 .. math::
 
-    F(\\nu) = \\int_0^t e^{i\\nu\\tau}e^{\\lambda(t-\\tau)}d\\tau
-      = \\frac{2\\,C\\,e^{i\\varphi}\\,(\\tanh p\\cos q + i\\sin q)}{a + i\\delta},\\quad
-    \\delta = \\nu - b,\\ p = \\frac{a t}{2},\\ q = \\frac{\\delta t}{2},\\
-    \\varphi = \\frac{(\\nu + b)t}{2},\\ C = \\frac{1 + e^{-a t}}{2},
+    F(\nu) = \int_0^t e^{i\nu\tau}e^{\lambda(t-\tau)}d\tau
+      = \frac{2\,C\,e^{i\varphi}\,(\tanh p\cos q + i\sin q)}{a + i\delta},\quad
+    \delta = \nu - b,\ p = \frac{a t}{2},\ q = \frac{\delta t}{2},\
+    \varphi = \frac{(\nu + b)t}{2},\ C = \frac{1 + e^{-a t}}{2},
 
 (the divided difference of ``exp`` between ``-a t`` and ``i delta t``, with ``1 - e^{-at} =
 (1 + e^{-at}) tanh(at/2)``): every factor is bounded (``1/2 <= C <= 1``, ``tanh`` saturates),
@@ -45,7 +45,7 @@ Clough & Penzien Sec. 2-6):
 
 .. math::
 
-    I = e^{-a s}\\Big[I_e\\cos bs + \\frac{\\dot I_e + a I_e}{b}\\sin bs\\Big],\\quad s = t - t_e.
+    I = e^{-a s}\Big[I_e\cos bs + \frac{\dot I_e + a I_e}{b}\sin bs\Big],\quad s = t - t_e.
 
 At ``zeta = 0`` every expression reduces to the undamped one of :mod:`forced`.  These forms
 divide by ``omega_D`` and so lose digits as ``zeta -> 1``; ftvib uses them for ``0 < zeta <

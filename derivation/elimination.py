@@ -1,12 +1,12 @@
-"""Free vibration: separation of time, elimination of v, Eqs. (8), (9), (10), (11).
+r"""Free vibration: separation of time, elimination of v, Eqs. (8), (9), (10), (11).
 
 With ``v = vbar(x) cos(omega t)`` and ``theta = thetabar(x) cos(omega t)`` in Eq. (5b-c),
 ``(5c) - z_M (5b)`` removes ``vbar''''`` and gives Eq. (8),
 
 .. math::
 
-    \\bar v = \\frac{1}{m z_M\\omega^2}\\left(-E C_M\\bar\\vartheta'''' + G J_d\\bar\\vartheta''
-              + \\Theta_M\\omega^2\\bar\\vartheta\\right)
+    \bar v = \frac{1}{m z_M\omega^2}\left(-E C_M\bar\vartheta'''' + G J_d\bar\vartheta''
+              + \Theta_M\omega^2\bar\vartheta\right)
 
 (the paper writes ``-E C_S + E J_z z_M^2`` for ``-E C_M``).  Substituting it into (5b) and
 multiplying by ``m z_M omega^2`` gives the eighth-order equation (9),

@@ -1,4 +1,4 @@
-"""Vlasov energy functionals of the thin-walled beam and the work of the moving load.
+r"""Vlasov energy functionals of the thin-walled beam and the work of the moving load.
 
 These are the starting point of the derivation; the paper states the resulting equations
 (1)-(5) and (16) without the functionals.  With ``v`` the lateral deflection of the
@@ -8,20 +8,20 @@ Vlasov's strain energy per unit length is
 
 .. math::
 
-    \\mathcal{U} = \\tfrac12\\left[E J_y w''^2 + E J_z (v'' + z_M\\vartheta'')^2
-                  + E C_M \\vartheta''^2 + G J_d \\vartheta'^2\\right],
+    \mathcal{U} = \tfrac12\left[E J_y w''^2 + E J_z (v'' + z_M\vartheta'')^2
+                  + E C_M \vartheta''^2 + G J_d \vartheta'^2\right],
 
 the kinetic energy per unit length (translation of S, rotary inertia ``ThetaM`` about S)
 
 .. math::
 
-    \\mathcal{T} = \\tfrac12\\left[m \\dot w^2 + m \\dot v^2 + \\Theta_M \\dot\\vartheta^2\\right],
+    \mathcal{T} = \tfrac12\left[m \dot w^2 + m \dot v^2 + \Theta_M \dot\vartheta^2\right],
 
 and the moving load ``P`` at ``x = c t`` with eccentricity ``e`` does the work density
 
 .. math::
 
-    \\mathcal{W} = P\\,\\delta(x - ct)\\,w + e P\\,\\delta(x - ct)\\,\\vartheta .
+    \mathcal{W} = P\,\delta(x - ct)\,w + e P\,\delta(x - ct)\,\vartheta .
 
 Not covered: shear deformation, rotary inertia of bending, second-order (prebuckling)
 effects of the load, damping.

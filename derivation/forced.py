@@ -1,4 +1,4 @@
-"""Forced vibration under the eccentric moving load: Eqs. (17), (18a-b) and (19a-b).
+r"""Forced vibration under the eccentric moving load: Eqs. (17), (18a-b) and (19a-b).
 
 Modal expansion (17) with ``X_n = Psi_n = sin(n pi x / l)`` and ``Z_n = r_n Psi_n``;
 Galerkin projection of Eq. (16) on each mode (the Dirac load sifts to the load position
@@ -7,25 +7,25 @@ modal equations (18),
 
 .. math::
 
-    \\ddot T_n + \\omega_{kn}^2 T_n = \\frac{2P}{m l}\\sin\\Omega_n t, \\qquad
-    \\ddot\\Phi_n + \\omega_{\\sigma n}^2 \\Phi_n =
-        \\frac{e P}{m\\int Z_n^2 + \\Theta_M\\int\\Psi_n^2}\\,\\Psi_n(ct),
+    \ddot T_n + \omega_{kn}^2 T_n = \frac{2P}{m l}\sin\Omega_n t, \qquad
+    \ddot\Phi_n + \omega_{\sigma n}^2 \Phi_n =
+        \frac{e P}{m\int Z_n^2 + \Theta_M\int\Psi_n^2}\,\Psi_n(ct),
 
 with ``Omega_n = n pi c / l``, and Duhamel's integral (19) of ``sin(Omega tau)`` against
 ``sin(omega (t - tau))`` in closed form,
 
 .. math::
 
-    I(\\Omega,\\omega,t) = \\int_0^t \\sin\\Omega\\tau\\,\\sin\\omega(t-\\tau)\\,d\\tau
-      = \\frac{\\Omega\\sin\\omega t - \\omega\\sin\\Omega t}{\\Omega^2 - \\omega^2}.
+    I(\Omega,\omega,t) = \int_0^t \sin\Omega\tau\,\sin\omega(t-\tau)\,d\tau
+      = \frac{\Omega\sin\omega t - \omega\sin\Omega t}{\Omega^2 - \omega^2}.
 
 At resonance ``Omega = omega`` this has the finite limit
 ``(sin omega t - omega t cos omega t) / (2 omega)``.  The form used by the kernels,
 
 .. math::
 
-    I = \\frac{\\sin\\omega t - \\omega t\\cos(\\bar\\sigma t)\\,\\mathrm{sinc}(d t / 2)}{\\Omega + \\omega},
-    \\quad d = \\Omega - \\omega,\\ \\bar\\sigma = (\\Omega + \\omega)/2,
+    I = \frac{\sin\omega t - \omega t\cos(\bar\sigma t)\,\mathrm{sinc}(d t / 2)}{\Omega + \omega},
+    \quad d = \Omega - \omega,\ \bar\sigma = (\Omega + \omega)/2,
 
 is the same function written without the removable singularity: it is exact for every
 ``Omega``, equal to the limit at resonance, and loses no digits near it.  After the load

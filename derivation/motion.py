@@ -1,4 +1,4 @@
-"""Equations of motion (paper Eqs. 5a-c and 16) from Hamilton's principle.
+r"""Equations of motion (paper Eqs. 5a-c and 16) from Hamilton's principle.
 
 The Euler-Lagrange equations of the Lagrangian density of :mod:`~ftvib.derivation.energy`
 (`sympy.calculus.euler.euler_equations`) give, after changing sign and writing
@@ -6,10 +6,10 @@ The Euler-Lagrange equations of the Lagrangian density of :mod:`~ftvib.derivatio
 
 .. math::
 
-    E J_y w'''' + m\\ddot w &= P\\,\\delta(x - ct),\\\\
-    E J_z v'''' + E J_z z_M \\vartheta'''' + m\\ddot v &= 0,\\\\
-    E C_S \\vartheta'''' + E J_z z_M v'''' - G J_d \\vartheta'' + \\Theta_M\\ddot\\vartheta
-        &= e P\\,\\delta(x - ct),
+    E J_y w'''' + m\ddot w &= P\,\delta(x - ct),\\
+    E J_z v'''' + E J_z z_M \vartheta'''' + m\ddot v &= 0,\\
+    E C_S \vartheta'''' + E J_z z_M v'''' - G J_d \vartheta'' + \Theta_M\ddot\vartheta
+        &= e P\,\delta(x - ct),
 
 which are Eq. (16); with ``P = 0`` they are the free-vibration equations (5a-c).
 """

@@ -1,11 +1,11 @@
-"""Heavy, critical and over-damping in the closed-form Duhamel solutions of Eqs. (18)-(19).
+r"""Heavy, critical and over-damping in the closed-form Duhamel solutions of Eqs. (18)-(19).
 
 Beyond the paper: the damped modal equation of :mod:`ftvib.derivation.damped`,
 
 .. math::
 
-    \\ddot I + 2\\zeta\\omega\\dot I + \\omega^2 I = \\omega\\sin\\Omega t,\\qquad
-    I(0) = \\dot I(0) = 0,
+    \ddot I + 2\zeta\omega\dot I + \omega^2 I = \omega\sin\Omega t,\qquad
+    I(0) = \dot I(0) = 0,
 
 for any ratio ``zeta > 0``, including the critically damped (``zeta = 1``) and overdamped
 (``zeta > 1``) modes that Rayleigh damping gives to the upper modes of a long series.  Its
@@ -15,7 +15,7 @@ cancels its initial state,
 
 .. math::
 
-    I = A\\sin\\Omega t + B\\cos\\Omega t - B\\,E_p(t) - \\Omega A\\,E_s(t),
+    I = A\sin\Omega t + B\cos\Omega t - B\,E_p(t) - \Omega A\,E_s(t),
 
 where ``E_p`` and ``E_s`` are the free responses to a unit initial displacement and a unit
 initial velocity (Chopra Eqs. 2.2.4, 2.2.8 and 2.2.9; Clough & Penzien, *Dynamics of

@@ -114,7 +114,7 @@ def tex_mathsrc(latex: str) -> TexSafe:
 
 
 def tex_code(text: str) -> TexSafe:
-    """Typeset verbatim text: one ``\\par`` per line, spaces kept."""
+    r"""Typeset verbatim text: one ``\par`` per line, spaces kept."""
     lines = str(text).expandtabs(4).rstrip("\n").split("\n")
     return TexSafe(
         "\n".join((tex_code_line(line) if line.strip() else r"\mbox{}") + r"\par" for line in lines)

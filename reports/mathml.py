@@ -1,4 +1,4 @@
-"""LaTeX math to MathML (MathML Core, rendered natively by current browsers, no JavaScript).
+r"""LaTeX math to MathML (MathML Core, rendered natively by current browsers, no JavaScript).
 
 Wraps :func:`latex2mathml.converter.convert` and fixes what it does not do:
 
@@ -8,7 +8,7 @@ Wraps :func:`latex2mathml.converter.convert` and fixes what it does not do:
 * primes (the paper's notation for x-derivatives) are set after their base as one
   ``<mo>`` (U+2032..U+2057) instead of a superscript of a prime glyph, which browsers raise
   twice;
-* an unknown command (latex2mathml silently emits it as text such as ``<mi>\\foo</mi>``) and
+* an unknown command (latex2mathml silently emits it as text such as ``<mi>\foo</mi>``) and
   unbalanced braces raise :class:`MathConversionError` instead of reaching the page.
 """
 
@@ -108,8 +108,9 @@ _MATHRM_LETTER = re.compile(r"\\mathrm\{([A-Za-z])\}")
 
 
 def _upright_letters(latex: str) -> str:
-    """``\\mathrm{m}`` as ``\\text{m}``: latex2mathml drops the upright variant of a single
-    letter (it keeps it for longer content such as ``\\mathrm{kg}``)."""
+    r"""``\mathrm{m}`` as ``\text{m}``: latex2mathml drops the upright variant of a single
+    letter (it keeps it for longer content such as ``\mathrm{kg}``).
+    """
     return _MATHRM_LETTER.sub(r"\\text{\1}", latex)
 
 

@@ -38,7 +38,8 @@ def render_figures(
     progress: Callable[[str], None] | None = None,
 ) -> RenderedFigures:
     """Render each figure of a normalized context as SVG and/or PDF (or take it from the
-    cache); each format from its own build of the figure (:func:`render_figure`)."""
+    cache); each format from its own build of the figure (:func:`render_figure`).
+    """
     out = RenderedFigures()
     for name, fig_record in model["figures"].items():
         wanted = [f for f, on in (("svg", svg), ("pdf", pdf)) if on]

@@ -1,4 +1,4 @@
-"""Text helpers shared by the HTML and LaTeX renderers: escaping, inline math, numbers, ids.
+r"""Text helpers shared by the HTML and LaTeX renderers: escaping, inline math, numbers, ids.
 
 No equation of the paper is implemented here; this module only turns strings into safe HTML
 or LaTeX.
@@ -6,18 +6,18 @@ or LaTeX.
 The type of a text says who wrote it.  A ``str`` in a text field of the report context is
 *markup written by the code*: text with ``$...$`` inline math.  Text from the input file or
 the command line (a mass name, the config path, an error message quoting them) is
-:class:`Plain`, made by :func:`plain`: it is never cut into math, so ``$\\input{...}$`` in it
+:class:`Plain`, made by :func:`plain`: it is never cut into math, so ``$\input{...}$`` in it
 is printed as those characters.  A text field holds one of them or a list mixing both
 (:data:`Text`); :func:`text_segments` is the one reader of that type.
 
 * :func:`plain` marks user text; :func:`text_segments` cuts a :data:`Text` into text and
   math segments (:func:`split_inline` for the code's markup).
-* :func:`tex_escape` escapes LaTeX's special characters (``# $ % & ~ _ ^ \\ { }``) and maps
+* :func:`tex_escape` escapes LaTeX's special characters (``# $ % & ~ _ ^ \ { }``) and maps
   common non-ASCII characters to commands that pdfLaTeX with ``inputenc``/``T1`` knows.
 * :func:`tex_math` prepares a LaTeX math string for a math environment (Unicode -> commands).
 * :func:`format_number` formats a float deterministically for ``"html"``, ``"tex"`` or
   ``"text"``.
-* :func:`slugify` makes stable ids for anchors and ``\\label`` keys.
+* :func:`slugify` makes stable ids for anchors and ``\label`` keys.
 """
 
 from __future__ import annotations
@@ -130,13 +130,13 @@ def _tex_char(ch: str) -> str:
 
 
 def tex_escape(text: str) -> str:
-    """Escape plain text for LaTeX text mode.
+    r"""Escape plain text for LaTeX text mode.
 
     Parameters
     ----------
     text
         Any string.  Line breaks become spaces (a blank line would end a paragraph, which is
-        an error inside ``\\caption`` and table cells).
+        an error inside ``\caption`` and table cells).
 
     Returns
     -------
@@ -148,7 +148,7 @@ def tex_escape(text: str) -> str:
 
 
 def tex_code_line(line: str) -> str:
-    """Escape one line of verbatim code for ``\\ttfamily``: spaces kept, no ligatures."""
+    r"""Escape one line of verbatim code for ``\ttfamily``: spaces kept, no ligatures."""
     out = []
     for ch in line:
         if ch == " ":
@@ -180,9 +180,9 @@ def tex_math(latex: str) -> str:
 
 
 def split_inline(text: str) -> list[tuple[str, str]]:
-    """Split plain text into ``("text", ...)`` and ``("math", ...)`` segments.
+    r"""Split plain text into ``("text", ...)`` and ``("math", ...)`` segments.
 
-    Inline math is written between single dollar signs, ``$\\omega_1$``.  ``\\$`` is a literal
+    Inline math is written between single dollar signs, ``$\omega_1$``.  ``\$`` is a literal
     dollar sign.  A ``$`` without a closing partner, and an empty ``$$``, are kept as literal
     text, so a stray dollar in a user string never swallows the rest of a paragraph.
 
@@ -303,7 +303,8 @@ def text_segments(text: Text) -> list[tuple[str, str]]:
 
 def concat(*texts: Text) -> Text:
     """One :data:`Text` made of ``texts`` in order (adjacent markup joined; a ``str`` if
-    none of them holds user text)."""
+    none of them holds user text).
+    """
     out: list[str | Plain] = []
     for t in texts:
         parts = text_parts(t)
@@ -346,7 +347,7 @@ _MINUS = {"html": "\u2212", "text": "-", "tex": "-"}
 
 
 def format_number(x: float | int, digits: int = 4, target: Target = "text") -> str:
-    """Format a number deterministically.
+    r"""Format a number deterministically.
 
     Floats get ``digits`` significant digits, trailing zeros kept (``12.30``); scientific
     notation is used when the decimal exponent is below -4 or at least ``digits`` (the rule
@@ -361,7 +362,7 @@ def format_number(x: float | int, digits: int = 4, target: Target = "text") -> s
         Significant digits, at least 1.
     target
         ``"html"`` (Unicode minus ``−``, ``×`` and ``<sup>``: the result is HTML markup),
-        ``"tex"`` (``\\ensuremath{...}`` when a sign or exponent needs math mode, so it is valid
+        ``"tex"`` (``\ensuremath{...}`` when a sign or exponent needs math mode, so it is valid
         in text and in math), or ``"text"`` (ASCII, ``1.234e+05`` style).
 
     Returns

@@ -1,4 +1,4 @@
-"""Internal consistency of a printed table of midspan extremes (audit step 1).
+r"""Internal consistency of a printed table of midspan extremes (audit step 1).
 
 The theory fixes how the entries of Table 1 relate: the modal amplitudes of Eqs. (19a-b)
 are proportional to ``P_z`` (``w``) and to ``e P_z`` (``v`` and ``theta``), and nothing else
@@ -6,8 +6,8 @@ in the response depends on the load's magnitude or eccentricity.  So at one spee
 
 .. math::
 
-    w(P, e, c) = P\\,u_w(c), \\qquad v(P, e, c) = e P\\,u_v(c), \\qquad
-    \\vartheta(P, e, c) = e P\\,u_\\vartheta(c),
+    w(P, e, c) = P\,u_w(c), \qquad v(P, e, c) = e P\,u_v(c), \qquad
+    \vartheta(P, e, c) = e P\,u_\vartheta(c),
 
 ``w`` is independent of ``e`` and ``v``, ``theta`` are linear in ``e``.  Each printed entry
 ``y`` stands for a true value in ``[y - h, y + h]`` (``h`` half a unit of its last printed

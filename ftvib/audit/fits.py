@@ -1,4 +1,4 @@
-"""Single-input least-squares fits of the printed columns (audit step 3).
+r"""Single-input least-squares fits of the printed columns (audit step 3).
 
 For each column ``y`` (``w``, ``v``, ``theta``) and each beam input ``p`` it depends on, the
 one value of ``p`` (all other inputs at their defaults) that minimises the relative
@@ -6,7 +6,7 @@ residual
 
 .. math::
 
-    S(p) = \\sum_i \\left(\\frac{f_i(p) - y_i}{y_i}\\right)^2
+    S(p) = \sum_i \left(\frac{f_i(p) - y_i}{y_i}\right)^2
 
 over the printed entries is found by a grid scan in ``ln p`` over ``[p_0/F, p_0 F]``
 (:data:`FIT_FACTOR`) refined by SciPy's bounded Brent method (:mod:`ftvib.audit.minimise`).

@@ -45,7 +45,8 @@ def _name_the_file(exc: BaseException, path: Path) -> None:
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` atomically (see the module docstring); missing parent
-    folders are created.  The file gets the usual mode (0o666 less the umask)."""
+    folders are created.  The file gets the usual mode (0o666 less the umask).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(path.parent, path.name)
@@ -63,7 +64,7 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
 
 
 def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` atomically, as UTF-8 with ``\\n`` line ends."""
+    r"""Write ``text`` to ``path`` atomically, as UTF-8 with ``\n`` line ends."""
     atomic_write_bytes(path, text.encode("utf-8"))  # text that cannot be encoded: nothing written
 
 
@@ -113,7 +114,8 @@ def remove_stale_temporaries(folder: Path, name: str | None = None) -> int:
 
 def remove_foreign(path: Path) -> None:
     """Remove whatever occupies one of the cache's own file names (a stale or foreign file,
-    or a folder), so that the file can be written there.  Only used on cache paths."""
+    or a folder), so that the file can be written there.  Only used on cache paths.
+    """
     path = Path(path)
     if path.is_dir() and not path.is_symlink():
         shutil.rmtree(path)
@@ -128,7 +130,8 @@ def digest_path(path: Path) -> Path:
 
 def digest_line(data: bytes, name: str) -> str:
     """The sidecar text of file ``name`` holding ``data``: ``sha256sum``'s format, so
-    ``sha256sum -c`` checks a cache folder by hand."""
+    ``sha256sum -c`` checks a cache folder by hand.
+    """
     return f"{hashlib.sha256(data).hexdigest()}  {name}\n"
 
 

@@ -68,7 +68,8 @@ def location_name() -> str:
 
 def check_folder(path: Path, info: os.stat_result) -> None:
     """Raise :class:`CacheError` unless ``info`` (of ``path``) is a folder of this user that
-    group and others cannot write."""
+    group and others cannot write.
+    """
     if not stat.S_ISDIR(info.st_mode):
         raise CacheError(f"{path} is not a folder")
     uid = os.geteuid() if hasattr(os, "geteuid") else info.st_uid

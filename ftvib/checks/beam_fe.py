@@ -1,14 +1,14 @@
-"""Finite-element check of the moving-load response (paper, Eqs. 5a-c and 16).
+r"""Finite-element check of the moving-load response (paper, Eqs. 5a-c and 16).
 
 An independent second method for the forced vibration of the paper's Sec. 2.3: instead of the
 modal expansion (17)-(19) it discretises
 
 .. math::
 
-    E J_y w'''' + m \\ddot w &= P\\,\\delta(x - c t), \\\\
-    E J_z v'''' + E J_z z_M \\vartheta'''' + m \\ddot v &= 0, \\\\
-    E C_S \\vartheta'''' + E J_z z_M v'''' - G J_d \\vartheta'' + \\Theta_M \\ddot\\vartheta
-        &= e P\\,\\delta(x - c t)
+    E J_y w'''' + m \ddot w &= P\,\delta(x - c t), \\
+    E J_z v'''' + E J_z z_M \vartheta'''' + m \ddot v &= 0, \\
+    E C_S \vartheta'''' + E J_z z_M v'''' - G J_d \vartheta'' + \Theta_M \ddot\vartheta
+        &= e P\,\delta(x - c t)
 
 (Eq. 16, with ``CS = CM + zM**2 Jz``) with Hermite-cubic beam elements for ``w``, ``v`` and
 ``theta`` (warping included through the ``theta''`` curvature energy, consistent mass; see

@@ -1,14 +1,14 @@
-"""Hermite-cubic finite elements of the thin-walled beam: shape functions and assembly.
+r"""Hermite-cubic finite elements of the thin-walled beam: shape functions and assembly.
 
 The finite-element check of the paper's moving-load response (:mod:`ftvib.checks.beam_fe`) discretises
 the energy functionals whose Euler-Lagrange equations are the paper's Eqs. (5a-c) and (16):
 
 .. math::
 
-    U = \\tfrac12 \\int_0^\\ell \\big[E J_y w''^2 + E J_z (v'' + z_M \\vartheta'')^2
-        + E C_M \\vartheta''^2 + G J_d \\vartheta'^2\\big]\\,dx, \\qquad
-    T = \\tfrac12 \\int_0^\\ell \\big[m \\dot w^2 + m \\dot v^2
-        + \\Theta_M \\dot\\vartheta^2\\big]\\,dx .
+    U = \tfrac12 \int_0^\ell \big[E J_y w''^2 + E J_z (v'' + z_M \vartheta'')^2
+        + E C_M \vartheta''^2 + G J_d \vartheta'^2\big]\,dx, \qquad
+    T = \tfrac12 \int_0^\ell \big[m \dot w^2 + m \dot v^2
+        + \Theta_M \dot\vartheta^2\big]\,dx .
 
 Varying ``U`` gives ``E Jy w''''``, ``E Jz (v'''' + zM theta'''')`` and
 ``E CS theta'''' + E Jz zM v'''' - G Jd theta''`` with ``CS = CM + zM**2 Jz``, i.e. the

@@ -128,7 +128,8 @@ def _unit(a: Point, b: Point) -> tuple[float, float]:
 
 def _corner_fills(plates: Sequence[Plate]) -> list[list[Point]]:
     """The outer corner blocks: at every node, each gap of more than 180 degrees between
-    two neighbouring plates is filled up to the intersection of their outer faces."""
+    two neighbouring plates is filled up to the intersection of their outer faces.
+    """
     arms: dict[Point, list[tuple[float, tuple[float, float], float]]] = {}
     for pl in plates:
         for node, other in ((pl.a, pl.b), (pl.b, pl.a)):

@@ -43,7 +43,8 @@ def command_modules() -> list[tuple[str, str]]:
 
 def one_line(text: str) -> str:
     """``text`` with every non-printable character (line breaks, tabs, control characters,
-    lone surrogates) written as its Python escape, so that it prints as exactly one line."""
+    lone surrogates) written as its Python escape, so that it prints as exactly one line.
+    """
     return "".join(
         c if c.isprintable() else c.encode("unicode_escape", "backslashreplace").decode("ascii")
         for c in text
@@ -77,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
 def _check_argv(parser: argparse.ArgumentParser, argv: Sequence[str]) -> None:
     """Refuse what a real command line cannot hold but a Python caller's list can: NUL
     characters (argv entries are C strings) and lone surrogates that are not the escapes
-    of undecodable bytes (they cannot be file names)."""
+    of undecodable bytes (they cannot be file names).
+    """
     for arg in argv:
         if "\x00" in arg:
             parser.error("an argument contains a NUL character")
@@ -101,7 +103,8 @@ def error_line(text: str) -> str:
 
 def _role(args: argparse.Namespace, filename: object) -> str:
     """The role of the file an operating-system error names: ``config``, ``--out``,
-    ``--csv``, ``FTVIB_CACHE_DIR`` or ``system`` (never the user's file name)."""
+    ``--csv``, ``FTVIB_CACHE_DIR`` or ``system`` (never the user's file name).
+    """
     if filename is None:
         return "system"
     path = os.path.abspath(os.fsdecode(filename))  # type: ignore[arg-type]

@@ -195,7 +195,8 @@ UNITS = {"w": "m", "v": "m", "theta": "rad"}
 
 def print_extremes(resp: Any, position: str) -> None:
     """The table of extremes of ``w, v, theta`` (value, time, load position, phase, change
-    from ``N/2`` to ``N`` modes) of a single-load or a convoy response."""
+    from ``N/2`` to ``N`` modes) of a single-load or a convoy response.
+    """
     print(f"{'':16}{'extreme':>11}{'t [s]':>11}{position:>12}  phase    {'change N/2->N':>14}")
     for q, u in UNITS.items():
         for kind in ("max", "min"):

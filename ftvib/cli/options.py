@@ -137,7 +137,8 @@ def print_json(obj: Any, field: str = "input") -> None:
 
 def write_text(path_text: str, text: str, field: str = "--csv") -> None:
     """Write ``text`` to the file ``path_text`` atomically (the previous file is kept on
-    failure); an unwritable path is an :class:`InputError` naming ``field``, the option."""
+    failure); an unwritable path is an :class:`InputError` naming ``field``, the option.
+    """
     from ftvib.cache import atomic_write_text
 
     path = Path(path_text)

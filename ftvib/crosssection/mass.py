@@ -1,4 +1,4 @@
-"""Mass per length ``m`` and polar mass moment ``ThetaM`` of a section with non-structural mass.
+r"""Mass per length ``m`` and polar mass moment ``ThetaM`` of a section with non-structural mass.
 
 The paper's kinetic energy (:mod:`ftvib.derivation.energy`, leading to Eq. 5) is
 ``T = 1/2 [m w_t^2 + m v_t^2 + ThetaM theta_t^2]`` with ``v`` the lateral displacement of
@@ -7,8 +7,8 @@ unit length **about S**.  Here
 
 .. math::
 
-    m = \\rho A + \\sum_i m_i,\\qquad
-    \\Theta_M = \\rho (J_y + J_z) + \\sum_i \\left[\\Theta_i + m_i r_i^2\\right],
+    m = \rho A + \sum_i m_i,\qquad
+    \Theta_M = \rho (J_y + J_z) + \sum_i \left[\Theta_i + m_i r_i^2\right],
 
 with ``m_i`` a non-structural mass per length (deck, surfacing, parapets) at distance
 ``r_i`` from S and own polar moment ``Theta_i`` (``m_i w_i^2 / 12`` for a uniform strip of

@@ -1,4 +1,4 @@
-"""Thin-walled (centre-line) properties of an open section of straight plates.
+r"""Thin-walled (centre-line) properties of an open section of straight plates.
 
 Implements Vlasov's theory of thin-walled open sections as presented by Pilkey, *Analysis and
 Design of Elastic Beams*, Wiley, 2002, Ch. 6 (chapter not checked against the book), and
@@ -9,21 +9,21 @@ along the centre line ``s`` and ``Y = y - yS``, ``Z = z - zS`` from the centroid
 
 .. math::
 
-    A = \\int dA,\\quad J_y = \\int Z^2 dA,\\quad J_z = \\int Y^2 dA,\\quad
-    J_d = \\sum_i b_i t_i^3 / 3,
+    A = \int dA,\quad J_y = \int Z^2 dA,\quad J_z = \int Y^2 dA,\quad
+    J_d = \sum_i b_i t_i^3 / 3,
 
-the sectorial coordinate about a pole P, :math:`\\omega_P = \\int (y - y_P)\\,dz - (z - z_P)\\,dy`,
-the shear centre M from :math:`\\int \\omega_M Y\\,dA = \\int \\omega_M Z\\,dA = 0` and the
-warping constant about M, :math:`C_M = \\int \\bar\\omega_M^2 dA` with
-:math:`\\bar\\omega_M = \\omega_M - \\int \\omega_M dA / A` (Pilkey Ch. 6; equation numbers not checked against the book).  On a
+the sectorial coordinate about a pole P, :math:`\omega_P = \int (y - y_P)\,dz - (z - z_P)\,dy`,
+the shear centre M from :math:`\int \omega_M Y\,dA = \int \omega_M Z\,dA = 0` and the
+warping constant about M, :math:`C_M = \int \bar\omega_M^2 dA` with
+:math:`\bar\omega_M = \omega_M - \int \omega_M dA / A` (Pilkey Ch. 6; equation numbers not checked against the book).  On a
 straight plate ``y``, ``z`` and ``omega`` are linear in ``s``, so every integral is exact per
-plate: :math:`\\int_0^L f g\\,ds = L (f_a g_a + f_b g_b)/3 + L (f_a g_b + f_b g_a)/6`.
+plate: :math:`\int_0^L f g\,ds = L (f_a g_a + f_b g_b)/3 + L (f_a g_b + f_b g_a)/6`.
 
 Two terms of order ``t^3`` are added, each stated in its attribute: the plates' own second
 moments across their thickness, :math:`L t^3 / 12` along the plate's normal, in ``Jy`` and
 ``Jz`` (so a single plate's values are those of its rectangle), and the secondary
-(through-thickness) warping :math:`\\sum (t^3/12) \\int \\rho_t^2 ds` in ``CM``
-(:math:`\\rho_t`: projection of the position from M on the plate direction; Trahair &
+(through-thickness) warping :math:`\sum (t^3/12) \int \rho_t^2 ds` in ``CM``
+(:math:`\rho_t`: projection of the position from M on the plate direction; Trahair &
 Bradford, App. 10.9; it gives the tee's ``bf^3 tf^3/144 + h^3 tw^3/36``, otherwise zero).
 The centre-line model counts the plates' overlap at junctions twice: an ``O(t^2)`` error
 the finite-element check of :mod:`ftvib.checks.section_fe` measures.

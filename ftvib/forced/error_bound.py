@@ -1,4 +1,4 @@
-"""A-priori rounding-error bound of the modal sums of the moving-load response (Eqs. 17-19).
+r"""A-priori rounding-error bound of the modal sums of the moving-load response (Eqs. 17-19).
 
 The response is ``q(t) = s sum_j a_j I(Omega_j, omega_j, t)`` (:mod:`ftvib.forced.series`; ``s = P``
 for ``w`` and ``e P`` for ``v`` and ``theta``).  In double precision each term carries an
@@ -16,8 +16,8 @@ Each modal function is computed from terms of size at most
 
 .. math::
 
-    T_p = \frac{\\min(1, \\omega t_e) + \\min(\\omega t_e, 2\\omega/|\\Omega - \\omega|)}
-               {\\Omega + \\omega}
+    T_p = \frac{\min(1, \omega t_e) + \min(\omega t_e, 2\omega/|\Omega - \omega|)}
+               {\Omega + \omega}
 
 during the passage (the two terms of the stable form of Eq. 19, ``t <= t_e = l / c``;
 ``omega t sinc(d t / 2) <= 2 omega / |d|``), and for the free vibration after ``t_e`` of
@@ -26,7 +26,7 @@ and ``I'(t_e) / omega``).  The rounding error of the sum is bounded by
 
 .. math::
 
-    \varepsilon_q = u\\,(F + M) \\sum_j |a_j|\\, T_j\\, (1 + \\omega_j t_{max} + \\Omega_j t_e)
+    \varepsilon_q = u\,(F + M) \sum_j |a_j|\, T_j\, (1 + \omega_j t_{max} + \Omega_j t_e)
 
 with ``F`` = :data:`FLOPS` operations per term, ``M`` terms, and the last factor the growth
 of the phase error; times the load, plus ``(F + M)`` times the spacing of subnormal

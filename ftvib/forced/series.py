@@ -1,15 +1,15 @@
-"""Modal series of the moving-load response at one section: Eqs. (17), (18a-b), (19a-b).
+r"""Modal series of the moving-load response at one section: Eqs. (17), (18a-b), (19a-b).
 
 With ``X_n = Psi_n = sin(n pi x / l)`` and ``Z_n = r_n Psi_n`` (Eq. 17), the response at a
 section ``x`` to a load ``P`` with eccentricity ``e`` moving at speed ``c`` is
 
 .. math::
 
-    w(x,t) &= P \\sum_n a^w_n\\, I(\\Omega_n, \\omega_{kn}, t), \\qquad
-    a^w_n = \\frac{2}{m l \\omega_{kn}} X_n(x), \\\\
-    \\vartheta(x,t) &= e P \\sum_{n,j} a^\\vartheta_{nj}\\, I(\\Omega_n, \\omega_{\\sigma nj}, t),
-    \\qquad a^\\vartheta_{nj} = \\frac{1}{\\omega_{\\sigma nj} M_{nj}} X_n(x), \\\\
-    v(x,t) &= e P \\sum_{n,j} r_{nj}\\, a^\\vartheta_{nj}\\, I(\\Omega_n, \\omega_{\\sigma nj}, t),
+    w(x,t) &= P \sum_n a^w_n\, I(\Omega_n, \omega_{kn}, t), \qquad
+    a^w_n = \frac{2}{m l \omega_{kn}} X_n(x), \\
+    \vartheta(x,t) &= e P \sum_{n,j} a^\vartheta_{nj}\, I(\Omega_n, \omega_{\sigma nj}, t),
+    \qquad a^\vartheta_{nj} = \frac{1}{\omega_{\sigma nj} M_{nj}} X_n(x), \\
+    v(x,t) &= e P \sum_{n,j} r_{nj}\, a^\vartheta_{nj}\, I(\Omega_n, \omega_{\sigma nj}, t),
 
 with ``Omega_n = n pi c / l``, ``M_nj = (l/2)(m r_nj^2 + ThetaM)`` and ``j`` the two coupled
 branches (roots of Eq. 11) of each ``n``.  ``I`` is Duhamel's integral of Eq. (19) while the

@@ -1,4 +1,4 @@
-"""Guarded double-precision evaluation of the closed form: Eqs. (7), (11) and the mode vectors.
+r"""Guarded double-precision evaluation of the closed form: Eqs. (7), (11) and the mode vectors.
 
 The generated kernels ``omega_k2``, ``omega2_coupled`` and ``modal_KM`` (:mod:`ftvib.codegen`)
 are polynomials and square roots in the beam data, with terms up to ``n^8 E^2 Jz^2``.  Fed SI
@@ -12,7 +12,7 @@ dimensionless groups
 
 .. math::
 
-    G/E,\\ J_y/l^4,\\ J_z/l^4,\\ J_d/l^4,\\ C_M/l^6,\\ z_M/l,\\ \\Theta_M/(m l^2),
+    G/E,\ J_y/l^4,\ J_z/l^4,\ J_d/l^4,\ C_M/l^6,\ z_M/l,\ \Theta_M/(m l^2),
 
 and ``omega^2 = omega'^2 E / m``, ``Z = Z' l``.  For real beams the groups lie between about
 1e-25 and 10, whatever units the input was written in.
@@ -131,7 +131,8 @@ def _broadcast(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, tuple[np.ndar
 
 def _blocks(shape: tuple[int, ...]) -> list[tuple[slice, ...]]:
     """Index tuples cutting ``shape`` along its longest axis into blocks of about
-    :data:`BLOCK` entries each."""
+    :data:`BLOCK` entries each.
+    """
     if not shape or int(np.prod(shape)) <= BLOCK:
         return [(slice(None),)]
     axis = int(np.argmax(shape))
@@ -314,7 +315,8 @@ def _fallback_coupled(
     done: int = 0,
 ) -> int:
     """Recompute the entries marked ``bad`` with the mpmath kernels from the SI values;
-    return how many (``done``: fallbacks of earlier blocks, for the cap)."""
+    return how many (``done``: fallbacks of earlier blocks, for the cap).
+    """
     k_w = kernel("omega2_coupled", "mpmath")
     k_km = kernel("modal_KM", "mpmath")
     points = _fallback_points(bad, done)

@@ -97,7 +97,8 @@ def check_digits(digits: object, field: str = "digits", limit: int = MAX_DIGITS)
 
 def format_digits(value: object, digits: int) -> str:
     """``value`` (an mpmath number) as a fixed-point decimal string with ``digits``
-    significant digits (trailing zeros kept)."""
+    significant digits (trailing zeros kept).
+    """
     return mpmath.nstr(
         value, digits, strip_zeros=False, min_fixed=-mpmath.inf, max_fixed=mpmath.inf
     )

@@ -1,9 +1,9 @@
-"""Orthogonality of the coupled modes, Eq. (15).
+r"""Orthogonality of the coupled modes, Eq. (15).
 
 .. math::
 
-    m \\int_0^l Z_n Z_m \\,dx + \\Theta_M \\int_0^l \\Psi_n \\Psi_m \\,dx = 0
-    \\quad (n \\ne m)
+    m \int_0^l Z_n Z_m \,dx + \Theta_M \int_0^l \Psi_n \Psi_m \,dx = 0
+    \quad (n \ne m)
 
 is the orthogonality of the modes in the kinetic energy ``T = 1/2 (m v_t^2 + ThetaM
 theta_t^2)``.  The integrals are evaluated by Gauss-Legendre quadrature on any mode with

@@ -294,7 +294,8 @@ def sweep(
 
 def fig3_study(beam: Beam | None = None, steps: int = 41, count: int = 3) -> dict[str, Sweep]:
     """The paper's Fig. 3: one sweep per parameter of :data:`FIG3_PARAMETERS` over its
-    :func:`default_range` with ``steps`` evenly spaced values."""
+    :func:`default_range` with ``steps`` evenly spaced values.
+    """
     check_int(steps, "steps", 2, MAX_STEPS)
     beam = paper_beam() if beam is None else beam
     out = {}

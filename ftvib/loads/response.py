@@ -1,4 +1,4 @@
-"""Response of a beam to a convoy of axles: the superposition of Eqs. (17)-(19) in time.
+r"""Response of a beam to a convoy of axles: the superposition of Eqs. (17)-(19) in time.
 
 Eq. (16) is linear in the load, so the response at a section ``x`` to axles
 ``(P_j, e_j, d_j)`` (force, eccentricity, offset behind the front axle) moving at the
@@ -6,9 +6,9 @@ common speed ``c`` is
 
 .. math::
 
-    w(x,t) = \\sum_j P_j\\, g_w(t - t_j), \\qquad
-    (v, \\vartheta)(x,t) = \\sum_j e_j P_j\\, (g_v, g_\\vartheta)(t - t_j),
-    \\qquad t_j = d_j / c,
+    w(x,t) = \sum_j P_j\, g_w(t - t_j), \qquad
+    (v, \vartheta)(x,t) = \sum_j e_j P_j\, (g_v, g_\vartheta)(t - t_j),
+    \qquad t_j = d_j / c,
 
 with ``g`` the unit-load response of the paper's single moving load (the modal series of
 :mod:`ftvib.forced.series`: Duhamel's integral of Eq. 19 while the axle is on the span, the free

@@ -1,4 +1,4 @@
-"""Quasi-static response of a convoy and its dynamic amplification over a range of speeds.
+r"""Quasi-static response of a convoy and its dynamic amplification over a range of speeds.
 
 The quasi-static response (Eq. 16 without the inertia terms) of the convoy with its front
 axle at ``s`` is the superposition of the static influence lines (:func:`ftvib.forced.static.
@@ -6,8 +6,8 @@ static_response`) of the axles on the span:
 
 .. math::
 
-    q_{st}(s) = \\sum_{j:\\; 0 \\le s - d_j \\le l} P_j\\, \\eta_q(s - d_j)
-    \\quad(\\times e_j \\text{ for } v, \\vartheta).
+    q_{st}(s) = \sum_{j:\; 0 \le s - d_j \le l} P_j\, \eta_q(s - d_j)
+    \quad(\times e_j \text{ for } v, \vartheta).
 
 Its envelope over ``0 <= s <= l + L`` is sampled on a grid that contains every position at
 which an axle stands on the section (the kinks of the influence lines of ``theta`` and

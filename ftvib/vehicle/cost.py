@@ -1,4 +1,4 @@
-"""Cost guard and choice of the integrator for :func:`ftvib.vehicle.integrate.vehicle_response`.
+r"""Cost guard and choice of the integrator for :func:`ftvib.vehicle.integrate.vehicle_response`.
 
 An explicit integrator (DOP853) needs steps of ``h <~ 3.4 / omega`` of the fastest
 component (the stability limit; measured on the paper's bridge, N = 16), so its work is
@@ -6,7 +6,7 @@ proportional to the number of radians of the fastest oscillation over the run,
 
 .. math::
 
-    W_{explicit} = (t_e + t_{after}) \\max(\\omega_b, \\omega_v),
+    W_{explicit} = (t_e + t_{after}) \max(\omega_b, \omega_v),
 
 with ``omega_b`` the highest kept beam mode and ``omega_v = sqrt(kv / Mv)``.  An implicit
 integrator (BDF with the analytic Jacobian) is not limited by ``omega_v`` but by the accuracy

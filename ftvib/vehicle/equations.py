@@ -1,4 +1,4 @@
-"""Coupled equations of the sprung-mass vehicle and the modal beam (vehicle-bridge interaction).
+r"""Coupled equations of the sprung-mass vehicle and the modal beam (vehicle-bridge interaction).
 
 The beam is the paper's modal model (Eq. 17): vertical modes ``X_n = sin(k_n x)``,
 ``k_n = n pi / l``, with ``omega_kn`` (Eq. 7) and modal mass ``m l / 2``; coupled
@@ -11,9 +11,9 @@ contact point's work-conjugate displacement and the generalized forces are
 
 .. math::
 
-    u_c = \\sum_i \\phi_i(t)\\, q_i, \\qquad Q_i = F\\,\\phi_i(t), \\qquad
-    \\phi_i = a_i \\sin(k_i c t),\\quad a_i = 1 \\text{ (vertical)},\\ e\\,\\theta_{nj}
-    \\text{ (coupled)},
+    u_c = \sum_i \phi_i(t)\, q_i, \qquad Q_i = F\,\phi_i(t), \qquad
+    \phi_i = a_i \sin(k_i c t),\quad a_i = 1 \text{ (vertical)},\ e\,\theta_{nj}
+    \text{ (coupled)},
 
 (zero once the vehicle has left, ``t > t_e = l / c``).  Downward is positive, as the paper's
 ``P``.  The vehicle's body displacement ``y`` is measured from its static equilibrium on a
@@ -22,9 +22,9 @@ derivative, convective terms included), and the unsprung mass ``m_w`` moves with
 
 .. math::
 
-    M_i (\\ddot q_i + 2\\zeta_i\\omega_i\\dot q_i + \\omega_i^2 q_i) &= F\\,\\phi_i, \\\\
-    M_v \\ddot y + k_v s + c_v \\dot s &= 0, \\\\
-    F &= (M_v + m_w) g + k_v s + c_v \\dot s - m_w \\ddot u_c,
+    M_i (\ddot q_i + 2\zeta_i\omega_i\dot q_i + \omega_i^2 q_i) &= F\,\phi_i, \\
+    M_v \ddot y + k_v s + c_v \dot s &= 0, \\
+    F &= (M_v + m_w) g + k_v s + c_v \dot s - m_w \ddot u_c,
 
 with ``ddot u_c = phi . ddot q + 2 phidot . qdot + phiddot . q``.  The ``m_w`` term makes the
 mass matrix ``diag(M) + m_w phi phi^T``, inverted by the Sherman-Morrison formula.  The

@@ -141,7 +141,7 @@ class ReportData:
 
 
 def sci(x: float, digits: int = DIGITS) -> str:
-    """``x`` with up to ``digits`` significant digits as text: ``$2.1 \\times 10^{10}$``.
+    r"""``x`` with up to ``digits`` significant digits as text: ``$2.1 \times 10^{10}$``.
 
     Scientific notation below 1e-3 and from 1e5 (in magnitude); trailing zeros dropped.
     """
@@ -164,9 +164,10 @@ def sci(x: float, digits: int = DIGITS) -> str:
 
 
 def unit_text(unit: str) -> str:
-    """A pint-style unit as one piece of inline math: ``"kp*s^2/m^2"`` ->
-    ``"$\\mathrm{kp\\,s^{2}/m^{2}}$"`` (upright, never broken across lines; also valid
-    matplotlib mathtext)."""
+    r"""A pint-style unit as one piece of inline math: ``"kp*s^2/m^2"`` ->
+    ``"$\mathrm{kp\,s^{2}/m^{2}}$"`` (upright, never broken across lines; also valid
+    matplotlib mathtext).
+    """
     out = unit.replace("**", "^").replace(" ", "").replace("*", "\\,")
     out = re.sub(r"\^(-?[0-9]+)", r"^{\1}", out)
     return "$\\mathrm{" + out + "}$"
@@ -181,7 +182,8 @@ def rel_dev(computed: float, reference: float | None) -> float | None:
 
 def percent(x: float | None, digits: int = 1) -> str | None:
     """A relative deviation as signed percent text, ``"+12.3 %"`` with a no-break space
-    (``None`` stays ``None``)."""
+    (``None`` stays ``None``).
+    """
     if x is None:
         return None
     s = f"{100.0 * x:+.{digits}f}"
@@ -238,10 +240,10 @@ def _token_latex(token: str, bar: bool) -> str | None:
 
 
 def note_text(note: str) -> str:
-    """Plain ASCII maths of a solver's note (``z_M^2``, ``omega_sigma_n``) as inline math.
+    r"""Plain ASCII maths of a solver's note (``z_M^2``, ``omega_sigma_n``) as inline math.
 
     Tokens with an underscore, a power, a ``-bar`` suffix or a Greek letter's name become
-    ``$...$`` (``theta`` is the paper's ``\\vartheta``); everything else is kept, with any
+    ``$...$`` (``theta`` is the paper's ``\vartheta``); everything else is kept, with any
     ``$`` protected.
     """
 

@@ -1,11 +1,11 @@
-"""Paper-style LaTeX for the derivation's SymPy objects, with line breaking.
+r"""Paper-style LaTeX for the derivation's SymPy objects, with line breaking.
 
 No equation of the paper is implemented or retyped here: every formula of the report is
 printed from a SymPy object of :mod:`ftvib.derivation` by :class:`PaperLatexPrinter`, a
 :class:`sympy.printing.latex.LatexPrinter` that writes derivatives the way the paper does
-(primes for ``x``, dots for ``t``: ``\\vartheta''''``, ``\\ddot{w}``; ``\\bar\\vartheta^{(8)}``
+(primes for ``x``, dots for ``t``: ``\vartheta''''``, ``\ddot{w}``; ``\bar\vartheta^{(8)}``
 beyond the fourth), drops the arguments ``(x, t)`` of the fields, prints the span ``l`` as
-``\\ell`` and the Dirac load as ``\\delta(x - c t)``.
+``\ell`` and the Dirac load as ``\delta(x - c t)``.
 
 :func:`equation_latex` lays out one equation or a system of equations as an ``aligned``
 block, breaking a side that is wider than a line after a ``+`` or ``-`` of its sum (the
@@ -128,7 +128,7 @@ _TALL = ("\\frac", "\\sum", "\\int", "\\begin", "\\sqrt", "\\left")
 
 
 def plain_parentheses(latex: str) -> str:
-    """Write ``\\left( ... \\right)`` as ``( ... )`` where the content is one line high."""
+    r"""Write ``\left( ... \right)`` as ``( ... )`` where the content is one line high."""
     while True:
         simpler = _plain_once(latex)
         if simpler == latex:
@@ -193,10 +193,10 @@ def _group(s: str, i: int) -> tuple[str, int]:
 
 
 def visual_width(latex: str) -> float:
-    """Rough printed width of LaTeX math, in average characters.
+    r"""Rough printed width of LaTeX math, in average characters.
 
     Fractions count as their wider part, scripts as 0.6 of their content, commands as one
-    character (``\\sin`` as three), ``\\left``/``\\right`` and spacing as nothing.
+    character (``\sin`` as three), ``\left``/``\right`` and spacing as nothing.
     """
     width, i = 0.0, 0
     s = latex

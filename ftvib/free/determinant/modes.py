@@ -179,7 +179,6 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
         The characteristic roots to use (default: :func:`ftvib.free.determinant.matrix.characteristic_roots`);
         given explicitly only to exercise the acceptance test on degenerate input.
     """
-
     if rho is None:
         rho = characteristic_roots(omega, B)
     rho = tuple(rho)

@@ -180,7 +180,8 @@ def candidate_brackets(
     omega: np.ndarray, det: np.ndarray, args: tuple[float, ...]
 ) -> list[tuple[float, float]]:
     """Intervals with a sign change of the determinant, including those found by subdividing
-    the neighbourhood of each interior local minimum of ``log |det|`` without a sign change."""
+    the neighbourhood of each interior local minimum of ``log |det|`` without a sign change.
+    """
     brackets = []
     sign = np.sign(det)
     for k in np.nonzero(sign[:-1] * sign[1:] < 0)[0]:
@@ -251,7 +252,8 @@ def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> flo
 
 def _secant(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any) -> Any:
     """Illinois iteration (regula falsi with the retained end's value halved) on ``[a, b]``
-    with ``f(a) f(b) < 0``, until the bracket is narrower than ``tol`` (mpmath)."""
+    with ``f(a) f(b) < 0``, until the bracket is narrower than ``tol`` (mpmath).
+    """
     for _ in range(200):
         c = b - fb * (b - a) / (fb - fa)
         if not min(a, b) < c < max(a, b):
@@ -301,7 +303,6 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
     Returns the accepted modes (:class:`ftvib.free.determinant.modes.DeterminantMode`), lowest first,
     computed at ``digits + GUARD_DIGITS`` decimal digits.
     """
-
     check_beam(beam)
     check_int(digits, "digits", 1, MAX_DIGITS)
     check_int(count, "count", 1, MAX_COUNT)
