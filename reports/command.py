@@ -102,6 +102,7 @@ class Progress:
         self.t0 = time.perf_counter()
 
     def __call__(self, message: str) -> None:
+        """Keep one progress line with the elapsed time (written now when live; none when quiet)."""
         if self.quiet:
             return
         elapsed = time.perf_counter() - self.t0

@@ -145,6 +145,7 @@ class Figure:
     spec: Mapping[str, Any] | None = None
 
     def __post_init__(self) -> None:
+        """Check that the name matches ``_NAME`` (it names the figure files)."""
         if not isinstance(self.name, str) or not _NAME.match(self.name):
             raise ValueError(f"figure name {self.name!r} must match {_NAME.pattern}")
 

@@ -38,6 +38,7 @@ class LoadCases:
     speed: np.ndarray
 
     def __len__(self) -> int:
+        """Return the number of load cases."""
         return int(np.asarray(self.P).size)
 
     def scaled(self, **factors: float) -> LoadCases:

@@ -107,6 +107,7 @@ class Damping:
     coupled: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
+        """Check the ratios and the Rayleigh pairs (:class:`InputError` naming the field)."""
         check_ratio(self.ratio, "damping.ratio")
         for fam in ("vertical", "coupled"):
             for i, z in enumerate(getattr(self, fam), 1):

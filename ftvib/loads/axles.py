@@ -76,6 +76,7 @@ class Axle:
     offset: float = 0.0
 
     def __post_init__(self) -> None:
+        """Check that ``P`` and ``e`` are finite and ``offset`` is finite and >= 0."""
         _finite(self.P, "axle.P")
         _finite(self.e, "axle.e")
         if _finite(self.offset, "axle.offset") < 0:
@@ -101,6 +102,7 @@ class AxleGroup:
     offset: float = 0.0
 
     def __post_init__(self) -> None:
+        """Check that the group has at least one axle."""
         if not self.axles:
             raise InputError("vehicle.axles", "a vehicle needs at least one axle")
 

@@ -91,6 +91,7 @@ class Beam:
     exact: Mapping[str, Fraction] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
+        """Check the fields (finite real numbers, positive where required) and the exact values."""
         for name in BEAM_FIELDS:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -146,6 +147,7 @@ class MovingLoad:
     speed: float
 
     def __post_init__(self) -> None:
+        """Check ``P``, ``e`` and ``speed``: finite real numbers, and a positive speed."""
         for name in ("P", "e", "speed"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):

@@ -59,6 +59,7 @@ class PrintedTable:
     half_units: dict[str, np.ndarray]
 
     def __len__(self) -> int:
+        """Return the number of rows."""
         return int(self.P_kp.size)
 
     def row(self, i: int) -> dict[str, float]:

@@ -71,6 +71,7 @@ class SprungVehicle:
     speed: float
 
     def __post_init__(self) -> None:
+        """Check the attributes (finite numbers, positive or >= 0) and store them as floats."""
         keys = {attr: key for key, (attr, *_rest) in VEHICLE_KEYS.items()}
         for attr in ("Mv", "kv", "cv", "mw", "e", "speed"):
             value = getattr(self, attr)
