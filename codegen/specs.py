@@ -141,7 +141,7 @@ def _integral(
     damped: bool = False,
     free: bool = False,
 ) -> KernelSpec:
-    """The spec of a Duhamel-integral kernel: ``(Omega, omega[, zeta], t[, t_e]) -> output``."""
+    """Return the spec of a Duhamel-integral kernel: ``(Omega, omega[, zeta], t[, t_e]) -> output``."""
     args = ("Omega", "omega", *(("zeta",) if damped else ()), "t", *(("t_e",) if free else ()))
 
     def build(d: DerivedEquations) -> tuple:

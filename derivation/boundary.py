@@ -49,7 +49,7 @@ def operator_symbols() -> list[sp.Expr]:
 
 @cache
 def boundary_matrix() -> sp.Matrix:
-    """The 8x8 matrix of the homogeneous system for ``k_1..k_8`` (rows as in Eq. 12).
+    """Return the 8x8 matrix of the homogeneous system for ``k_1..k_8`` (rows as in Eq. 12).
 
     Entries are ``B_i(rho_j)`` for the conditions at ``x = 0`` and ``B_i(rho_j)
     exp(rho_j l)`` at ``x = l``, in terms of the symbolic roots ``rho_1..rho_8``.  The
@@ -64,7 +64,7 @@ def boundary_matrix() -> sp.Matrix:
 
 
 def scaled_columns() -> tuple[sp.Matrix, sp.Matrix]:
-    """The column of root ``rho`` for the bases ``exp(rho x)`` and ``exp(rho (x - l))``.
+    """Return the column of root ``rho`` for the bases ``exp(rho x)`` and ``exp(rho (x - l))``.
 
     The numerics use the first for ``Re rho <= 0`` and the second for ``Re rho > 0``, so
     no entry grows like ``exp(|rho| l)`` (the matrix stays well scaled); both are the same

@@ -73,7 +73,7 @@ def damped_frequency() -> sp.Expr:
 
 
 def damped_integrand() -> sp.Expr:
-    """The integrand of ``I_zeta`` (load at ``tau`` times the damped impulse response)."""
+    """Return the integrand of ``I_zeta`` (load at ``tau`` times the damped impulse response)."""
     wd = damped_frequency()
     return (
         omega
@@ -91,7 +91,7 @@ def modal_operator(expr: sp.Expr) -> sp.Expr:
 
 @cache
 def damped_exact() -> sp.Expr:
-    """Closed form of ``I_zeta`` by undetermined coefficients (steady state + transient).
+    """Return the closed form of ``I_zeta`` by undetermined coefficients (steady state + transient).
 
     The ansatz ``A sin Omega t + B cos Omega t + e^{-zeta omega t}(C1 cos omega_D t + C2 sin
     omega_D t)`` is put into the damped modal equation and the initial conditions; the four

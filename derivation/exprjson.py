@@ -65,7 +65,7 @@ ASSUMPTIONS = frozenset(
 
 
 def encode(obj: Any) -> Any:
-    """The JSON tree of ``obj`` (see the module docstring).
+    """Return the JSON tree of ``obj`` (see the module docstring).
 
     Raises
     ------
@@ -103,7 +103,7 @@ def _args(obj: sp.Basic) -> list[Any]:
 
 
 def decode(node: Any) -> Any:
-    """The object of the JSON tree ``node`` (the inverse of :func:`encode`).
+    """Return the object of the JSON tree ``node`` (the inverse of :func:`encode`).
 
     Raises
     ------

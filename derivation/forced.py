@@ -127,7 +127,7 @@ def duhamel_integral() -> sp.Expr:
 
 @cache
 def duhamel_resonant() -> sp.Expr:
-    """The resonant limit ``Omega -> omega`` of :func:`duhamel_integral`."""
+    """Return the resonant limit ``Omega -> omega`` of :func:`duhamel_integral`."""
     return sp.simplify(sp.limit(duhamel_integral(), Omega, omega))
 
 

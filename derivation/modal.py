@@ -77,7 +77,7 @@ def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
 
 @cache
 def coupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
-    """The two roots ``omega^2`` of the coupled problem of mode ``n`` (lower first).
+    """Return the two roots ``omega^2`` of the coupled problem of mode ``n`` (lower first).
 
     In a numerically stable form built from :func:`modal_matrices` (diagonal mass):
     ``omega^2 = (p + q)/2 -+ sqrt(((p - q)/2)^2 + s^2)`` with ``p = K11/M11``,
@@ -139,7 +139,7 @@ def orthogonality_weight() -> tuple[sp.Expr, sp.Expr]:
 
 
 def uncoupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
-    """The limit ``z_M = 0``: lateral ``E Jz k^4 / m`` and torsional frequencies squared."""
+    """Return the limit ``z_M = 0``: lateral ``E Jz k^4 / m`` and torsional frequencies squared."""
     lower, upper = coupled_frequencies_squared()
     return (
         sp.simplify(lower.subs(zM, 0)),

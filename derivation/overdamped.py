@@ -60,7 +60,10 @@ REGIMES = ("under", "critical", "over")
 
 
 def steady_coefficients() -> tuple[sp.Expr, sp.Expr]:
-    """``(A, B)`` of the steady state ``A sin Omega t + B cos Omega t`` (undetermined coefficients)."""
+    """Return ``(A, B)`` of the steady state ``A sin Omega t + B cos Omega t``.
+
+    By undetermined coefficients.
+    """
     A, B = sp.symbols("A B")
     steady = A * sp.sin(Omega * t) + B * sp.cos(Omega * t)
     res = sp.expand(modal_operator(steady) - omega * sp.sin(Omega * t))

@@ -276,12 +276,12 @@ def load(progress: Callable[[str], None] | None = None) -> Derived:
 
 
 def equations(progress: Callable[[str], None] | None = None) -> DerivedEquations:
-    """The derived objects (from the cache, deriving them if needed), as named fields."""
+    """Return the derived objects (from the cache, deriving them if needed), as named fields."""
     return load(progress).equations
 
 
 def to_json(derived: Derived) -> str:
-    """The cache entry's text for ``derived`` (see :mod:`ftvib.derivation.exprjson`)."""
+    """Return the cache entry's text for ``derived`` (see :mod:`ftvib.derivation.exprjson`)."""
     payload = {
         "format": FORMAT,
         "key": cache_key(),
@@ -293,7 +293,7 @@ def to_json(derived: Derived) -> str:
 
 
 def from_json(data: bytes) -> Derived | None:
-    """The results stored by :func:`to_json`, or None if they are another version's.
+    """Return the results stored by :func:`to_json`, or None if they are another version's.
 
     Raises
     ------

@@ -59,12 +59,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def missing_latex() -> list[str]:
-    """The programs of :data:`LATEX_PROGRAMS` that are not on ``PATH``."""
+    """Return the programs of :data:`LATEX_PROGRAMS` that are not on ``PATH``."""
     return [p for p in LATEX_PROGRAMS if shutil.which(p) is None]
 
 
 def parse_formats(text: str | None) -> tuple[list[str], bool]:
-    """``(formats, explicit)`` from ``--format`` (validated by the writer)."""
+    """Parse ``(formats, explicit)`` from ``--format`` (validated by the writer)."""
     if text is None:
         fmts = ["html", "tex"] + ([] if missing_latex() else ["pdf"])
         return fmts, False

@@ -90,7 +90,7 @@ LONG_TABLE_CHARS = 2500
 
 
 def _tex_column(align: str) -> str:
-    """The tabular column spec of one ``align`` entry (``"p30"``: wrapped, 0.30 linewidth)."""
+    """Return the tabular column spec of one ``align`` entry (``"p30"``: wrapped, 0.30 linewidth)."""
     if align.startswith("p"):
         return r">{\raggedright\arraybackslash}p{0." + align[1:] + r"\linewidth}"
     return align
@@ -101,7 +101,7 @@ class ContextError(ValueError):
 
 
 def _text(value: Any, where: str) -> str:
-    """A plain field: a ``str`` or user text, printed as it is."""
+    """Check a plain field: a ``str`` or user text, printed as it is."""
     if is_plain(value):
         return value["plain"]
     if not isinstance(value, str):
@@ -114,7 +114,7 @@ def _opt_text(value: Any, where: str) -> str | None:
 
 
 def _rich(value: Any, where: str) -> Text:
-    """A text field: the code's markup, user text, or a list of both."""
+    """Check a text field: the code's markup, user text, or a list of both."""
     if isinstance(value, str) or is_plain(value):
         return value
     if isinstance(value, list | tuple) and text_parts(value) is not None:

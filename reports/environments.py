@@ -97,7 +97,7 @@ _TEX_SPEC = re.compile(
 
 
 def tex_colspec(spec: str) -> TexSafe:
-    """A tabular column specification made by :mod:`ftvib.reports.context` (checked)."""
+    """Return a tabular column specification made by :mod:`ftvib.reports.context` (checked)."""
     if not _TEX_SPEC.match(spec):
         raise ValueError(f"not a column specification of the report: {spec!r}")
     return TexSafe(spec)

@@ -83,7 +83,7 @@ def enabled() -> bool:
 
 
 def load(key: str, fmt: str) -> bytes | None:
-    """The cached ``fmt`` (``"svg"`` or ``"pdf"``) rendering of ``key``, or None."""
+    """Return the cached ``fmt`` (``"svg"`` or ``"pdf"``) rendering of ``key``, or None."""
     if (key, fmt) in _MEMORY:
         return _MEMORY[(key, fmt)]
     if not enabled():
@@ -104,7 +104,7 @@ def store(key: str, fmt: str, data: bytes) -> None:
 
 
 def spec_figure(name: str, caption: str, spec: Mapping[str, Any]) -> figures.Figure:
-    """A :class:`~ftvib.reports.figures.Figure` drawn by ``line_figure(**spec)``, cached."""
+    """Return a :class:`~ftvib.reports.figures.Figure` drawn by ``line_figure(**spec)``, cached."""
     frozen = dict(spec)
     make: Callable[[], Any] = lambda: figures.line_figure(**frozen)  # noqa: E731
     return figures.Figure(name, caption, make, key=spec_key(frozen), spec=frozen)

@@ -53,7 +53,7 @@ _NS = "{" + MATHML_NS + "}"
 
 
 def _prime_count(el: ET.Element) -> int:
-    """Number of primes if ``el`` holds only prime glyphs (``<mi>′</mi>`` or an mrow of them)."""
+    """Count the primes if ``el`` holds only prime glyphs (``<mi>′</mi>`` or an mrow of them)."""
     tag = el.tag.removeprefix(_NS)
     if tag in ("mi", "mo") and el.text and len(el) == 0:
         text = el.text.strip()
@@ -108,8 +108,10 @@ _MATHRM_LETTER = re.compile(r"\\mathrm\{([A-Za-z])\}")
 
 
 def _upright_letters(latex: str) -> str:
-    r"""``\mathrm{m}`` as ``\text{m}``: latex2mathml drops the upright variant of a single
-    letter (it keeps it for longer content such as ``\mathrm{kg}``).
+    r"""Write ``\mathrm{m}`` as ``\text{m}``.
+
+    latex2mathml drops the upright variant of a single letter (it keeps it for longer
+    content such as ``\mathrm{kg}``).
     """
     return _MATHRM_LETTER.sub(r"\\text{\1}", latex)
 

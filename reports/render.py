@@ -37,8 +37,9 @@ def render_figures(
     pdf: bool,
     progress: Callable[[str], None] | None = None,
 ) -> RenderedFigures:
-    """Render each figure of a normalized context as SVG and/or PDF (or take it from the
-    cache); each format from its own build of the figure (:func:`render_figure`).
+    """Render each figure of a normalized context as SVG and/or PDF (or take it from the cache).
+
+    Each format comes from its own build of the figure (:func:`render_figure`).
     """
     out = RenderedFigures()
     for name, fig_record in model["figures"].items():

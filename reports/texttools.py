@@ -272,7 +272,7 @@ def is_plain(value: object) -> TypeGuard[Plain]:
 
 
 def text_parts(value: Any) -> list[str | Plain] | None:
-    """The parts of a :data:`Text`, or ``None`` if ``value`` is not one."""
+    """Return the parts of a :data:`Text`, or ``None`` if ``value`` is not one."""
     parts = list(value) if isinstance(value, list | tuple) else [value]
     if all(isinstance(p, str) or is_plain(p) for p in parts):
         return parts
@@ -302,8 +302,9 @@ def text_segments(text: Text) -> list[tuple[str, str]]:
 
 
 def concat(*texts: Text) -> Text:
-    """One :data:`Text` made of ``texts`` in order (adjacent markup joined; a ``str`` if
-    none of them holds user text).
+    """Return one :data:`Text` made of ``texts`` in order.
+
+    Adjacent markup is joined; the result is a ``str`` if none of them holds user text.
     """
     out: list[str | Plain] = []
     for t in texts:
@@ -326,7 +327,7 @@ def plain_text(text: Text) -> str:
 
 
 def text_length(text: Text) -> int:
-    """Number of characters ``text`` prints (markers removed)."""
+    """Return the number of characters ``text`` prints (markers removed)."""
     return len(plain_text(text))
 
 

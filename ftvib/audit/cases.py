@@ -42,7 +42,7 @@ class LoadCases:
         return int(np.asarray(self.P).size)
 
     def scaled(self, **factors: float) -> LoadCases:
-        """A copy with ``P``, ``e`` or ``speed`` multiplied by the given factors."""
+        """Return a copy with ``P``, ``e`` or ``speed`` multiplied by the given factors."""
         return LoadCases(
             P=self.P * factors.get("P", 1.0),
             e=self.e * factors.get("e", 1.0),
@@ -58,7 +58,7 @@ BeamModel = Callable[[Beam], dict[str, np.ndarray]]
 
 
 def cases_of(table: PrintedTable) -> LoadCases:
-    """The load cases of a printed table (``P`` converted from kp to N)."""
+    """Return the load cases of a printed table (``P`` converted from kp to N)."""
     return LoadCases(P=table.P_kp * KP, e=table.e.copy(), speed=table.speed.copy())
 
 

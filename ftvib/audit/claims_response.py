@@ -54,11 +54,11 @@ class ResponseScope:
     reconciled: bool = False
 
     def beam(self, ctx: ClaimContext) -> Beam | None:
-        """The beam of this scope: the basic one, or the reconciled one (None if none)."""
+        """Return the beam of this scope: the basic one, or the reconciled one (None if none)."""
         return ctx.reconciled if self.reconciled else ctx.beam
 
     def cases(self, table: PrintedTable) -> LoadCases:
-        """The load cases of this scope."""
+        """Return the load cases of this scope."""
         base = cases_of(table)
         if self.speed_step is None:
             return base
@@ -94,7 +94,7 @@ def _groups(cases: LoadCases) -> dict[tuple[float, float], np.ndarray]:
 
 
 def _ratio(a: float, b: float) -> float:
-    """``a / b`` for magnitudes, 0 for 0/0 and inf for a/0 (a column identically zero)."""
+    """Return ``a / b`` for magnitudes, 0 for 0/0 and inf for a/0 (a column identically zero)."""
     a, b = float(a), float(b)
     return a / b if b > 0 else (0.0 if a == 0 else math.inf)
 
@@ -114,7 +114,7 @@ def _no_beam() -> Outcome:
 def _prepare(
     ctx: ClaimContext, scope: ResponseScope
 ) -> Outcome | tuple[TableModel, Beam, LoadCases]:
-    """The table model, the scope's beam and load cases, or why the claim cannot be checked."""
+    """Return the table model, the scope's beam and load cases, or why the claim cannot be checked."""
     if ctx.model is None:
         return _no_model()
     beam = scope.beam(ctx)
@@ -127,7 +127,7 @@ Check = Callable[[ClaimContext, TableModel, Beam, LoadCases], Outcome]
 
 
 def _on_model(check: Check) -> Callable[[ClaimContext, ResponseScope], Outcome]:
-    """The claim ``check(ctx, model, beam, cases)`` on the scope, or why it cannot be checked."""
+    """Return the claim ``check(ctx, model, beam, cases)`` on the scope, or why it cannot be checked."""
 
     @functools.wraps(check)
     def claim(ctx: ClaimContext, scope: ResponseScope) -> Outcome:

@@ -126,7 +126,7 @@ class ConsistencyResult:
 
 
 def load_scale(table: PrintedTable, column: str) -> np.ndarray:
-    """The factor each entry is proportional to: ``P`` for ``w``, ``e P`` for ``v``, ``theta``."""
+    """Return the factor each entry is proportional to: ``P`` for ``w``, ``e P`` for ``v``, ``theta``."""
     return table.P_kp * (1.0 if column == "w" else table.e)
 
 
@@ -204,7 +204,7 @@ def check_consistency(table: PrintedTable) -> ConsistencyResult:
 
 
 def _implied_missing(table: PrintedTable, violations: list[Violation]) -> list[MissingEntry]:
-    """What the printed (and not blamed) entries at the same speed imply for a missing one."""
+    """Return what the printed (and not blamed) entries at the same speed imply for a missing one."""
     blamed = {(v.row, v.column) for v in violations if v.decided}
     out = []
     for column in COLUMNS:
@@ -292,7 +292,7 @@ def _blame(
 
 
 def without_blamed(table: PrintedTable, result: ConsistencyResult) -> PrintedTable:
-    """The table with every entry the majority rule blames set to missing (NaN).
+    """Return the table with every entry the majority rule blames set to missing (NaN).
 
     The fits and the model variants use this table: an entry the table itself contradicts
     would otherwise pull every fit towards a transcription error.

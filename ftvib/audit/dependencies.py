@@ -86,7 +86,7 @@ class Dependencies:
 
 
 def _names() -> dict[str, str]:
-    """Derivation symbol name -> input name."""
+    """Return the map: derivation symbol name -> input name."""
     from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS, P, c, e
 
     out = {str(s): name for s, name in zip(BEAM_SYMBOLS, BEAM_NAMES, strict=True)}
@@ -108,7 +108,7 @@ def _load_frequency_symbols(expr: dict) -> set[str]:
 
 
 def symbolic_dependencies() -> tuple[dict[str, list[str]], dict[str, dict[str, list[str]]]]:
-    """Inputs of each column from the free symbols of the derived expressions.
+    """Return the inputs of each column from the free symbols of the derived expressions.
 
     Returns
     -------

@@ -105,7 +105,7 @@ class ColumnVerdict:
 
 
 def uniform_factor(f: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """The scale ``s`` minimising the relative residual of ``s f``, and that residual."""
+    """Return the scale ``s`` minimising the relative residual of ``s f``, and that residual."""
     mask = np.isfinite(y) & (y != 0)
     q = f[mask] / y[mask]
     denom = float(np.sum(q**2))
@@ -116,7 +116,7 @@ def uniform_factor(f: np.ndarray, y: np.ndarray) -> tuple[float, float]:
 
 
 def numeral(value: float) -> str:
-    """The shortest decimal numeral of ``value`` without exponent (``6e-05`` -> ``0.00006``)."""
+    """Return the shortest decimal numeral of ``value`` without exponent (``6e-05`` -> ``0.00006``)."""
     return format(Decimal(repr(float(value))).normalize(), "f")
 
 

@@ -31,7 +31,7 @@ from ftvib.paper.printed_table1 import COLUMNS, PrintedTable, load_table1
 
 
 def _num(x: float | None) -> float | None:
-    """A float for JSON: None for missing or non-finite values."""
+    """Return a float for JSON: None for missing or non-finite values."""
     if x is None:
         return None
     x = float(x)
@@ -79,7 +79,10 @@ class AuditReport:
     seconds: dict[str, float] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
-        """The ``ftvib audit --json`` document (its shape is fixed: tests/unit/test_audit_cli.py)."""
+        """Return the ``ftvib audit --json`` document.
+
+        Its shape is fixed: tests/unit/test_audit_cli.py.
+        """
         return {
             "consistency": [
                 {
@@ -124,7 +127,7 @@ class AuditReport:
         }
 
     def summary(self) -> list[str]:
-        """The findings in plain words, one sentence or two each."""
+        """Return the findings in plain words, one sentence or two each."""
         out = [_consistency_line(self.consistency)]
         out.extend(v.note for v in self.consistency.violations)
         out.extend(m.note for m in self.consistency.missing)
@@ -213,7 +216,7 @@ def _variant_lines(variants: list[VariantResult]) -> list[str]:
 
 
 def default_models() -> tuple[TableModel, PositionModel]:
-    """This project's closed-form table and position models (:mod:`ftvib.audit.tablemodel`)."""
+    """Return this project's closed-form table and position models (:mod:`ftvib.audit.tablemodel`)."""
     return response_model(), position_model()
 
 

@@ -68,7 +68,7 @@ class RangeSet:
     m_absolute_kp: tuple[float, float] | None = None
 
     def bounds(self, beam: Beam, parameter: str) -> tuple[float, float]:
-        """The (low, high) values of ``parameter`` in SI."""
+        """Return the (low, high) values of ``parameter`` in SI."""
         if parameter == "m" and self.m_absolute_kp is not None:
             return self.m_absolute_kp[0] * KP, self.m_absolute_kp[1] * KP
         lo, hi = self.factors[parameter]

@@ -47,7 +47,7 @@ def changes_at(beam: Beam, parameter: str, factor: float, hold: str = "CM") -> n
 
 
 def match_first(beam: Beam, parameter: str, index: int, target: float, hold: str = "CM") -> Match:
-    """The growth factor at which ``|change of omega_sigma_(index+1)|`` equals ``target``.
+    """Return the growth factor at which ``|change of omega_sigma_(index+1)|`` equals ``target``.
 
     Bisection on ``ln f`` in ``(0, ln MAX_FACTOR]``; the change is monotone in ``f`` for a
     single stiffness or mass (Rayleigh), which the bracket check confirms.

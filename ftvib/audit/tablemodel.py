@@ -1,4 +1,4 @@
-"""This project's Table 1 model for the audit: the closed-form moving-load response.
+"""The project's own Table 1 model for the audit: the closed-form moving-load response.
 
 Wraps the batch evaluation behind :func:`ftvib.paper.table1.compute_table1` (modal series of
 :mod:`ftvib.forced.series`, extremes refined by :func:`ftvib.forced.response.batch_extremes`, Eqs. 17-19)
@@ -71,7 +71,7 @@ def table_extremes(
 def response_model(
     modes: int | None = None, select: Selection | None = None, t_after_exit: float = 0.0
 ) -> TableModel:
-    """A :data:`~ftvib.audit.cases.TableModel` from :func:`table_extremes`."""
+    """Return a :data:`~ftvib.audit.cases.TableModel` from :func:`table_extremes`."""
 
     def model(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
         ext = table_extremes(beam, cases, modes=modes, select=select, t_after_exit=t_after_exit)

@@ -19,7 +19,7 @@ def _fmt(x: float | None, spec: str = ".4g") -> str:
 
 
 def format_report(report: AuditReport, source: str = "") -> str:
-    """The report as readable text: five numbered sections and a summary."""
+    """Return the report as readable text: five numbered sections and a summary."""
     out = [
         "Reproducibility audit of Michaltsos, Sarantithou & Sophianopoulos, "
         "J. Sound Vib. 280 (2005) 479-494",

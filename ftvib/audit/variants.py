@@ -101,7 +101,7 @@ def _theta_about_m(b: Beam) -> Beam:
 
 
 def _keep(series: ModalSeries, keep_w: np.ndarray | None, keep_c: np.ndarray | None) -> ModalSeries:
-    """A copy of a :class:`ftvib.forced.series.ModalSeries` with only some modes kept."""
+    """Return a copy of a :class:`ftvib.forced.series.ModalSeries` with only some modes kept."""
     changes: dict[str, Any] = {}
     if keep_w is not None:
         for name in ("k_w", "omega_w", "a_w", "n_w", "zeta_w"):

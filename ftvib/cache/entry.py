@@ -35,7 +35,7 @@ T = TypeVar("T")
 
 
 def entry_path(*parts: str) -> Path:
-    """The path of the cache entry ``root/parts...`` (nothing is created or checked)."""
+    """Return the path of the cache entry ``root/parts...`` (nothing is created or checked)."""
     return cache_root().joinpath(*parts)
 
 
@@ -47,7 +47,7 @@ def _folder_parts(path: Path) -> tuple[str, ...]:
 
 
 def read_entry(path: Path, what: str, parse: Callable[[bytes], T | None]) -> T | None:
-    """The cached entry at ``path``, parsed, or None if it must be built.
+    """Return the cached entry at ``path``, parsed, or None if it must be built.
 
     Parameters
     ----------

@@ -31,7 +31,7 @@ _FLAGS = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0)
 
 
 def _umask_mode() -> int:
-    """The mode ``open()`` would give a new file (0o666 less the umask)."""
+    """Return the mode ``open()`` would give a new file (0o666 less the umask)."""
     mask = os.umask(0)
     os.umask(mask)
     return 0o666 & ~mask
@@ -44,8 +44,9 @@ def _name_the_file(exc: BaseException, path: Path) -> None:
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (see the module docstring); missing parent
-    folders are created.  The file gets the usual mode (0o666 less the umask).
+    """Write ``data`` to ``path`` atomically (see the module docstring).
+
+    Missing parent folders are created.  The file gets the usual mode (0o666 less the umask).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -79,8 +80,9 @@ def _running(pid: int) -> bool:
 
 
 def remove_stale_temporaries(folder: Path, name: str | None = None) -> int:
-    """Remove ftvib's temporary files in ``folder`` (only those of target ``name`` if
-    given) that no running writer owns; return how many were removed.
+    """Remove ftvib's temporary files in ``folder`` that no running writer owns.
+
+    Only those of target ``name`` if given; returns how many were removed.
 
     A temporary file is stale when the process that created it (its number is in the
     name) is not running, or when it is older than :data:`STALE_AFTER`.  Other files,
@@ -113,8 +115,10 @@ def remove_stale_temporaries(folder: Path, name: str | None = None) -> int:
 
 
 def remove_foreign(path: Path) -> None:
-    """Remove whatever occupies one of the cache's own file names (a stale or foreign file,
-    or a folder), so that the file can be written there.  Only used on cache paths.
+    """Remove whatever occupies one of the cache's own file names.
+
+    A stale or foreign file, or a folder, is removed so that the file can be written there.
+    Only used on cache paths.
     """
     path = Path(path)
     if path.is_dir() and not path.is_symlink():
@@ -124,13 +128,14 @@ def remove_foreign(path: Path) -> None:
 
 
 def digest_path(path: Path) -> Path:
-    """The digest sidecar of the cached file ``path``."""
+    """Return the digest sidecar of the cached file ``path``."""
     return path.with_name(path.name + DIGEST_SUFFIX)
 
 
 def digest_line(data: bytes, name: str) -> str:
-    """The sidecar text of file ``name`` holding ``data``: ``sha256sum``'s format, so
-    ``sha256sum -c`` checks a cache folder by hand.
+    """Return the sidecar text of file ``name`` holding ``data``.
+
+    It is in ``sha256sum``'s format, so ``sha256sum -c`` checks a cache folder by hand.
     """
     return f"{hashlib.sha256(data).hexdigest()}  {name}\n"
 

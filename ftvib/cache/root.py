@@ -67,8 +67,9 @@ def location_name() -> str:
 
 
 def check_folder(path: Path, info: os.stat_result) -> None:
-    """Raise :class:`CacheError` unless ``info`` (of ``path``) is a folder of this user that
-    group and others cannot write.
+    """Raise :class:`CacheError` unless ``info`` (of ``path``) is a safe folder.
+
+    Safe means a folder of this user that group and others cannot write.
     """
     if not stat.S_ISDIR(info.st_mode):
         raise CacheError(f"{path} is not a folder")
@@ -86,8 +87,9 @@ def check_folder(path: Path, info: os.stat_result) -> None:
 
 
 def cache_folder(*parts: str, create: bool) -> Path | None:
-    """The cache sub-folder ``root/parts...``, every level from the root down checked
-    (:func:`check_folder`).
+    """Return the cache sub-folder ``root/parts...``, every level checked.
+
+    Every level from the root down is checked (:func:`check_folder`).
 
     With ``create``, missing levels are made (mode 0700; a new or empty root gets the
     marker); without, a missing level gives None.
@@ -116,8 +118,9 @@ def cache_folder(*parts: str, create: bool) -> Path | None:
 
 
 def check_cache() -> None:
-    """Check the root and every folder directly in it (:func:`check_folder`), for a caller
-    about to use several entries (the report); a missing root passes.
+    """Check the root and every folder directly in it (:func:`check_folder`).
+
+    For a caller about to use several entries (the report); a missing root passes.
 
     Raises
     ------

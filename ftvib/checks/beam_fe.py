@@ -166,7 +166,7 @@ def fem_static(
     *,
     n_elements: int = 40,
 ) -> dict[str, float]:
-    """Static solution ``K u = f`` for a force ``P`` and torque ``e P`` at ``x_load``.
+    """Return the static solution ``K u = f`` for a force ``P`` and torque ``e P`` at ``x_load``.
 
     Parameters
     ----------

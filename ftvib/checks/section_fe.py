@@ -107,7 +107,7 @@ class SectionCheck:
         return iter(self.comparisons)
 
     def as_dict(self) -> dict[str, Any]:
-        """The check as plain data (for ``--json``)."""
+        """Return the check as plain data (for ``--json``)."""
         return {
             "quantities": [
                 {"name": c.name, "thin": c.thin, "fe": c.fe, "rel": c.rel} for c in self.comparisons
@@ -127,8 +127,10 @@ def _unit(a: Point, b: Point) -> tuple[float, float]:
 
 
 def _corner_fills(plates: Sequence[Plate]) -> list[list[Point]]:
-    """The outer corner blocks: at every node, each gap of more than 180 degrees between
-    two neighbouring plates is filled up to the intersection of their outer faces.
+    """Return the outer corner blocks.
+
+    At every node, each gap of more than 180 degrees between two neighbouring plates is
+    filled up to the intersection of their outer faces.
     """
     arms: dict[Point, list[tuple[float, tuple[float, float], float]]] = {}
     for pl in plates:
@@ -166,7 +168,7 @@ def _corner_fills(plates: Sequence[Plate]) -> list[list[Point]]:
 
 
 def solid_polygon(props: SectionProperties) -> Any:
-    """The true solid of the section (a shapely polygon): plates, overlaps and corners."""
+    """Return the true solid of the section (a shapely polygon): plates, overlaps and corners."""
     from shapely.geometry import Polygon
     from shapely.ops import unary_union
 

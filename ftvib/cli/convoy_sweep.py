@@ -25,7 +25,7 @@ FIELD = "loads"
 def sweep_json(
     sw: Any, convoy: Any, x: float, N: int, t_after: float, peaks: dict, res: list
 ) -> dict:
-    """The JSON record of a convoy sweep (SI units: N, m, rad, s)."""
+    """Return the JSON record of a convoy sweep (SI units: N, m, rad, s)."""
     return {
         "axles": convoy.describe(),
         "length": convoy.length,

@@ -42,8 +42,10 @@ def command_modules() -> list[tuple[str, str]]:
 
 
 def one_line(text: str) -> str:
-    """``text`` with every non-printable character (line breaks, tabs, control characters,
-    lone surrogates) written as its Python escape, so that it prints as exactly one line.
+    """Return ``text`` as exactly one printable line.
+
+    Every non-printable character (line breaks, tabs, control characters, lone surrogates) is
+    written as its Python escape, so that it prints as exactly one line.
     """
     return "".join(
         c if c.isprintable() else c.encode("unicode_escape", "backslashreplace").decode("ascii")
@@ -76,9 +78,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _check_argv(parser: argparse.ArgumentParser, argv: Sequence[str]) -> None:
-    """Refuse what a real command line cannot hold but a Python caller's list can: NUL
-    characters (argv entries are C strings) and lone surrogates that are not the escapes
-    of undecodable bytes (they cannot be file names).
+    """Refuse what a real command line cannot hold but a Python caller's list can.
+
+    That is NUL characters (argv entries are C strings) and lone surrogates that are not the
+    escapes of undecodable bytes (they cannot be file names).
     """
     for arg in argv:
         if "\x00" in arg:
@@ -102,8 +105,10 @@ def error_line(text: str) -> str:
 
 
 def _role(args: argparse.Namespace, filename: object) -> str:
-    """The role of the file an operating-system error names: ``config``, ``--out``,
-    ``--csv``, ``FTVIB_CACHE_DIR`` or ``system`` (never the user's file name).
+    """Return the role of the file an operating-system error names.
+
+    One of ``config``, ``--out``, ``--csv``, ``FTVIB_CACHE_DIR`` or ``system`` (never the
+    user's file name).
     """
     if filename is None:
         return "system"

@@ -1,5 +1,6 @@
-"""The moving-load options, defined once for ``response``, ``speed-sweep``, ``table1``,
-``convoy`` and ``vehicle``, with their parsing and the output pieces those commands share.
+"""The moving-load options of ``response``, ``speed-sweep``, ``table1``, ``convoy``, ``vehicle``.
+
+Defined once, with their parsing and the output pieces those commands share.
 
 :func:`add_moving_options` declares ``--load``, ``--eccentricity`` (alias ``--e``),
 ``--speed``, ``--at`` (alias ``--x``), ``--after-exit``, ``--modes`` and ``--damping``
@@ -51,7 +52,7 @@ OPTIONS: dict[str, tuple[tuple[str, ...], str, str]] = {
 
 
 def default_modes() -> int:
-    """The default ``--modes`` of the closed-form commands."""
+    """Return the default ``--modes`` of the closed-form commands."""
     from ftvib.forced.series import DEFAULT_MODES
 
     return DEFAULT_MODES
@@ -103,7 +104,7 @@ def positive(value: float, field: str) -> float:
 
 
 def speed(text: str | None, field: str = "--speed") -> float:
-    """A speed option: a quantity > 0 m/s."""
+    """Parse a speed option: a quantity > 0 m/s."""
     return positive(quantity(text, "speed", field), field)
 
 
@@ -194,8 +195,9 @@ UNITS = {"w": "m", "v": "m", "theta": "rad"}
 
 
 def print_extremes(resp: Any, position: str) -> None:
-    """The table of extremes of ``w, v, theta`` (value, time, load position, phase, change
-    from ``N/2`` to ``N`` modes) of a single-load or a convoy response.
+    """Print the table of extremes of ``w, v, theta`` of a single-load or a convoy response.
+
+    Its columns: value, time, load position, phase, change from ``N/2`` to ``N`` modes.
     """
     print(f"{'':16}{'extreme':>11}{'t [s]':>11}{position:>12}  phase    {'change N/2->N':>14}")
     for q, u in UNITS.items():
@@ -209,7 +211,7 @@ def print_extremes(resp: Any, position: str) -> None:
 
 
 def warn_truncation(resp: Any) -> None:
-    """The stderr warning when the change from ``N/2`` to ``N`` modes exceeds the tolerance."""
+    """Print the stderr warning when the change from ``N/2`` to ``N`` modes exceeds the tolerance."""
     if resp.truncation_estimate.warning:
         sys.stderr.write(
             f"ftvib: warning: the change from {resp.modes // 2} to {resp.modes} modes exceeds "

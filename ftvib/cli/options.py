@@ -47,7 +47,7 @@ def load_from_args(args: argparse.Namespace) -> Config:
 
 
 def beam_from_args(args: argparse.Namespace) -> Beam:
-    """The beam of ``--config`` (the paper's bridge if not given)."""
+    """Return the beam of ``--config`` (the paper's bridge if not given)."""
     return load_from_args(args).beam
 
 
@@ -63,7 +63,7 @@ def excerpt(text: object, limit: int = 40) -> str:
 
 
 def integer(text: object, field: str, low: int, high: int) -> int:
-    """An integer option or key in ``[low, high]`` (``InputError`` naming ``field`` otherwise).
+    """Parse an integer option or key in ``[low, high]`` (``InputError`` naming ``field`` otherwise).
 
     ``text`` is the command-line string (surrounding blanks allowed) or an int; the range
     check is :func:`ftvib.model.validate.check_int`.
@@ -136,8 +136,9 @@ def print_json(obj: Any, field: str = "input") -> None:
 
 
 def write_text(path_text: str, text: str, field: str = "--csv") -> None:
-    """Write ``text`` to the file ``path_text`` atomically (the previous file is kept on
-    failure); an unwritable path is an :class:`InputError` naming ``field``, the option.
+    """Write ``text`` to the file ``path_text`` atomically (the previous file is kept on failure).
+
+    An unwritable path is an :class:`InputError` naming ``field``, the option.
     """
     from ftvib.cache import atomic_write_text
 

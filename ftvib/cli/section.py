@@ -55,7 +55,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def load_section(path: str | None) -> tuple[Config, SectionInput]:
-    """The input file and its section; InputError if it has no ``[section]`` table."""
+    """Load the input file and its section; InputError if it has no ``[section]`` table."""
     config = load_config(path)
     if config.section is None:
         raise InputError(

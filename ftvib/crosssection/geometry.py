@@ -57,7 +57,7 @@ class Plate:
         return math.hypot(self.b[0] - self.a[0], self.b[1] - self.a[1])
 
     def mirrored(self, axis_y: float) -> Plate:
-        """The mirror image about the vertical line ``y = axis_y``."""
+        """Return the mirror image about the vertical line ``y = axis_y``."""
         return Plate(
             (2 * axis_y - self.a[0], self.a[1]), (2 * axis_y - self.b[0], self.b[1]), self.t
         )

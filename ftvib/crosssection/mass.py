@@ -95,7 +95,7 @@ class MassProperties:
 def mass_properties(
     props: SectionProperties, density: float = STEEL_DENSITY, extras: tuple[ExtraMass, ...] = ()
 ) -> MassProperties:
-    """The mass properties of the steel section ``props`` with the ``extras``."""
+    """Return the mass properties of the steel section ``props`` with the ``extras``."""
     if not density > 0 or not math.isfinite(density):
         raise InputError("section.density", "must be positive")
     steel_m = density * props.A
@@ -120,7 +120,7 @@ def coupling_ratio(mass: MassProperties) -> float:
 def frequency_shift(
     fields: dict[str, float], offset: float, n_max: int = 3
 ) -> list[tuple[int, float, float, float, float]]:
-    """The coupled frequencies of Eq. (5) without and with the inertial coupling ``m d``.
+    """Return the coupled frequencies of Eq. (5) without and with the inertial coupling ``m d``.
 
     Parameters
     ----------

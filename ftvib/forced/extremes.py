@@ -123,14 +123,14 @@ def minimise_bracketed(
 
 
 def join_extrema(parts: list[Extrema]) -> Extrema:
-    """The :class:`Extrema` of the rows of ``parts`` one after another (batches joined)."""
+    """Return the :class:`Extrema` of the rows of ``parts`` one after another (batches joined)."""
     return Extrema(
         *(np.concatenate([getattr(p, f) for p in parts]) for f in ("max", "t_max", "min", "t_min"))
     )
 
 
 def _candidates(f: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """Indices (S, k + 2) of both end points and the k largest local maxima, and validity."""
+    """Return the indices (S, k + 2) of both end points and the k largest local maxima, and validity."""
     S, T = f.shape
     mask = np.zeros_like(f, dtype=bool)
     if T > 2:

@@ -44,7 +44,7 @@ class Curve:
     caption_symbol: str  # the symbol as printed in the caption
 
     def load(self) -> MovingLoad:
-        """The load in SI units."""
+        """Return the load in SI units."""
         return MovingLoad(P=self.P_kp * KP, e=self.e, speed=self.speed)
 
 
@@ -58,7 +58,7 @@ class FigureCase:
     curves: tuple[Curve, ...]
 
     def loads(self) -> list[MovingLoad]:
-        """The loads of the curves, in the caption's order (SI units)."""
+        """Return the loads of the curves, in the caption's order (SI units)."""
         return [c.load() for c in self.curves]
 
 
@@ -69,7 +69,7 @@ def _speeds(P: float, e: float, speeds: Sequence[float], symbols: Sequence[tuple
 
 
 def _eccentricities(P: float, speed: float) -> tuple[Curve, ...]:
-    """The curves of ``e = 1 m`` (continuous) and ``e = 2 m`` (dashed) of Figs. 10, 11."""
+    """Return the curves of ``e = 1 m`` (continuous) and ``e = 2 m`` (dashed) of Figs. 10, 11."""
     return tuple(Curve(P, e, speed, s, sym) for e, (s, sym) in zip((1.0, 2.0), _TWO, strict=True))
 
 
@@ -90,7 +90,7 @@ _TWO = (("solid", "continuous line"), ("dashes", "dashed line"))
 
 
 def paper_figure_cases() -> dict[int, FigureCase]:
-    """The cases of Figs. 4-12 as their captions state them (P in kp, e in m, v in m/s)."""
+    """Return the cases of Figs. 4-12 as their captions state them (P in kp, e in m, v in m/s)."""
     light, heavy = (20.0, 25.0, 30.0, 35.0, 40.0), (10.0, 15.0, 20.0, 25.0)
     vt = ("v", "theta")
     figs = [

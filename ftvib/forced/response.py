@@ -144,7 +144,7 @@ class Response:
     damping: Damping | None = None
 
     def summary(self) -> dict:
-        """The JSON summary of ``ftvib response --json`` (SI units: m, rad, s)."""
+        """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s)."""
         out: dict = {}
         for q in QUANTITIES:
             record = extremes_record(self.extremes[q], "x_load")
@@ -237,7 +237,7 @@ def check_times(n_times: object, field: str = "n_times") -> int | None:
 
 
 def check_after_exit(t_after_exit: object, field: str = "t_after_exit") -> float:
-    """A finite time >= 0 in s."""
+    """Return ``t_after_exit`` checked to be a finite time >= 0 in s."""
     if isinstance(t_after_exit, bool) or not isinstance(t_after_exit, (int, float, np.floating)):
         raise InputError(field, "must be a time in s")
     if not math.isfinite(t_after_exit) or t_after_exit < 0:
@@ -246,10 +246,11 @@ def check_after_exit(t_after_exit: object, field: str = "t_after_exit") -> float
 
 
 def auto_times(series: ModalSeries, t_e: float) -> int:
-    """Samples during the passage: ``SAMPLES_PER_PERIOD`` per period of the fastest n = 1 mode.
+    """Return the number of samples during the passage.
 
-    Bounded by :data:`MIN_TIMES` and :data:`MAX_TIMES`.  The grid only has to put a sample
-    near the global extreme; the value is refined on the analytic function.
+    ``SAMPLES_PER_PERIOD`` per period of the fastest n = 1 mode, bounded by :data:`MIN_TIMES`
+    and :data:`MAX_TIMES`.  The grid only has to put a sample near the global extreme; the value
+    is refined on the analytic function.
     """
     first = np.concatenate([series.omega_w[series.n_w == 1], series.omega_c[series.n_c == 1]])
     omega = float(first.max()) if first.size else float(max(series.omega_w.max(initial=0), 1.0))
@@ -258,7 +259,7 @@ def auto_times(series: ModalSeries, t_e: float) -> int:
 
 
 def time_grid(span: float, c: np.ndarray, n_pass: int, t_after_exit: float) -> np.ndarray:
-    """Times (S, T): ``n_pass`` samples on ``[0, t_e]`` per speed, then the free phase.
+    """Return the times (S, T): ``n_pass`` samples on ``[0, t_e]`` per speed, then the free phase.
 
     The free phase ``(t_e, t_e + t_after_exit]`` is sampled with the passage's step of the
     fastest row (at most :data:`MAX_FREE_TIMES` samples).
@@ -365,7 +366,7 @@ def truncation_estimate(
 def passage_extremes(
     ext: BatchExtrema, N: int, speed: float, t_exit: float
 ) -> tuple[dict[str, Pair[Extreme]], TruncationEstimate, dict[str, np.ndarray]]:
-    """The extremes of one passage (row 0 of ``ext``), its truncation estimate and peaks.
+    """Return the extremes of one passage (row 0 of ``ext``), its truncation estimate and peaks.
 
     Parameters
     ----------

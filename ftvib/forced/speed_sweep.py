@@ -101,7 +101,7 @@ class SpeedSweep:
     damping: Damping | None = None
 
     def as_json(self) -> dict:
-        """The sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
+        """Return the sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
         return {
             "P": self.P / KP,
             "e": self.e,

@@ -1,5 +1,6 @@
-"""Static response to a force ``P`` and torque ``e P`` at ``x = a``: the reference of the
-dynamic amplification (Eqs. 16 with the inertia terms dropped).
+"""Static response to a force ``P`` and torque ``e P`` at ``x = a``.
+
+The reference of the dynamic amplification (Eqs. 16 with the inertia terms dropped).
 
 Computed as sine series over ``n = 1..n_terms`` without any eigen decomposition:
 
@@ -61,7 +62,7 @@ def static_response(
     x: float | None = None,
     n_terms: int = STATIC_TERMS,
 ) -> dict[str, np.ndarray]:
-    """Static ``w, v, theta`` at section ``x`` (default midspan) for the load at ``x_load``.
+    """Return the static ``w, v, theta`` at section ``x`` (default midspan) for the load at ``x_load``.
 
     Parameters
     ----------
@@ -101,7 +102,7 @@ def static_extremes(
     n_terms: int = STATIC_TERMS,
     n_positions: int = 401,
 ) -> dict[str, dict[str, float]]:
-    """The largest static response at section ``x`` over all load positions.
+    """Return the largest static response at section ``x`` over all load positions.
 
     For each quantity the signed extreme of largest magnitude of the static influence line
     (sampled at ``n_positions`` load positions, then refined by

@@ -62,7 +62,7 @@ _TINY = np.finfo(float).tiny
 
 
 def natural_groups(args: tuple[Any, ...]) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
-    """The packed beam tuple in natural units, and the frequency scale ``E / m``.
+    """Return the packed beam tuple in natural units, and the frequency scale ``E / m``.
 
     Parameters
     ----------
@@ -99,7 +99,7 @@ def natural_groups(args: tuple[Any, ...]) -> tuple[tuple[np.ndarray, ...], np.nd
 
 
 def in_envelope(groups: tuple[np.ndarray, ...], n: np.ndarray) -> np.ndarray:
-    """True where the groups and ``n`` lie inside the verified envelope (broadcast shape)."""
+    """Return True where the groups and ``n`` lie inside the verified envelope (broadcast shape)."""
     ok = np.asarray(n, dtype=float) <= N_SAFE
     for i, g in enumerate(groups):
         if i == 7:  # zM / l: signed, zero or of size inside the envelope
@@ -130,8 +130,9 @@ def _broadcast(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, tuple[np.ndar
 
 
 def _blocks(shape: tuple[int, ...]) -> list[tuple[slice, ...]]:
-    """Index tuples cutting ``shape`` along its longest axis into blocks of about
-    :data:`BLOCK` entries each.
+    """Return index tuples cutting ``shape`` into blocks of about :data:`BLOCK` entries each.
+
+    The cuts are along its longest axis.
     """
     if not shape or int(np.prod(shape)) <= BLOCK:
         return [(slice(None),)]
@@ -295,7 +296,7 @@ def null_vector(
 
 
 def _normalise(Z: Any, Psi: Any, lib: Any) -> tuple[Any, Any]:
-    """Unit vector along ``(Z, Psi)`` with ``Psi > 0`` (else ``Z > 0``)."""
+    """Return the unit vector along ``(Z, Psi)`` with ``Psi > 0`` (else ``Z > 0``)."""
     if lib is np:
         norm = np.hypot(Z, Psi)
         sign = np.where(Psi != 0, np.sign(Psi), np.sign(Z))
@@ -314,8 +315,9 @@ def _fallback_coupled(
     theta_part: np.ndarray,
     done: int = 0,
 ) -> int:
-    """Recompute the entries marked ``bad`` with the mpmath kernels from the SI values;
-    return how many (``done``: fallbacks of earlier blocks, for the cap).
+    """Recompute the entries marked ``bad`` with the mpmath kernels from the SI values.
+
+    Returns how many (``done``: fallbacks of earlier blocks, for the cap).
     """
     k_w = kernel("omega2_coupled", "mpmath")
     k_km = kernel("modal_KM", "mpmath")

@@ -96,8 +96,9 @@ def check_digits(digits: object, field: str = "digits", limit: int = MAX_DIGITS)
 
 
 def format_digits(value: object, digits: int) -> str:
-    """``value`` (an mpmath number) as a fixed-point decimal string with ``digits``
-    significant digits (trailing zeros kept).
+    """Return ``value`` (an mpmath number) as a fixed-point decimal string.
+
+    It has ``digits`` significant digits (trailing zeros kept).
     """
     return mpmath.nstr(
         value, digits, strip_zeros=False, min_fixed=-mpmath.inf, max_fixed=mpmath.inf
@@ -107,7 +108,7 @@ def format_digits(value: object, digits: int) -> str:
 def vertical_frequencies(
     beam: Beam, count: int, digits: int | None = None
 ) -> list[VerticalFrequency]:
-    """The first ``count`` vertical frequencies ``omega_kn``, Eq. (7).
+    """Return the first ``count`` vertical frequencies ``omega_kn``, Eq. (7).
 
     Parameters
     ----------
@@ -136,8 +137,9 @@ def vertical_frequencies(
 def coupled_frequencies(
     beam: Beam, count: int, digits: int | None = None, method: str = "closed-form"
 ) -> list[CoupledFrequency]:
-    """The ``count`` lowest coupled frequencies ``omega_sigma``, ranked over all ``n`` and
-    both branches.
+    """Return the ``count`` lowest coupled frequencies ``omega_sigma``.
+
+    They are ranked over all ``n`` and both branches.
 
     Parameters
     ----------

@@ -38,7 +38,7 @@ def modal_inner_product(a: Any, b: Any, beam: Beam, nodes: int = NODES) -> float
 
 
 def orthogonality_matrix(modes: Sequence[Any], beam: Beam, nodes: int = NODES) -> np.ndarray:
-    """The modal mass matrix normalised to unit diagonal: ``G_ij / sqrt(G_ii G_jj)``.
+    """Return the modal mass matrix normalised to unit diagonal: ``G_ij / sqrt(G_ii G_jj)``.
 
     Eq. (15) says the off-diagonal entries vanish; they are of the order of the rounding
     error of the mode shapes.
@@ -49,7 +49,7 @@ def orthogonality_matrix(modes: Sequence[Any], beam: Beam, nodes: int = NODES) -
 
 
 def sine_modes(beam: Beam, count: int) -> list[SineMode]:
-    """The ``count`` lowest closed-form coupled modes (ranked over all ``n`` and branches)."""
+    """Return the ``count`` lowest closed-form coupled modes (ranked over all ``n`` and branches)."""
     modes = coupled_modes(beam, count)
     flat = sorted((modes.omega[i, j], i, j) for i in range(count) for j in range(2))[:count]
     return [

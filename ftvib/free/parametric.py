@@ -77,7 +77,7 @@ def check_parameter(parameter: str) -> str:
 
 
 def default_range(parameter: str, beam: Beam | None = None) -> tuple[float, float]:
-    """The default sweep range of ``parameter`` in SI (see the module docstring)."""
+    """Return the default sweep range of ``parameter`` in SI (see the module docstring)."""
     check_parameter(parameter)
     beam = paper_beam() if beam is None else beam
     if parameter == "m":
@@ -97,7 +97,7 @@ BATCH_BLOCK = 1 << 14
 def ranked_coupled_batch(
     args: tuple[Any, ...], count: int = 3
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The ``count`` lowest coupled frequencies for arrays of beam parameters.
+    """Return the ``count`` lowest coupled frequencies for arrays of beam parameters.
 
     Parameters
     ----------
@@ -242,7 +242,7 @@ def sweep(
     count: int = 3,
     hold: str = "CM",
 ) -> Sweep:
-    """The ``count`` lowest coupled frequencies as ``parameter`` takes ``values_si``.
+    """Return the ``count`` lowest coupled frequencies as ``parameter`` takes ``values_si``.
 
     Raises
     ------
@@ -293,8 +293,10 @@ def sweep(
 
 
 def fig3_study(beam: Beam | None = None, steps: int = 41, count: int = 3) -> dict[str, Sweep]:
-    """The paper's Fig. 3: one sweep per parameter of :data:`FIG3_PARAMETERS` over its
-    :func:`default_range` with ``steps`` evenly spaced values.
+    """Return the paper's Fig. 3: one sweep per parameter of :data:`FIG3_PARAMETERS`.
+
+    Each sweep is over the parameter's :func:`default_range` with ``steps`` evenly spaced
+    values.
     """
     check_int(steps, "steps", 2, MAX_STEPS)
     beam = paper_beam() if beam is None else beam

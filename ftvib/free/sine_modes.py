@@ -25,7 +25,7 @@ from ftvib.model.beam import Beam
 
 
 def beam_args(beam: Beam) -> tuple[float, ...]:
-    """The packed beam tuple every kernel takes: ``(l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)``."""
+    """Return the packed beam tuple every kernel takes: ``(l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)``."""
     return (
         beam.span,
         beam.E,
@@ -41,7 +41,7 @@ def beam_args(beam: Beam) -> tuple[float, ...]:
 
 
 def mp_beam(beam: Beam) -> tuple[Any, ...]:
-    """The packed beam tuple as mpmath numbers at the working precision.
+    """Return the packed beam tuple as mpmath numbers at the working precision.
 
     A field with an exact input value (:attr:`ftvib.model.beam.Beam.exact`: the decimal
     number as written times the exact unit factor) is that value rounded to the working
@@ -125,7 +125,7 @@ def coupled_modes(beam: Beam, n_max: int) -> CoupledModes:
 
 
 def ranked_coupled(beam: Beam, count: int) -> list[tuple[int, str, float, float]]:
-    """The ``count`` lowest coupled modes over all ``n`` and both branches.
+    """Return the ``count`` lowest coupled modes over all ``n`` and both branches.
 
     Returns
     -------

@@ -164,7 +164,7 @@ def load_config(path: str | Path | None) -> Config:
 
 
 def shown_name(path: str | Path, limit: int = 120) -> str:
-    """A file name for messages: at most ``limit`` characters (its end, after ``...``)."""
+    """Return a file name for messages: at most ``limit`` characters (its end, after ``...``)."""
     name = str(path)
     return name if len(name) <= limit else "..." + name[-(limit - 3) :]
 
@@ -222,7 +222,7 @@ def parse_config(text: str, name: str) -> Config:
 
 
 def _parse_beam(table: object, computed: dict[str, float] | None = None) -> Beam:
-    """The ``[beam]`` table; keys in ``computed`` (from ``[section]``) must not be repeated."""
+    """Parse the ``[beam]`` table; keys in ``computed`` (from ``[section]``) must not be repeated."""
     computed = computed or {}
     if not isinstance(table, dict):
         raise InputError("beam", "must be a table: write [beam] followed by key = value lines")

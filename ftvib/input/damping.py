@@ -21,7 +21,7 @@ _FREQ = re.compile(rf"^\s*({_NUMBER})\s*(Hz|rad/s)\s*$")
 
 
 def parse_ratio(value: object, field: str) -> float:
-    """A ratio: a number (``0.02``) or a percentage string (``"2 %"``)."""
+    """Parse a ratio: a number (``0.02``) or a percentage string (``"2 %"``)."""
     if isinstance(value, bool):
         raise InputError(field, "must be a number such as 0.02 or a string such as '2 %'")
     if isinstance(value, (int, float)):
@@ -35,7 +35,7 @@ def parse_ratio(value: object, field: str) -> float:
 
 
 def damping_option(text: str, field: str = "--damping") -> Damping:
-    """The ``--damping RATIO`` command-line option: one ratio for every mode.
+    """Parse the ``--damping RATIO`` command-line option: one ratio for every mode.
 
     ``RATIO`` is a number (``0.02``) or a percentage (``"2 %"``, ``2%``).
     """
@@ -48,7 +48,7 @@ def damping_option(text: str, field: str = "--damping") -> Damping:
 
 
 def parse_frequency(value: object, field: str) -> float:
-    """``"<number> Hz"`` or ``"<number> rad/s"`` -> circular frequency in rad/s."""
+    """Parse ``"<number> Hz"`` or ``"<number> rad/s"`` -> circular frequency in rad/s."""
     match = _FREQ.match(value) if isinstance(value, str) else None
     if match is None:
         raise InputError(field, f"must be a string such as '0.5 Hz' or '3 rad/s' (got {value!r})")

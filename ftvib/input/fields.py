@@ -16,7 +16,7 @@ from ftvib.model.units import parse_quantity
 
 
 def toml_type(value: object) -> str:
-    """The TOML name of ``value``'s type, for messages (``"table"``, ``"array"``, ...)."""
+    """Return the TOML name of ``value``'s type, for messages (``"table"``, ``"array"``, ...)."""
     if isinstance(value, bool):
         return "boolean"
     if isinstance(value, dict):
@@ -70,7 +70,7 @@ def reject_unknown(
 
 
 def quantity(value: object, kind: str, field: str, example: str, hint: str = "") -> float:
-    """A ``"<number> <unit>"`` string of unit kind ``kind`` in SI.
+    """Parse a ``"<number> <unit>"`` string of unit kind ``kind`` in SI.
 
     Parameters
     ----------

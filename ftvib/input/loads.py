@@ -68,7 +68,7 @@ def _table(value: object, field: str, hint: str) -> dict[str, Any]:
 
 
 def _axles(value: object, field: str, e_default: float | None) -> tuple[Axle, ...]:
-    """An array of axle tables -> axles with offsets from the first axle."""
+    """Parse an array of axle tables -> axles with offsets from the first axle."""
     if not isinstance(value, list) or not value:
         raise InputError(
             field,
@@ -125,14 +125,14 @@ def _preset(name: str, value: object, field: str) -> Preset:
 
 @lru_cache(maxsize=1)
 def packaged_presets() -> dict[str, Preset]:
-    """The presets of ``ftvib/data/vehicles.toml``, in file order."""
+    """Return the presets of ``ftvib/data/vehicles.toml``, in file order."""
     text = resources.files("ftvib").joinpath(PRESETS_RESOURCE).read_text(encoding="utf-8")
     doc = tomllib.loads(text)
     return {name: _preset(name, t, f"presets.{name}") for name, t in doc.items()}
 
 
 def presets(table: object = None) -> dict[str, Preset]:
-    """The packaged presets updated with a ``[loads.presets]`` table (if given)."""
+    """Return the packaged presets updated with a ``[loads.presets]`` table (if given)."""
     out = dict(packaged_presets())
     if table is None:
         return out
@@ -143,7 +143,7 @@ def presets(table: object = None) -> dict[str, Preset]:
 
 
 def lookup_preset(name: object, known: dict[str, Preset], field: str) -> Preset:
-    """The preset ``name`` or an :class:`InputError` suggesting the closest name."""
+    """Return the preset ``name``, or raise an :class:`InputError` suggesting the closest name."""
     if not isinstance(name, str):
         raise InputError(field, f"must be a preset name (got a TOML {toml_type(name)})")
     if name in known:
@@ -203,7 +203,7 @@ def _vehicle(item: object, i: int, known: dict[str, Preset], ahead_end: float | 
 
 
 def parse_loads(table: object) -> Convoy:
-    """The ``[loads]`` table -> :class:`ftvib.loads.axles.Convoy` (see :mod:`ftvib.loads.axles`)."""
+    """Parse the ``[loads]`` table -> :class:`ftvib.loads.axles.Convoy` (see :mod:`ftvib.loads.axles`)."""
     t = _table(table, "loads", 'write [loads] with speed = "20 m/s" and [[loads.vehicle]]')
     reject_unknown("loads", t, _LOADS_KEYS, "key", prefix="loads.")
     known = presets(t.get("presets"))
@@ -231,7 +231,7 @@ def parse_loads(table: object) -> Convoy:
 
 
 def preset_convoy(name: str, known: dict[str, Preset], e: float, speed: float | None) -> Convoy:
-    """A convoy of one preset vehicle with every axle at eccentricity ``e``."""
+    """Return a convoy of one preset vehicle with every axle at eccentricity ``e``."""
     p = lookup_preset(name, known, "--preset")
     axles = tuple(Axle(a.P, e, a.offset) for a in p.axles)
     return Convoy((AxleGroup(p.name, axles, 0.0),), speed, known)

@@ -62,7 +62,7 @@ def quantity(value: object, kind: str, field: str) -> float:
 
 
 def parse_shape(table: dict[str, Any]) -> tuple[str, dict[str, Any], list[Plate]]:
-    """The shape name, its dimensions/options (SI floats and strings) and its plates."""
+    """Parse the shape name, its dimensions/options (SI floats and strings) and its plates."""
     if "shape" not in table:
         raise InputError("section.shape", f"missing; one of {', '.join(map(repr, SHAPES))}")
     shape = table["shape"]
@@ -132,7 +132,7 @@ def parse_density(table: dict[str, Any]) -> float:
 
 
 def parse_masses(entries: object, axis_y: float) -> tuple[ExtraMass, ...]:
-    """The ``[[section.mass]]`` entries (``y`` pairs must be symmetric about ``axis_y``)."""
+    """Parse the ``[[section.mass]]`` entries (``y`` pairs must be symmetric about ``axis_y``)."""
     if entries is None:
         return ()
     if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):

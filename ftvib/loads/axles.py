@@ -139,7 +139,7 @@ class Convoy:
 
     @classmethod
     def from_axles(cls, axles: list[Axle] | tuple[Axle, ...], speed: float | None = None) -> Convoy:
-        """A convoy of one vehicle with these axles (offsets from the front)."""
+        """Return a convoy of one vehicle with these axles (offsets from the front)."""
         return cls((AxleGroup("axles", tuple(axles)),), speed)
 
     @property
@@ -158,7 +158,7 @@ class Convoy:
         return max(self.axles, key=lambda a: abs(a.P))
 
     def with_speed(self, speed: float) -> Convoy:
-        """The same convoy at another speed."""
+        """Return the same convoy at another speed."""
         return Convoy(self.vehicles, speed, self.presets)
 
     def describe(self) -> list[dict[str, Any]]:

@@ -72,7 +72,7 @@ MAX_CONVOY_TIMES = 400_001
 
 
 def passage_times(series: ModalSeries, reach: float, c: float) -> int:
-    """Samples from the front axle's entry to the last axle's exit at speed ``c``.
+    """Return the number of samples from the front axle's entry to the last axle's exit at speed ``c``.
 
     The step is that of one load's passage (:func:`ftvib.forced.response.auto_times`, at least
     :data:`ftvib.forced.response.HISTORY_TIMES` samples over ``l / c``), so a convoy of length
@@ -96,7 +96,7 @@ def passage_times(series: ModalSeries, reach: float, c: float) -> int:
 
 
 def series_for(beam: Beam, n_max: int, x: float, damping: Damping | None = None) -> ModalSeries:
-    """The one place the convoy code builds its :class:`~ftvib.forced.series.ModalSeries`.
+    """Build the convoy code's :class:`~ftvib.forced.series.ModalSeries` (the one place it does).
 
     ``damping`` (a :class:`ftvib.forced.damping.Damping` or ``None``) is passed to
     :func:`ftvib.forced.series.modal_series`: the same series, damped or not, as one load's.
@@ -114,7 +114,7 @@ class _Axles:
 
     @classmethod
     def of(cls, convoy: Convoy) -> _Axles:
-        """The convoy's axles, those at the same offset merged into one load.
+        """Return the convoy's axles, those at the same offset merged into one load.
 
         Coincident axles (two wheel lines, two lanes side by side) act at the same times,
         so their ``P`` and ``e P`` are summed before the modal series is evaluated: fewer
@@ -275,7 +275,7 @@ class ConvoyResponse:
     damping: Damping | None = None
 
     def summary(self) -> dict:
-        """The JSON summary of ``ftvib convoy --json`` (SI units: N, m, rad, s)."""
+        """Return the JSON summary of ``ftvib convoy --json`` (SI units: N, m, rad, s)."""
         out: dict = {
             "speed": self.convoy.speed,
             "x": self.x,
@@ -383,7 +383,7 @@ def _check_rounding(
     t_max: np.ndarray,
     peaks: dict[str, np.ndarray],
 ) -> None:
-    """The rounding check of one load with ``|P| = sum |P_j|``, ``|e P| = sum |e_j P_j|``.
+    """Return the rounding check of one load with ``|P| = sum |P_j|``, ``|e P| = sum |e_j P_j|``.
 
     The error bound of a sum of axle responses is at most the sum of their bounds, and each
     axle's own history is no longer than the whole window, so this is conservative.

@@ -160,7 +160,7 @@ class MovingLoad:
 
 
 def paper_beam() -> Beam:
-    """The paper's bridge (Sec. 3.1) with the assumed steel moduli, in SI units.
+    """Return the paper's bridge (Sec. 3.1) with the assumed steel moduli, in SI units.
 
     Printed: l = 50 m, Jy = 0.277 m^4, zM = 1.376 m, Jz = 1.654 m^4, Jd = 6e-5 m^4,
     CM = 0.88 m^6, m = 2512 kp s^2/m^2, ThetaM = 1476.6 kp s^2.  Not printed (assumptions):

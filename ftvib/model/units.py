@@ -140,7 +140,7 @@ def registry() -> pint.UnitRegistry:
 
 @lru_cache(maxsize=1)
 def exact_registry() -> pint.UnitRegistry:
-    """The units of :func:`registry` with exact rational factors (``Fraction``)."""
+    """Return the units of :func:`registry` with exact rational factors (``Fraction``)."""
     ureg: pint.UnitRegistry = pint.UnitRegistry(None, non_int_type=Fraction)
     text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
     ureg.load_definitions(text.splitlines())
@@ -148,8 +148,10 @@ def exact_registry() -> pint.UnitRegistry:
 
 
 def exact_quantity(text: str, kind: str, field: str) -> Fraction:
-    """The exact SI value of a quantity string: its decimal number as a rational, times the
-    unit's exact factor (``"2.1e10 kp/m^2"`` is 2.1e10 x 9.80665 Pa exactly).
+    """Return the exact SI value of a quantity string.
+
+    That is its decimal number as a rational, times the unit's exact factor
+    (``"2.1e10 kp/m^2"`` is 2.1e10 x 9.80665 Pa exactly).
 
     ``text`` is first validated by :func:`parse_quantity` (the same errors);
     ``float(exact_quantity(...))`` is the correctly rounded value, within an ulp or two of

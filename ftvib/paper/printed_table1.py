@@ -63,7 +63,7 @@ class PrintedTable:
         return int(self.P_kp.size)
 
     def row(self, i: int) -> dict[str, float]:
-        """The load case of row ``i`` as ``{"P": kp, "e": m, "speed": m/s}``."""
+        """Return the load case of row ``i`` as ``{"P": kp, "e": m, "speed": m/s}``."""
         return {"P": float(self.P_kp[i]), "e": float(self.e[i]), "speed": float(self.speed[i])}
 
     def present(self, column: str) -> np.ndarray:
@@ -71,7 +71,7 @@ class PrintedTable:
         return np.isfinite(self.values[column])
 
     def with_values(self, column: str, values: np.ndarray) -> PrintedTable:
-        """A copy with one column replaced (the half-units are kept)."""
+        """Return a copy with one column replaced (the half-units are kept)."""
         new = dict(self.values)
         new[column] = np.asarray(values, dtype=float)
         return PrintedTable(self.P_kp, self.e, self.speed, new, dict(self.half_units))
@@ -115,6 +115,6 @@ def parse_table(text: str, source: str = "table") -> PrintedTable:
 
 
 def load_table1() -> PrintedTable:
-    """The paper's Table 1 as printed (package data, read with :mod:`importlib.resources`)."""
+    """Return the paper's Table 1 as printed (package data, read with :mod:`importlib.resources`)."""
     text = resources.files("ftvib").joinpath(TABLE1_RESOURCE).read_text(encoding="utf-8")
     return parse_table(text, source="ftvib/data/table1.csv")

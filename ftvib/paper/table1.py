@@ -77,7 +77,7 @@ class Table1Row:
     modes: int
 
     def as_json(self) -> dict:
-        """The row as in ``ftvib table1 --json``."""
+        """Return the row as in ``ftvib table1 --json``."""
         return {
             "P": self.P_kp,
             "e": self.e,
@@ -90,7 +90,7 @@ class Table1Row:
 
 @lru_cache(maxsize=1)
 def printed_table1() -> tuple[PrintedRow, ...]:
-    """The 18 printed rows, read from the package data ``data/table1.csv``."""
+    """Return the 18 printed rows, read from the package data ``data/table1.csv``."""
     text = resources.files("ftvib").joinpath("data/table1.csv").read_text(encoding="utf-8")
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     rows = []

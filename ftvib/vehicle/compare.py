@@ -65,7 +65,7 @@ class Comparison:
 
 
 def moving_force(resp: VehicleResponse) -> Response:
-    """The moving-force closed form matching ``resp``.
+    """Return the moving-force closed form matching ``resp``.
 
     Same weight, eccentricity, speed, section, modes, free time and modal damping of the
     beam (``resp.damping``: the damped closed form of Eqs. 17-19 if the beam is damped).

@@ -47,7 +47,7 @@ METHODS = ("auto", "DOP853", "Radau", "BDF")
 def choose_method(
     method: str, omega_b: float, omega_v: float, t_e: float, t_after: float, n_modes: int
 ) -> str:
-    """The integrator to use (rule in the module docstring), or raise InputError.
+    """Return the integrator to use (rule in the module docstring), or raise InputError.
 
     Parameters
     ----------

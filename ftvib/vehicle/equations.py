@@ -91,7 +91,7 @@ class BridgeModes:
 
 
 def bridge_modes(beam: Beam, n_max: int, e: float, damping: Damping | None = None) -> BridgeModes:
-    """The vertical and coupled modes ``n = 1..n_max`` that the eccentric vehicle loads.
+    """Return the vertical and coupled modes ``n = 1..n_max`` that the eccentric vehicle loads.
 
     Coupled modes without rotation (``theta_nj = 0``: the pure lateral modes of ``zM = 0``)
     and, for ``e = 0``, all coupled modes are not loaded and are left out (exact).

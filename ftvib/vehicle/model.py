@@ -103,7 +103,7 @@ class SprungVehicle:
         return self.cv / (2.0 * math.sqrt(self.kv * self.Mv))
 
     def with_(self, **changes: float) -> SprungVehicle:
-        """A copy with some attributes changed (validated again)."""
+        """Return a copy with some attributes changed (validated again)."""
         values = {a: getattr(self, a) for a in ("Mv", "kv", "cv", "mw", "e", "speed")}
         values.update(changes)
         return SprungVehicle(**values)

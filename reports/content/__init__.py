@@ -59,7 +59,7 @@ class BuiltReport:
 
 
 def active_sections(config: Config) -> tuple[str, ...]:
-    """The sections of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS` that ``config`` asks for, in report order."""
+    """Return the sections of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS` that ``config`` asks for, in report order."""
     return tuple(
         name
         for name in SECTION_BUILDERS

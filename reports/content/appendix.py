@@ -39,7 +39,7 @@ def versions() -> dict[str, str]:
 
 
 def rebuild_command(data: ReportData) -> str:
-    """The command that rebuilds this report (default ``--out`` and formats).
+    """Return the command that rebuilds this report (default ``--out`` and formats).
 
     The formats are left out on purpose: the report's text is the same whichever formats
     are written, so the HTML and LaTeX do not depend on ``--format``.
@@ -51,7 +51,7 @@ def rebuild_command(data: ReportData) -> str:
 
 
 def build(data: ReportData) -> dict[str, Any]:
-    """The context's ``appendix`` dict."""
+    """Build the context's ``appendix`` dict."""
     from ftvib.derivation.results import cache_key
 
     name = data.config.source_name

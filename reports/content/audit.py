@@ -309,7 +309,7 @@ def claims_table(sec: Section, claims: list[Any], caption: str) -> None:
 
 
 def build(data: ReportData) -> Section:
-    """The audit section."""
+    """Build the audit section."""
     sec = Section("audit", TITLE)
     _equations(sec, data)
     rep = audit_report(data)

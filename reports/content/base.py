@@ -60,7 +60,7 @@ class Section:
         self.add("figure", name=fig.name, caption=caption)
 
     def as_context(self) -> dict[str, Any]:
-        """The section as the dict :func:`ftvib.reports.normalize_context` expects."""
+        """Return the section as the dict :func:`ftvib.reports.normalize_context` expects."""
         return {"id": self.id, "title": self.title, "blocks": list(self.blocks)}
 
 
@@ -130,7 +130,7 @@ class ReportData:
         return self.step("loading the derivation", load)
 
     def audit_entry(self, label: str) -> dict[str, str] | None:
-        """The derivation's audit entry of the paper's equation ``label``, if audited."""
+        """Return the derivation's audit entry of the paper's equation ``label``, if audited."""
         for entry in self.derived.audit:
             if entry["label"] == label:
                 return entry
@@ -164,9 +164,10 @@ def sci(x: float, digits: int = DIGITS) -> str:
 
 
 def unit_text(unit: str) -> str:
-    r"""A pint-style unit as one piece of inline math: ``"kp*s^2/m^2"`` ->
-    ``"$\mathrm{kp\,s^{2}/m^{2}}$"`` (upright, never broken across lines; also valid
-    matplotlib mathtext).
+    r"""Return a pint-style unit as one piece of inline math.
+
+    ``"kp*s^2/m^2"`` -> ``"$\mathrm{kp\,s^{2}/m^{2}}$"`` (upright, never broken across
+    lines; also valid matplotlib mathtext).
     """
     out = unit.replace("**", "^").replace(" ", "").replace("*", "\\,")
     out = re.sub(r"\^(-?[0-9]+)", r"^{\1}", out)
@@ -174,15 +175,16 @@ def unit_text(unit: str) -> str:
 
 
 def rel_dev(computed: float, reference: float | None) -> float | None:
-    """``(computed - reference) / |reference|``, or ``None`` without a reference."""
+    """Return ``(computed - reference) / |reference|``, or ``None`` without a reference."""
     if reference is None or reference == 0 or not math.isfinite(reference):
         return None
     return (computed - reference) / abs(reference)
 
 
 def percent(x: float | None, digits: int = 1) -> str | None:
-    """A relative deviation as signed percent text, ``"+12.3 %"`` with a no-break space
-    (``None`` stays ``None``).
+    """Return a relative deviation as signed percent text (``None`` stays ``None``).
+
+    The text is ``"+12.3 %"`` with a no-break space.
     """
     if x is None:
         return None
@@ -191,7 +193,7 @@ def percent(x: float | None, digits: int = 1) -> str | None:
 
 
 def agreeing_digits(a: Any, b: Any) -> int:
-    """Number of significant decimal digits on which ``a`` and ``b`` agree (0 to 50)."""
+    """Return the number of significant decimal digits on which ``a`` and ``b`` agree (0 to 50)."""
     import mpmath
 
     a, b = mpmath.mpf(a), mpmath.mpf(b)

@@ -90,7 +90,7 @@ def _largest_difference(row: Any, fe: dict[str, float]) -> float:
 
 
 def _refined_difference(data: ReportData, row: Any) -> float:
-    """The largest difference of case ``row`` with twice the FE elements and time steps."""
+    """Return the largest difference of case ``row`` with twice the FE elements and time steps."""
     load = MovingLoad(P=row.P_kp * KP, e=row.e, speed=row.speed)
     fine = data.step(
         f"finite elements refined: {2 * N_ELEMENTS} elements, {2 * STEPS_PER_PASS} steps",
@@ -135,7 +135,7 @@ def _history_figure(data: ReportData) -> Figure | None:
 
 
 def build(data: ReportData) -> Section:
-    """The independent-check section."""
+    """Build the independent-check section."""
     sec = Section("check", TITLE)
     sec.para(
         "A second method solves Eq. (16) without modes, sine series or Duhamel's integral: "

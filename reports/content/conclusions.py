@@ -48,7 +48,7 @@ TITLE = "The paper's conclusions"
 
 
 def verdict(results: list[Any]) -> str:
-    """The verdict on a conclusion from the verdicts of its parts."""
+    """Return the verdict on a conclusion from the verdicts of its parts."""
     words = [r.verdict for r in results]
     checked = [w for w in words if w != "cannot be checked"]
     if not checked:
@@ -61,7 +61,7 @@ def verdict(results: list[Any]) -> str:
 
 
 def build(data: ReportData) -> Section:
-    """The conclusions section."""
+    """Build the conclusions section."""
     sec = Section("conclusions", TITLE)
     rep = audit_report(data)
     if rep is None:

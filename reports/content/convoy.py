@@ -135,7 +135,7 @@ def _sweep_figure(sweep, modes: int) -> Figure:  # noqa: ANN001 - a ConvoySweep
 
 
 def build(data: ReportData) -> Section:
-    """The convoy section (only when the input has a ``[loads]`` table)."""
+    """Build the convoy section (only when the input has a ``[loads]`` table)."""
     convoy: Convoy = data.config.loads
     c = _speed(data)
     sec = Section("convoy", TITLE)

@@ -67,7 +67,7 @@ def _geometry_table(sec: Section, s: SectionInput) -> None:
 
 
 def _properties_table(sec: Section, data: ReportData, s: SectionInput) -> float | None:
-    """The properties table; returns the largest relative FE difference (None without FE)."""
+    """Add the properties table; return the largest relative FE difference (None without FE)."""
     fe = None
     if available():
         check = data.step("finite-element cross-section", lambda: compare(s.props))
@@ -219,7 +219,7 @@ def _figure(s: SectionInput) -> Any:
 
 
 def build(data: ReportData) -> Section:
-    """The cross-section section."""
+    """Build the cross-section section."""
     s: SectionInput = data.config.section
     sec = Section("crosssection", TITLE)
     sec.para(

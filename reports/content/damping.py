@@ -130,7 +130,7 @@ def _case_rows(data: ReportData, damping: Damping) -> list[list[Any]]:
 
 
 def build(data: ReportData) -> Section:
-    """The damping section (only called when the input has a [damping] table)."""
+    """Build the damping section (only called when the input has a [damping] table)."""
     sec = Section("damping", TITLE)
     damping: Damping = data.config.damping
     sec.para(

@@ -29,7 +29,7 @@ NOT_AUDITED = "not audited"
 
 
 def _audit_note(note: str) -> str:
-    """An audit note (ASCII maths like ``z_M^2``) as report text."""
+    """Return an audit note (ASCII maths like ``z_M^2``) as report text."""
     return note_text(note)
 
 
@@ -331,7 +331,7 @@ def _forced(sec: Section, data: ReportData) -> None:
 
 
 def build(data: ReportData) -> Section:
-    """The derivation section."""
+    """Build the derivation section."""
     sec = Section("derivation", TITLE)
     sec.para(
         "All equations in this section are printed from the SymPy objects of the "

@@ -111,7 +111,7 @@ def table1_rows(data: ReportData) -> list[Any] | None:
 
 
 def changed_inputs(data: ReportData) -> list[str]:
-    """The beam fields that differ from the paper's printed or assumed values."""
+    """Return the beam fields that differ from the paper's printed or assumed values."""
     ref = paper_beam()
     return [f for f, v in data.beam.as_dict().items() if v != getattr(ref, f)]
 
@@ -341,7 +341,7 @@ def _sweep(sec: Section, data: ReportData) -> None:
 
 
 def build(data: ReportData) -> Section:
-    """The forced-vibration section."""
+    """Build the forced-vibration section."""
     sec = Section("forced", TITLE)
     rows = table1_rows(data)
     sec.sub("Table 1")

@@ -189,7 +189,7 @@ def _orthogonality(sec: Section, data: ReportData, dets: list[Any]) -> None:
 
 
 def build(data: ReportData) -> Section:
-    """The free-vibration section."""
+    """Build the free-vibration section."""
     sec = Section("free", TITLE)
     freq = optional_module("ftvib.free.frequencies")
     if freq is None:

@@ -55,7 +55,7 @@ def in_unit(value_si: float, kind: str, unit: str) -> float:
 
 
 def build(data: ReportData) -> Section:
-    """The input section: beam table, derived C_S, load cases."""
+    """Build the input section: beam table, derived C_S, load cases."""
     beam = data.beam
     sec = Section("inputs", TITLE)
     source: Text = (

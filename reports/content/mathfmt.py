@@ -42,7 +42,7 @@ class PaperLatexPrinter(LatexPrinter):
     # -- names -------------------------------------------------------------------------------
 
     def _head(self, name: str) -> tuple[str, str]:
-        """``(base, subscript)`` LaTeX of a function name such as ``T_n`` or ``varthetabar``."""
+        """Return ``(base, subscript)`` LaTeX of a function name such as ``T_n`` or ``varthetabar``."""
         base, _sup, subs = split_super_sub(name)
         head = self._print(sp.Symbol(base))
         sub = ",".join(self._print(sp.Symbol(s)) for s in subs)
@@ -176,7 +176,7 @@ _WORD_CMDS = {"sin": 3, "cos": 3, "tan": 3, "exp": 3, "log": 3, "operatorname": 
 
 
 def _group(s: str, i: int) -> tuple[str, int]:
-    """The brace group starting at ``s[i] == '{'``: its content and the index after it."""
+    """Return the brace group starting at ``s[i] == '{'``: its content and the index after it."""
     depth, j = 0, i
     while j < len(s):
         if s[j] == "\\":

@@ -61,12 +61,12 @@ def axis_power(values: Any) -> int:
 
 
 def _mathtext_unit(unit: str) -> str:
-    """A pint unit as matplotlib mathtext (:func:`unit_text` is valid mathtext)."""
+    """Return a pint unit as matplotlib mathtext (:func:`unit_text` is valid mathtext)."""
     return unit_text(unit)
 
 
 def figure3(study: dict[str, Any]) -> Figure:
-    """The five-panel Fig. 3 from a :func:`ftvib.free.parametric.fig3_study` result."""
+    """Return the five-panel Fig. 3 from a :func:`ftvib.free.parametric.fig3_study` result."""
     params = list(study)
     series: list[dict[str, Any]] = []
     powers = {name: axis_power(study[name].values) for name in params}
@@ -120,7 +120,7 @@ def figure3(study: dict[str, Any]) -> Figure:
 
 
 def build(data: ReportData) -> Section:
-    """The parametric-study section."""
+    """Build the parametric-study section."""
     sec = Section("parametric", TITLE)
     par = optional_module("ftvib.free.parametric")
     if par is None:

@@ -84,7 +84,7 @@ def section_to_json(sec: Section) -> str:
 
 
 def section_from_json(text: str) -> Section:
-    """The section stored by :func:`section_to_json`."""
+    """Return the section stored by :func:`section_to_json`."""
     doc = _decode(json.loads(text))
     figs = [spec_figure(f["name"], f["caption"], f["spec"]) for f in doc["figures"]]
     return Section(
@@ -124,7 +124,7 @@ def code_hash() -> str:
 
 
 def section_key(config: Config, name: str) -> str:
-    """The cache key of section ``name`` of the report of ``config``."""
+    """Return the cache key of section ``name`` of the report of ``config``."""
     doc = {
         "code": code_hash(),
         "input": config.source_text,
@@ -139,7 +139,7 @@ def _path(key: str) -> Path:
 
 
 def load_section(config: Config, name: str) -> Section | None:
-    """The cached section, or None (missing, damaged, or the cache is off).
+    """Return the cached section, or None (missing, damaged, or the cache is off).
 
     The cache folder and its sub-folders are checked first, even with the report cache
     off: the sections import kernels from it, and a folder others can write is refused

@@ -92,7 +92,7 @@ def _vehicle_figure(cmp: Any, span: float) -> Figure:
 
 
 def build(data: ReportData) -> Section:
-    """The vehicle section (only when the input has a ``[vehicle]`` table)."""
+    """Build the vehicle section (only when the input has a ``[vehicle]`` table)."""
     sec = Section("vehicle", TITLE)
     cmp = data.step("sprung-mass vehicle: integration and moving force", lambda: _compute(data))
     resp = cmp.vehicle

@@ -54,7 +54,7 @@ def _snap_tolerance() -> Any:
 
 
 def _polished_roots(coeffs: Sequence[Any]) -> list[Any] | None:
-    """The roots of the polynomial ``coeffs`` (highest power first) at the working precision.
+    """Return the roots of the polynomial ``coeffs`` (highest power first) at the working precision.
 
     Double-precision eigenvalues of the companion matrix (:func:`numpy.roots`), each
     polished by Newton's iteration in mpmath (quadratic convergence: a few steps from 16
@@ -94,7 +94,7 @@ def _polished_roots(coeffs: Sequence[Any]) -> list[Any] | None:
 
 
 def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
-    """The eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
+    """Return the eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
 
     The four roots ``s = rho^2`` of the quartic (11) come from :func:`_polished_roots`
     (:func:`mpmath.polyroots` where that declines); roots whose imaginary part is below
@@ -134,7 +134,7 @@ def basis_origin(rho: Any, span: Any) -> Any:
 
 
 def boundary_matrix(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> Any:
-    """The 8x8 matrix of Eqs. (12)-(13) in the scaled basis (mpmath, not equilibrated).
+    """Return the 8x8 matrix of Eqs. (12)-(13) in the scaled basis (mpmath, not equilibrated).
 
     Column ``j`` holds the eight boundary operators (``theta, theta'', v, v''`` at 0, then
     at ``l``) applied to ``exp(rho_j (x - x0_j))`` (kernel ``bc_column``).

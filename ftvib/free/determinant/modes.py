@@ -145,7 +145,7 @@ class DeterminantMode:
 
 
 def _null_vector(A: Any) -> tuple[list[Any], Any]:
-    """Unit null vector of the (nearly singular, equilibrated) matrix ``A`` and ``|A k|``.
+    """Return the unit null vector of the (nearly singular, equilibrated) matrix ``A`` and ``|A k|``.
 
     Two steps of inverse iteration from a vector of ones (each an LU solve): at a root the
     smallest singular value is ``10^-digits`` or less and the next one is of order 1, so
@@ -167,7 +167,7 @@ def _null_vector(A: Any) -> tuple[list[Any], Any]:
 
 
 def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> DeterminantMode:
-    """The mode of the null vector of the matrix at ``omega`` (mpmath; :func:`_null_vector`).
+    """Return the mode of the null vector of the matrix at ``omega`` (mpmath; :func:`_null_vector`).
 
     Parameters
     ----------
@@ -219,7 +219,7 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
 
 
 def accept(mode: DeterminantMode) -> bool:
-    """The acceptance test of the module docstring (criteria 1-3)."""
+    """Apply the acceptance test of the module docstring (criteria 1-3)."""
     half = mpmath.mpf(10) ** (-(mode.dps // 2))
     return bool(
         mode.omega > 0

@@ -149,13 +149,13 @@ def _scan_values(omega: np.ndarray, args: tuple[float, ...]) -> tuple[np.ndarray
 
 
 def phase_count(omega: float, args: tuple[float, ...]) -> int:
-    """Number of integers passed by the ``k_j l / pi`` up to ``omega`` (zeros of the sines)."""
+    """Return the number of integers passed by the ``k_j l / pi`` up to ``omega`` (zeros of the sines)."""
     _, phase = _scan_values(np.array([float(omega)]), args)
     return int(np.sum(np.floor(phase[0])))
 
 
 def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
-    """A grid on ``(0, omega_max]`` with phase steps below :data:`MAX_PHASE_STEP`.
+    """Return a grid on ``(0, omega_max]`` with phase steps below :data:`MAX_PHASE_STEP`.
 
     Returns
     -------
@@ -179,8 +179,10 @@ def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np
 def candidate_brackets(
     omega: np.ndarray, det: np.ndarray, args: tuple[float, ...]
 ) -> list[tuple[float, float]]:
-    """Intervals with a sign change of the determinant, including those found by subdividing
-    the neighbourhood of each interior local minimum of ``log |det|`` without a sign change.
+    """Return the intervals with a sign change of the determinant.
+
+    They include those found by subdividing the neighbourhood of each interior local minimum
+    of ``log |det|`` without a sign change.
     """
     brackets = []
     sign = np.sign(det)
@@ -251,8 +253,10 @@ def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> flo
 
 
 def _secant(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any) -> Any:
-    """Illinois iteration (regula falsi with the retained end's value halved) on ``[a, b]``
-    with ``f(a) f(b) < 0``, until the bracket is narrower than ``tol`` (mpmath).
+    """Run the Illinois iteration on ``[a, b]`` with ``f(a) f(b) < 0`` (mpmath).
+
+    Regula falsi with the retained end's value halved, until the bracket is narrower than
+    ``tol``.
     """
     for _ in range(200):
         c = b - fb * (b - a) / (fb - fa)
@@ -298,7 +302,7 @@ def refine(
 
 
 def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any]:
-    """The ``count`` lowest accepted coupled frequencies from the determinant.
+    """Return the ``count`` lowest accepted coupled frequencies from the determinant.
 
     Returns the accepted modes (:class:`ftvib.free.determinant.modes.DeterminantMode`), lowest first,
     computed at ``digits + GUARD_DIGITS`` decimal digits.
