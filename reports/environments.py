@@ -97,7 +97,7 @@ _TEX_SPEC = re.compile(
 
 
 def tex_colspec(spec: str) -> TexSafe:
-    """A tabular column specification made by :mod:`ftvib.reports.context` (checked)."""
+    """Return a tabular column specification made by :mod:`ftvib.reports.context` (checked)."""
     if not _TEX_SPEC.match(spec):
         raise ValueError(f"not a column specification of the report: {spec!r}")
     return TexSafe(spec)
@@ -114,7 +114,7 @@ def tex_mathsrc(latex: str) -> TexSafe:
 
 
 def tex_code(text: str) -> TexSafe:
-    """Typeset verbatim text: one ``\\par`` per line, spaces kept."""
+    r"""Typeset verbatim text: one ``\par`` per line, spaces kept."""
     lines = str(text).expandtabs(4).rstrip("\n").split("\n")
     return TexSafe(
         "\n".join((tex_code_line(line) if line.strip() else r"\mbox{}") + r"\par" for line in lines)

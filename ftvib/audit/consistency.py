@@ -1,4 +1,4 @@
-"""Internal consistency of a printed table of midspan extremes (audit step 1).
+r"""Internal consistency of a printed table of midspan extremes (audit step 1).
 
 The theory fixes how the entries of Table 1 relate: the modal amplitudes of Eqs. (19a-b)
 are proportional to ``P_z`` (``w``) and to ``e P_z`` (``v`` and ``theta``), and nothing else
@@ -6,8 +6,8 @@ in the response depends on the load's magnitude or eccentricity.  So at one spee
 
 .. math::
 
-    w(P, e, c) = P\\,u_w(c), \\qquad v(P, e, c) = e P\\,u_v(c), \\qquad
-    \\vartheta(P, e, c) = e P\\,u_\\vartheta(c),
+    w(P, e, c) = P\,u_w(c), \qquad v(P, e, c) = e P\,u_v(c), \qquad
+    \vartheta(P, e, c) = e P\,u_\vartheta(c),
 
 ``w`` is independent of ``e`` and ``v``, ``theta`` are linear in ``e``.  Each printed entry
 ``y`` stands for a true value in ``[y - h, y + h]`` (``h`` half a unit of its last printed
@@ -126,7 +126,7 @@ class ConsistencyResult:
 
 
 def load_scale(table: PrintedTable, column: str) -> np.ndarray:
-    """The factor each entry is proportional to: ``P`` for ``w``, ``e P`` for ``v``, ``theta``."""
+    """Return the factor each entry is proportional to: ``P`` for ``w``, ``e P`` for ``v``, ``theta``."""
     return table.P_kp * (1.0 if column == "w" else table.e)
 
 
@@ -204,7 +204,7 @@ def check_consistency(table: PrintedTable) -> ConsistencyResult:
 
 
 def _implied_missing(table: PrintedTable, violations: list[Violation]) -> list[MissingEntry]:
-    """What the printed (and not blamed) entries at the same speed imply for a missing one."""
+    """Return what the printed (and not blamed) entries at the same speed imply for a missing one."""
     blamed = {(v.row, v.column) for v in violations if v.decided}
     out = []
     for column in COLUMNS:
@@ -292,7 +292,7 @@ def _blame(
 
 
 def without_blamed(table: PrintedTable, result: ConsistencyResult) -> PrintedTable:
-    """The table with every entry the majority rule blames set to missing (NaN).
+    """Return the table with every entry the majority rule blames set to missing (NaN).
 
     The fits and the model variants use this table: an entry the table itself contradicts
     would otherwise pull every fit towards a transcription error.

@@ -1,4 +1,4 @@
-"""Mass per length ``m`` and polar mass moment ``ThetaM`` of a section with non-structural mass.
+r"""Mass per length ``m`` and polar mass moment ``ThetaM`` of a section with non-structural mass.
 
 The paper's kinetic energy (:mod:`ftvib.derivation.energy`, leading to Eq. 5) is
 ``T = 1/2 [m w_t^2 + m v_t^2 + ThetaM theta_t^2]`` with ``v`` the lateral displacement of
@@ -7,8 +7,8 @@ unit length **about S**.  Here
 
 .. math::
 
-    m = \\rho A + \\sum_i m_i,\\qquad
-    \\Theta_M = \\rho (J_y + J_z) + \\sum_i \\left[\\Theta_i + m_i r_i^2\\right],
+    m = \rho A + \sum_i m_i,\qquad
+    \Theta_M = \rho (J_y + J_z) + \sum_i \left[\Theta_i + m_i r_i^2\right],
 
 with ``m_i`` a non-structural mass per length (deck, surfacing, parapets) at distance
 ``r_i`` from S and own polar moment ``Theta_i`` (``m_i w_i^2 / 12`` for a uniform strip of
@@ -95,7 +95,7 @@ class MassProperties:
 def mass_properties(
     props: SectionProperties, density: float = STEEL_DENSITY, extras: tuple[ExtraMass, ...] = ()
 ) -> MassProperties:
-    """The mass properties of the steel section ``props`` with the ``extras``."""
+    """Return the mass properties of the steel section ``props`` with the ``extras``."""
     if not density > 0 or not math.isfinite(density):
         raise InputError("section.density", "must be positive")
     steel_m = density * props.A
@@ -120,7 +120,7 @@ def coupling_ratio(mass: MassProperties) -> float:
 def frequency_shift(
     fields: dict[str, float], offset: float, n_max: int = 3
 ) -> list[tuple[int, float, float, float, float]]:
-    """The coupled frequencies of Eq. (5) without and with the inertial coupling ``m d``.
+    """Return the coupled frequencies of Eq. (5) without and with the inertial coupling ``m d``.
 
     Parameters
     ----------

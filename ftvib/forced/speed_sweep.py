@@ -113,7 +113,7 @@ class SpeedSweep:
     warnings: tuple[str, ...] = ()
 
     def as_json(self) -> dict:
-        """The sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
+        """Return the sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
         return {
             "P": self.P / KP,
             "e": self.e,
@@ -145,8 +145,11 @@ COARSE_GRID = 1e-3
 def _peaks(
     speeds: np.ndarray, amp: np.ndarray, at: Callable[[float], float]
 ) -> tuple[list[dict], list[str]]:
-    """Interior local maxima of ``amp(speeds)``, each refined by maximising ``at(c)`` (the
-    amplification at one speed) between its grid neighbours; and the coarse-grid warnings."""
+    """Return the interior local maxima of ``amp(speeds)`` and the coarse-grid warnings.
+
+    Each maximum is refined by maximising ``at(c)`` (the amplification at one speed)
+    between its grid neighbours.
+    """
     out: list[dict] = []
     warnings: list[str] = []
     for i in range(1, len(speeds) - 1):

@@ -1,9 +1,9 @@
-"""Orthogonality of the coupled modes, Eq. (15).
+r"""Orthogonality of the coupled modes, Eq. (15).
 
 .. math::
 
-    m \\int_0^l Z_n Z_m \\,dx + \\Theta_M \\int_0^l \\Psi_n \\Psi_m \\,dx = 0
-    \\quad (n \\ne m)
+    m \int_0^l Z_n Z_m \,dx + \Theta_M \int_0^l \Psi_n \Psi_m \,dx = 0
+    \quad (n \ne m)
 
 is the orthogonality of the modes in the kinetic energy ``T = 1/2 (m v_t^2 + ThetaM
 theta_t^2)``.  The integrals are evaluated by Gauss-Legendre quadrature on any mode with
@@ -38,7 +38,7 @@ def modal_inner_product(a: Any, b: Any, beam: Beam, nodes: int = NODES) -> float
 
 
 def orthogonality_matrix(modes: Sequence[Any], beam: Beam, nodes: int = NODES) -> np.ndarray:
-    """The modal mass matrix normalised to unit diagonal: ``G_ij / sqrt(G_ii G_jj)``.
+    """Return the modal mass matrix normalised to unit diagonal: ``G_ij / sqrt(G_ii G_jj)``.
 
     Eq. (15) says the off-diagonal entries vanish; they are of the order of the rounding
     error of the mode shapes.
@@ -49,7 +49,7 @@ def orthogonality_matrix(modes: Sequence[Any], beam: Beam, nodes: int = NODES) -
 
 
 def sine_modes(beam: Beam, count: int) -> list[SineMode]:
-    """The ``count`` lowest closed-form coupled modes (ranked over all ``n`` and branches)."""
+    """Return the ``count`` lowest closed-form coupled modes (ranked over all ``n`` and branches)."""
     modes = coupled_modes(beam, count)
     flat = sorted((modes.omega[i, j], i, j) for i in range(count) for j in range(2))[:count]
     return [

@@ -76,6 +76,7 @@ class Axle:
     offset: float = 0.0
 
     def __post_init__(self) -> None:
+        """Check that ``P`` and ``e`` are finite and ``offset`` is finite and >= 0."""
         _finite(self.P, "axle.P")
         _finite(self.e, "axle.e")
         if _finite(self.offset, "axle.offset") < 0:
@@ -101,6 +102,7 @@ class AxleGroup:
     offset: float = 0.0
 
     def __post_init__(self) -> None:
+        """Check that the group has at least one axle."""
         if not self.axles:
             raise InputError("vehicle.axles", "a vehicle needs at least one axle")
 
@@ -137,7 +139,7 @@ class Convoy:
 
     @classmethod
     def from_axles(cls, axles: list[Axle] | tuple[Axle, ...], speed: float | None = None) -> Convoy:
-        """A convoy of one vehicle with these axles (offsets from the front)."""
+        """Return a convoy of one vehicle with these axles (offsets from the front)."""
         return cls((AxleGroup("axles", tuple(axles)),), speed)
 
     @property
@@ -156,7 +158,7 @@ class Convoy:
         return max(self.axles, key=lambda a: abs(a.P))
 
     def with_speed(self, speed: float) -> Convoy:
-        """The same convoy at another speed."""
+        """Return the same convoy at another speed."""
         return Convoy(self.vehicles, speed, self.presets)
 
     def describe(self) -> list[dict[str, Any]]:

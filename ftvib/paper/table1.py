@@ -65,7 +65,7 @@ class Table1Row:
     modes: int
 
     def as_json(self) -> dict:
-        """The row as in ``ftvib table1 --json``."""
+        """Return the row as in ``ftvib table1 --json``."""
         return {
             "P": self.P_kp,
             "e": self.e,
@@ -77,7 +77,7 @@ class Table1Row:
 
 
 def printed_table1() -> PrintedTable:
-    """The printed Table 1 (the package's one reader, :func:`ftvib.paper.printed_table1.load_table1`)."""
+    """Return the printed Table 1 (the one reader, :func:`~ftvib.paper.printed_table1.load_table1`)."""
     return load_table1()
 
 

@@ -71,6 +71,7 @@ class SprungVehicle:
     speed: float
 
     def __post_init__(self) -> None:
+        """Check the attributes (finite numbers, positive or >= 0) and store them as floats."""
         keys = {attr: key for key, (attr, *_rest) in VEHICLE_KEYS.items()}
         for attr in ("Mv", "kv", "cv", "mw", "e", "speed"):
             value = getattr(self, attr)
@@ -102,7 +103,7 @@ class SprungVehicle:
         return self.cv / (2.0 * math.sqrt(self.kv * self.Mv))
 
     def with_(self, **changes: float) -> SprungVehicle:
-        """A copy with some attributes changed (validated again)."""
+        """Return a copy with some attributes changed (validated again)."""
         values = {a: getattr(self, a) for a in ("Mv", "kv", "cv", "mw", "e", "speed")}
         values.update(changes)
         return SprungVehicle(**values)

@@ -111,13 +111,13 @@ def table1_rows(data: ReportData) -> list[Any]:
 
 
 def changed_inputs(data: ReportData) -> list[str]:
-    """The beam fields that differ from the paper's printed or assumed values."""
+    """Return the beam fields that differ from the paper's printed or assumed values."""
     ref = paper_beam()
     return [f for f, v in data.beam.as_dict().items() if v != getattr(ref, f)]
 
 
 def printed_in(text: str | None, scale: float) -> str | None:
-    """A printed decimal number in the table's unit, every printed digit kept.
+    """Return a printed decimal number in the table's unit, every printed digit kept.
 
     ``scale`` is a power of ten (m -> mm, rad -> mrad), so the conversion only moves the
     decimal point: ``"0.01560"`` rad is ``"15.60"`` mrad, not 15.6.
@@ -345,7 +345,7 @@ def _sweep(sec: Section, data: ReportData) -> None:
 
 
 def build(data: ReportData) -> Section:
-    """The forced-vibration section."""
+    """Build the forced-vibration section."""
     sec = Section("forced", TITLE)
     rows = table1_rows(data)
     sec.sub("Table 1")
