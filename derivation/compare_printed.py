@@ -80,14 +80,21 @@ def _status(ok: bool, note: str, failure: str) -> tuple[str, str]:
     return ("identical", note) if ok else ("differs", failure)
 
 
+def _audit_motion(label: str, loaded: bool, title: str, note: str, failure: str) -> AuditEntry:
+    """The derived equations of motion against the printed ones, with ``CS`` substituted."""
+    eom = motion.equations_of_motion(loaded=loaded)
+    printed = paper_equations.eq16() if loaded else paper_equations.eq5()
+    ok = _eqs_equal(eom, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed])
+    return AuditEntry(label, title, tuple(eom), *_status(ok, note, failure))
+
+
 def _audit5() -> AuditEntry:
-    eom5 = motion.equations_of_motion(loaded=False)
-    ok = _eqs_equal(eom5, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in paper_equations.eq5()])
-    return AuditEntry(
+    return _audit_motion(
         "5",
+        False,
         "free-vibration equations of motion",
-        tuple(eom5),
-        *_status(ok, CS_NOTE, "printed (5a-c) do not follow from the energy"),
+        CS_NOTE,
+        "printed (5a-c) do not follow from the energy",
     )
 
 
@@ -163,17 +170,12 @@ def _audit12() -> AuditEntry:
 
 
 def _audit16() -> AuditEntry:
-    eom16 = motion.equations_of_motion(loaded=True)
-    ok = _eqs_equal(eom16, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in paper_equations.eq16()])
-    return AuditEntry(
+    return _audit_motion(
         "16",
+        True,
         "forced equations of motion (eccentric moving load)",
-        tuple(eom16),
-        *_status(
-            ok,
-            CS_NOTE + "; the paper's load speed v is c here",
-            "printed (16) does not follow from the energy",
-        ),
+        CS_NOTE + "; the paper's load speed v is c here",
+        "printed (16) does not follow from the energy",
     )
 
 

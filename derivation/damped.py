@@ -144,23 +144,24 @@ def damped_rate_stable() -> sp.Expr:
     return -omega / (2 * b) * re_lf
 
 
-def damped_free() -> sp.Expr:
-    """``I_zeta`` after the load left at ``t_e``: damped free vibration from the state at ``t_e``."""
+def _exit_state() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
+    """``(a, b, s, I_e, Idot_e)``: decay rate, damped frequency, time since the exit and
+    the state ``I_zeta, dI_zeta/dt`` at ``t_e``, from which the free vibration starts."""
     a = zeta * omega
     b = damped_frequency()
     s = t - t_e
-    I_e = damped_stable().subs(t, t_e)
-    Idot_e = damped_rate_stable().subs(t, t_e)
+    return a, b, s, damped_stable().subs(t, t_e), damped_rate_stable().subs(t, t_e)
+
+
+def damped_free() -> sp.Expr:
+    """``I_zeta`` after the load left at ``t_e``: damped free vibration from the state at ``t_e``."""
+    a, b, s, I_e, Idot_e = _exit_state()
     return sp.exp(-a * s) * (I_e * sp.cos(b * s) + (Idot_e + a * I_e) / b * sp.sin(b * s))
 
 
 def damped_free_rate() -> sp.Expr:
     """``dI_zeta/dt`` after ``t_e`` (closed form of the derivative of :func:`damped_free`)."""
-    a = zeta * omega
-    b = damped_frequency()
-    s = t - t_e
-    I_e = damped_stable().subs(t, t_e)
-    Idot_e = damped_rate_stable().subs(t, t_e)
+    a, b, s, I_e, Idot_e = _exit_state()
     return sp.exp(-a * s) * (
         Idot_e * sp.cos(b * s) - (omega**2 * I_e + a * Idot_e) / b * sp.sin(b * s)
     )
