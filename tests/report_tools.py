@@ -70,3 +70,17 @@ def dark_fraction(img: Image.Image, threshold: int = 128) -> float:
     """Fraction of pixels darker than ``threshold``."""
     hist = img.histogram()
     return sum(hist[:threshold]) / (img.width * img.height)
+
+
+def equation_page(tmp_path: Path, css: str, body: str, name: str, font_px: int) -> Path:
+    """Write ``tmp_path/<name>.html``: ``body`` in an equation block, styled by ``css`` on
+    white at ``font_px`` pixels, for a screenshot."""
+    path = tmp_path / f"{name}.html"
+    path.write_text(
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><style>"
+        + css
+        + f"html, body {{ background: #fff; }}</style></head><body style='font-size:{font_px}px'>"
+        + f"<div class='eq-body'>{body}</div></body></html>",
+        encoding="utf-8",
+    )
+    return path

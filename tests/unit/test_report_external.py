@@ -17,7 +17,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from report_tools import chromium, dark_fraction, ink_box, require, screenshot
+from report_tools import chromium, dark_fraction, equation_page, ink_box, require, screenshot
 
 from ftvib.reports import ReportBuildError, render_html, to_mathml, write_report
 from ftvib.reports.environments import read_css
@@ -104,15 +104,7 @@ def test_mathml_fraction_is_laid_out(tmp_path: Path) -> None:
     css = read_css()
 
     def page(body: str, name: str) -> Path:
-        path = tmp_path / f"{name}.html"
-        path.write_text(
-            "<!DOCTYPE html><html><head><meta charset='utf-8'><style>"
-            + css
-            + "html, body { background: #fff; }</style></head><body style='font-size:40px'>"
-            + f"<div class='eq-body'>{body}</div></body></html>",
-            encoding="utf-8",
-        )
-        return path
+        return equation_page(tmp_path, css, body, name, 40)
 
     empty = ink_box(screenshot(tmp_path, page("", "empty"), "empty", "600,400"))
     line = ink_box(screenshot(tmp_path, page(to_mathml("ab", True), "line"), "line", "600,400"))

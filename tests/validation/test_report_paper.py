@@ -21,7 +21,7 @@ from html import unescape
 from pathlib import Path
 
 import pytest
-from report_tools import chromium, dark_fraction, ink_box, require, screenshot
+from report_tools import chromium, dark_fraction, equation_page, ink_box, require, screenshot
 
 from ftvib.reports import latex_available
 from ftvib.reports.command import build_report
@@ -213,15 +213,7 @@ def test_report_mathml_is_laid_out(html: str, tmp_path: Path) -> None:
     css = read_css()
 
     def page(body: str, name: str) -> Path:
-        path = tmp_path / f"{name}.html"
-        path.write_text(
-            "<!DOCTYPE html><html><head><meta charset='utf-8'><style>"
-            + css
-            + "html, body { background: #fff; }</style></head><body style='font-size:30px'>"
-            + f"<div class='eq-body'>{body}</div></body></html>",
-            encoding="utf-8",
-        )
-        return path
+        return equation_page(tmp_path, css, body, name, 30)
 
     eq_box = ink_box(screenshot(tmp_path, page(math.group(0), "eq8"), "eq8", "1400,400"))
     text_box = ink_box(screenshot(tmp_path, page(flat, "flat"), "flat", "1400,400"))
