@@ -179,6 +179,17 @@ def tex_math(latex: str) -> str:
     return re.sub(r"\n\s*\n", "\n", out).strip()
 
 
+def _add_segment(segments: list[tuple[str, str]], kind: str, value: str) -> None:
+    """Append a non-empty ``(kind, value)`` to ``segments``, merged into a text segment
+    that ends the list."""
+    if not value:
+        return
+    if kind == "text" and segments and segments[-1][0] == "text":
+        segments[-1] = ("text", segments[-1][1] + value)
+    else:
+        segments.append((kind, value))
+
+
 def split_inline(text: str) -> list[tuple[str, str]]:
     r"""Split plain text into ``("text", ...)`` and ``("math", ...)`` segments.
 
@@ -197,15 +208,6 @@ def split_inline(text: str) -> list[tuple[str, str]]:
         ``kind`` is ``"text"`` or ``"math"``; adjacent text pieces are merged.
     """
     segments: list[tuple[str, str]] = []
-
-    def add(kind: str, value: str) -> None:
-        if not value:
-            return
-        if kind == "text" and segments and segments[-1][0] == "text":
-            segments[-1] = ("text", segments[-1][1] + value)
-        else:
-            segments.append((kind, value))
-
     text = str(text)
     i = 0
     buf: list[str] = []
@@ -222,14 +224,14 @@ def split_inline(text: str) -> list[tuple[str, str]]:
                 buf.append(text[i : (j + 1 if j is not None else i + 1)])
                 i = j + 1 if j is not None else i + 1
                 continue
-            add("text", "".join(buf))
+            _add_segment(segments, "text", "".join(buf))
             buf = []
-            add("math", text[i + 1 : j])
+            _add_segment(segments, "math", text[i + 1 : j])
             i = j + 1
             continue
         buf.append(ch)
         i += 1
-    add("text", "".join(buf))
+    _add_segment(segments, "text", "".join(buf))
     return segments
 
 
@@ -292,12 +294,7 @@ def text_segments(text: Text) -> list[tuple[str, str]]:
     for part in parts:
         pieces = [("text", part["plain"])] if is_plain(part) else split_inline(str(part))
         for kind, value in pieces:
-            if not value:
-                continue
-            if kind == "text" and out and out[-1][0] == "text":
-                out[-1] = ("text", out[-1][1] + value)
-            else:
-                out.append((kind, value))
+            _add_segment(out, kind, value)
     return out
 
 
