@@ -81,7 +81,7 @@ def _status(ok: bool, note: str, failure: str) -> tuple[str, str]:
 
 
 def _audit_motion(label: str, loaded: bool, title: str, note: str, failure: str) -> AuditEntry:
-    """The derived equations of motion against the printed ones, with ``CS`` substituted."""
+    """Compare the derived equations of motion with the printed ones (``CS`` substituted)."""
     eom = motion.equations_of_motion(loaded=loaded)
     printed = paper_equations.eq16() if loaded else paper_equations.eq5()
     ok = _eqs_equal(eom, [sp.Eq(q.lhs.subs(CS_DEF), q.rhs) for q in printed])

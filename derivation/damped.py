@@ -145,8 +145,11 @@ def damped_rate_stable() -> sp.Expr:
 
 
 def _exit_state() -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
-    """``(a, b, s, I_e, Idot_e)``: decay rate, damped frequency, time since the exit and
-    the state ``I_zeta, dI_zeta/dt`` at ``t_e``, from which the free vibration starts."""
+    """Return the exit state ``(a, b, s, I_e, Idot_e)`` of the damped passage.
+
+    ``a, b``: decay rate and damped frequency; ``s``: time since the exit; ``I_e, Idot_e``:
+    the state ``I_zeta, dI_zeta/dt`` at ``t_e``, from which the free vibration starts.
+    """
     a = zeta * omega
     b = damped_frequency()
     s = t - t_e

@@ -180,8 +180,10 @@ def tex_math(latex: str) -> str:
 
 
 def _add_segment(segments: list[tuple[str, str]], kind: str, value: str) -> None:
-    """Append a non-empty ``(kind, value)`` to ``segments``, merged into a text segment
-    that ends the list."""
+    """Append a non-empty ``(kind, value)`` to ``segments``.
+
+    A text value is merged into a text segment that ends the list.
+    """
     if not value:
         return
     if kind == "text" and segments and segments[-1][0] == "text":

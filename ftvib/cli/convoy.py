@@ -23,28 +23,23 @@ import argparse
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
     add_moving_options,
-    after_exit,
     beam_origin,
-    chosen_damping,
     damping_origin,
-    modes,
     origin,
     origins_line,
+    passage,
     print_extremes,
+    print_history,
     quantity,
-    section,
     speed,
     speed_range,
-    warn_truncation,
 )
 from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
-    check_finite,
     integer,
     load_from_args,
     print_json,
-    write_csv,
 )
 from ftvib.forced.damping import describe
 from ftvib.model.errors import InputError
@@ -135,10 +130,7 @@ def run(args: argparse.Namespace) -> int:
                 "loads", "no axles: give --preset NAME or a --config file with a [loads] table"
             )
         convoy = cfg.loads
-    N = modes(args.modes)
-    t_after = after_exit(args.after_exit)
-    x = section(args.at, cfg.beam, "--x")
-    damping = chosen_damping(args.damping, cfg.damping)
+    opts = passage(args, cfg, "--x")
     origins = {
         "beam": beam_origin(cfg),
         "axles": "option --preset" if args.preset is not None else "config [loads]",
@@ -170,12 +162,12 @@ def run(args: argparse.Namespace) -> int:
             "--modes",
         )
         origins["speed"] = origin("--speed", c is not None, "loads.speed", True)
-    check_speeds(cfg.beam, speeds, "--to" if args.sweep else "--speed", t_after)
+    check_speeds(cfg.beam, speeds, "--to" if args.sweep else "--speed", opts.t_after)
     cost.check_histories(
         cfg.beam,
         speeds,
-        N,
-        t_after,
+        opts.modes,
+        opts.t_after,
         histories=histories,
         axles=len(convoy.axles),
         reach=convoy.length,
@@ -185,25 +177,15 @@ def run(args: argparse.Namespace) -> int:
     origins["modes"] = origin("--modes", args.modes is not None)
     origins["damping"] = damping_origin(args.damping, cfg)
     if args.sweep:
-        return run_sweep(args, cfg, convoy, (c0, c1, steps), x, N, t_after, damping, origins)
-    resp = convoy_response(
-        cfg.beam, convoy, speed=c, x=x, modes=N, t_after_exit=t_after, damping=damping
-    )
+        return run_sweep(args, convoy, (c0, c1, steps), opts, origins)
+    resp = convoy_response(cfg.beam, convoy, speed=c, **opts.keywords())
     summary = {**resp.summary(), "inputs": {"config": cfg.source_name, **origins}}
-    if args.csv:
-        write_csv(
-            args.csv,
-            ["t_s", "x_front_m", "phase", "w_m", "v_m", "theta_rad"],
-            [resp.t, resp.x_front, resp.phase, resp.w, resp.v, resp.theta],
-            FIELD,
-        )
-    if args.json:
-        print_json(summary, FIELD)
-    else:
-        check_finite(summary, FIELD)
+
+    def text() -> None:
         print(origins_line(cfg, origins))
         _print_text(resp)
-    warn_truncation(resp)
+
+    print_history(args, resp, summary, FIELD, "x_front", text)
     return 0
 
 

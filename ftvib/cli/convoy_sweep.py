@@ -12,10 +12,18 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from typing import Any
 
-from ftvib.cli.moving_options import UNITS, origins_line, sweep_csv
-from ftvib.cli.options import check_finite, print_json
+from ftvib.cli.moving_options import (
+    UNITS,
+    Passage,
+    origins_line,
+    print_amplification,
+    print_resonant,
+    sweep_csv,
+)
+from ftvib.cli.options import print_result
 from ftvib.forced.damping import describe
 from ftvib.forced.response import damping_summary
 
@@ -47,16 +55,12 @@ def sweep_json(
 
 def run_sweep(
     args: argparse.Namespace,
-    cfg: Any,
     convoy: Any,
     speeds: tuple[float, float, int],
-    x: float | None,
-    N: int,
-    t_after: float,
-    damping: Any,
+    opts: Passage,
     origins: dict[str, str],
 ) -> int:
-    """Run the convoy sweep of ``convoy`` on ``cfg.beam`` and print it (text or JSON)."""
+    """Run the convoy sweep of ``convoy`` on ``opts.config.beam`` and print it (text or JSON)."""
     import numpy as np
 
     from ftvib.forced.series import check_section
@@ -64,17 +68,11 @@ def run_sweep(
     from ftvib.loads.speed_sweep import convoy_speed_sweep
 
     c0, c1, steps = speeds
+    cfg, N = opts.config, opts.modes
     beam = cfg.beam
-    xs = check_section(beam, x)
-    sw = convoy_speed_sweep(
-        beam,
-        convoy,
-        np.linspace(c0, c1, steps),
-        x=xs,
-        modes=N,
-        t_after_exit=t_after,
-        damping=damping,
-    )
+    xs = check_section(beam, opts.x)
+    keywords = replace(opts, x=xs).keywords()
+    sw = convoy_speed_sweep(beam, convoy, np.linspace(c0, c1, steps), **keywords)
     peaks: dict[str, list[dict]] = {}
     memo: dict[float, dict] = {}
     for q in UNITS:
@@ -85,50 +83,34 @@ def run_sweep(
 
         def at(c: float, q: str = q) -> float:
             if c not in memo:  # one evaluation per speed for all q
-                memo[c] = convoy_speed_sweep(
-                    beam, convoy, np.array([c]), x=xs, modes=N, t_after_exit=t_after,
-                    damping=damping,
-                ).amplification  # fmt: skip
+                memo[c] = convoy_speed_sweep(beam, convoy, np.array([c]), **keywords).amplification
             return float(np.asarray(memo[c][q])[0])
 
         peaks[q], warnings = _peaks(sw.speeds, amp, at)
         for warning in warnings:
             sys.stderr.write(f"ftvib: warning: {q}: {warning}\n")
     res = resonant_speeds(beam, N, c1)
-    out = sweep_json(sw, convoy, xs, N, t_after, peaks, res)
+    out = sweep_json(sw, convoy, xs, N, opts.t_after, peaks, res)
     out["inputs"] = {"config": cfg.source_name, **origins}
     if args.csv:
         sweep_csv(args.csv, sw, FIELD)
-    if args.json:
-        print_json(out, FIELD)
-        return 0
-    check_finite(out, FIELD)
-    print(origins_line(cfg, origins))
-    print(
-        f"Convoy speed sweep: {len(convoy.axles)} axles, length {convoy.length:g} m; section "
-        f"x = {xs:g} m; {steps} speeds {c0:g}..{c1:g} m/s; modes n = 1..{N}; "
-        f"{describe(sw.damping)}"
-    )
-    print(
-        "Quasi-static envelope: "
-        + ", ".join(
-            f"{q} {sw.static[q]['min']:.5g}..{sw.static[q]['max']:.5g} {u}"
-            for q, u in UNITS.items()
+
+    def text() -> None:
+        print(origins_line(cfg, origins))
+        print(
+            f"Convoy speed sweep: {len(convoy.axles)} axles, length {convoy.length:g} m; section "
+            f"x = {xs:g} m; {steps} speeds {c0:g}..{c1:g} m/s; modes n = 1..{N}; "
+            f"{describe(sw.damping)}"
         )
-    )
-    for q in UNITS:
-        a = sw.amplification[q]
-        if a is None:
-            print(f"{q}: quasi-static response is zero; no amplification")
-            continue
-        i = int(np.argmax(a))
-        text = (
-            ", ".join(f"{p['speed']:.4g} m/s ({p['amplification']:.4f})" for p in peaks[q])
-            or "none"
+        print(
+            "Quasi-static envelope: "
+            + ", ".join(
+                f"{q} {sw.static[q]['min']:.5g}..{sw.static[q]['max']:.5g} {u}"
+                for q, u in UNITS.items()
+            )
         )
-        print(f"{q}: largest amplification {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; peaks: {text}")
-    print(
-        "Resonant speeds of one axle (n pi c / l = omega_n): "
-        + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in res)
-    )
+        print_amplification(sw, peaks, "quasi-static")
+        print_resonant("Resonant speeds of one axle", res)
+
+    print_result(out, FIELD, args.json, text)
     return 0

@@ -15,9 +15,12 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
-from ftvib.cli.options import excerpt, integer
+from ftvib.cli.options import excerpt, integer, load_from_args, print_result, write_csv
+from ftvib.input.config import Config
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.units import parse_quantity
@@ -143,6 +146,63 @@ def after_exit(text: str | None) -> float:
     return t
 
 
+def load_and_eccentricity(args: argparse.Namespace) -> tuple[float, float]:
+    """``--load`` and ``--eccentricity``: the force ``P`` in N and ``e`` in m."""
+    P = quantity(args.load, "force", "--load")
+    return P, quantity(args.eccentricity, "length", "--eccentricity")
+
+
+@dataclass(frozen=True)
+class Passage:
+    """The parsed options of a closed-form history (:func:`passage`).
+
+    ``response``, ``speed-sweep`` and ``convoy`` share them.
+
+    Attributes
+    ----------
+    config : Config
+        The input file of ``--config``.
+    modes : int
+        ``--modes``.
+    t_after : float
+        ``--after-exit`` in s.
+    damping : Damping or None
+        ``--damping`` if given, else the config's ``[damping]``.
+    x : float or None
+        The section in m (``None`` for midspan).
+    """
+
+    config: Config
+    modes: int
+    t_after: float
+    damping: Any
+    x: float | None
+
+    def keywords(self) -> dict[str, Any]:
+        """Return the solvers' keyword arguments ``x, modes, t_after_exit, damping``."""
+        return {
+            "x": self.x,
+            "modes": self.modes,
+            "t_after_exit": self.t_after,
+            "damping": self.damping,
+        }
+
+
+def passage(
+    args: argparse.Namespace, config: Config | None = None, at_field: str = "--at"
+) -> Passage:
+    """Parse the options of a closed-form history into a :class:`Passage`.
+
+    In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given),
+    ``--damping`` and the section ``--at`` (named ``at_field``).
+    """
+    N = modes(args.modes)
+    t_after = after_exit(args.after_exit)
+    config = config if config is not None else load_from_args(args)
+    damping = chosen_damping(args.damping, config.damping)
+    return Passage(config, N, t_after, damping, section(args.at, config.beam, at_field))
+
+
 def chosen_damping(text: str | None, from_config: Any) -> Any:
     """``--damping RATIO`` if given (one ratio for all modes), else the config's [damping]."""
     if text is None:
@@ -219,6 +279,66 @@ def warn_truncation(resp: Any) -> None:
         )
 
 
+def history_columns(resp: Any, position: str) -> tuple[list[str], list[Any]]:
+    """Return the header and columns of a history's ``--csv``.
+
+    The columns: ``t``, the load position (the attribute ``position`` of ``resp``, in m),
+    phase, ``w, v, theta``.
+    """
+    header = ["t_s", f"{position}_m", "phase", *(f"{q}_{u}" for q, u in UNITS.items())]
+    return header, [resp.t, getattr(resp, position), resp.phase, resp.w, resp.v, resp.theta]
+
+
+def print_history(
+    args: argparse.Namespace,
+    resp: Any,
+    summary: dict,
+    field: str,
+    position: str,
+    text: Callable[[], object],
+) -> None:
+    """Print the output of one history.
+
+    ``--csv`` (:func:`history_columns`), then ``summary`` as JSON or the text of ``text()``
+    (:func:`~ftvib.cli.options.print_result`), then the truncation warning.
+    """
+    if args.csv:
+        write_csv(args.csv, *history_columns(resp, position), field)
+    print_result(summary, field, args.json, text)
+    warn_truncation(resp)
+
+
+def print_amplification(sw: Any, peaks: dict[str, list[dict]], reference: str) -> None:
+    """Print one line per response of a speed sweep: its largest amplification and peaks.
+
+    ``reference`` names the static reference where it is zero (no amplification).
+    """
+    import numpy as np
+
+    for q in UNITS:
+        a = sw.amplification[q]
+        if a is None:
+            print(f"{q}: {reference} response is zero; no amplification")
+            continue
+        i = int(np.argmax(a))
+        text = (
+            ", ".join(f"{p['speed']:.4g} m/s ({p['amplification']:.4f})" for p in peaks[q])
+            or "none"
+        )
+        print(
+            f"{q}: largest amplification on the grid {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; "
+            f"peaks (refined between grid points): {text}"
+        )
+
+
+def print_resonant(label: str, resonant: list[dict]) -> None:
+    """Print the line of resonant speeds, ``<label> (n pi c / l = omega_n): ...``."""
+    print(
+        f"{label} (n pi c / l = omega_n): "
+        + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in resonant)
+    )
+
+
 def sweep_csv(path: str, sw: Any, field: str) -> None:
     """Write a speed sweep (single load or convoy): speed, extremes and amplification.
 
@@ -226,8 +346,6 @@ def sweep_csv(path: str, sw: Any, field: str) -> None:
     ``e = 0``): an empty cell, not ``nan``.
     """
     import numpy as np
-
-    from ftvib.cli.options import write_csv
 
     cols: list = [sw.speeds]
     head = ["speed_m_s"]

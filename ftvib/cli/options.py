@@ -15,6 +15,7 @@ import argparse
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -133,6 +134,19 @@ def print_json(obj: Any, field: str = "input") -> None:
     """
     check_finite(obj, field)
     sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False, default=_to_json) + "\n")
+
+
+def print_result(summary: Any, field: str, as_json: bool, text: Callable[[], object]) -> None:
+    """Print ``summary`` as JSON (``--json``), else the text that ``text()`` prints.
+
+    Either way a NaN or infinite value in ``summary`` is refused before anything is printed
+    (:func:`check_finite`, naming ``field``).
+    """
+    if as_json:
+        print_json(summary, field)
+    else:
+        check_finite(summary, field)
+        text()
 
 
 def write_text(path_text: str, text: str, field: str = "--csv") -> None:

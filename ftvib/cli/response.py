@@ -11,23 +11,13 @@ import argparse
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
     add_moving_options,
-    after_exit,
-    chosen_damping,
-    modes,
+    load_and_eccentricity,
+    passage,
     print_extremes,
-    quantity,
-    section,
+    print_history,
     speed,
-    warn_truncation,
 )
-from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
-    check_finite,
-    load_from_args,
-    print_json,
-    write_csv,
-)
+from ftvib.cli.options import add_config_argument, add_json_argument
 from ftvib.forced.damping import describe
 from ftvib.model.units import KP
 
@@ -62,39 +52,14 @@ def run(args: argparse.Namespace) -> int:
     from ftvib.forced.response import moving_load_response
     from ftvib.model.beam import MovingLoad
 
-    P = quantity(args.load, "force", "--load")
-    e = quantity(args.eccentricity, "length", "--eccentricity")
+    P, e = load_and_eccentricity(args)
     c = speed(args.speed)
-    N = modes(args.modes)
-    t_after = after_exit(args.after_exit)
-    config = load_from_args(args)
-    beam = config.beam
-    damping = chosen_damping(args.damping, config.damping)
-    x = section(args.at, beam)
-    check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=t_after)
-    cost.check_histories(beam, [c], N, t_after)
-    resp = moving_load_response(
-        beam,
-        MovingLoad(P=P, e=e, speed=c),
-        x=x,
-        modes=N,
-        t_after_exit=t_after,
-        damping=damping,
-    )
-    summary = resp.summary()
-    if args.csv:
-        write_csv(
-            args.csv,
-            ["t_s", "x_load_m", "phase", "w_m", "v_m", "theta_rad"],
-            [resp.t, resp.x_load, resp.phase, resp.w, resp.v, resp.theta],
-            FIELD,
-        )
-    if args.json:
-        print_json(summary, FIELD)
-    else:
-        check_finite(summary, FIELD)
-        _print_text(resp)
-    warn_truncation(resp)
+    opts = passage(args)
+    beam = opts.config.beam
+    check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=opts.t_after)
+    cost.check_histories(beam, [c], opts.modes, opts.t_after)
+    resp = moving_load_response(beam, MovingLoad(P=P, e=e, speed=c), **opts.keywords())
+    print_history(args, resp, resp.summary(), FIELD, "x_load", lambda: _print_text(resp))
     return 0
 
 

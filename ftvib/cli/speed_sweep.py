@@ -8,22 +8,14 @@ import sys
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
     add_moving_options,
-    after_exit,
-    chosen_damping,
-    modes,
-    quantity,
-    section,
+    load_and_eccentricity,
+    passage,
+    print_amplification,
+    print_resonant,
     speed_range,
     sweep_csv,
 )
-from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
-    check_finite,
-    integer,
-    load_from_args,
-    print_json,
-)
+from ftvib.cli.options import add_config_argument, add_json_argument, integer, print_result
 from ftvib.forced.damping import describe
 from ftvib.model.units import KP
 
@@ -70,62 +62,33 @@ def run(args: argparse.Namespace) -> int:
     from ftvib.forced.magnitude import check_moving_load
     from ftvib.forced.speed_sweep import speed_sweep
 
-    P = quantity(args.load, "force", "--load")
-    e = quantity(args.eccentricity, "length", "--eccentricity")
+    P, e = load_and_eccentricity(args)
     c0, c1 = speed_range(args.c_from, args.c_to)
     steps = integer(args.steps, "--steps", 2, MAX_STEPS)
-    N = modes(args.modes)
-    t_after = after_exit(args.after_exit)
-    config = load_from_args(args)
-    beam = config.beam
-    damping = chosen_damping(args.damping, config.damping)
-    x = section(args.at, beam)
-    check_moving_load(beam, P, e, [c0, c1], speed_field="--to", t_after=t_after)
-    cost.check_histories(beam, [c0, c1], N, t_after, histories=steps, field="--steps")
-    sw = speed_sweep(
-        beam,
-        P,
-        e,
-        np.linspace(c0, c1, steps),
-        x=x,
-        modes=N,
-        t_after_exit=t_after,
-        damping=damping,
-    )
-    summary = sw.as_json()
+    opts = passage(args)
+    beam = opts.config.beam
+    check_moving_load(beam, P, e, [c0, c1], speed_field="--to", t_after=opts.t_after)
+    cost.check_histories(beam, [c0, c1], opts.modes, opts.t_after, histories=steps, field="--steps")
+    sw = speed_sweep(beam, P, e, np.linspace(c0, c1, steps), **opts.keywords())
     for warning in sw.warnings:
         sys.stderr.write(f"ftvib: warning: {warning}\n")
     if args.csv:
         sweep_csv(args.csv, sw, FIELD)
-    if args.json:
-        print_json(summary, FIELD)
-        return 0
-    check_finite(summary, FIELD)
+    print_result(sw.as_json(), FIELD, args.json, lambda: _print_text(sw))
+    return 0
+
+
+def _print_text(sw) -> None:  # noqa: ANN001 - a SpeedSweep
+    c0, c1 = float(sw.speeds[0]), float(sw.speeds[-1])
     print(
-        f"Speed sweep: P = {P / KP:g} kp, e = {e:g} m, section x = {sw.x:g} m, "
-        f"{steps} speeds {c0:g}..{c1:g} m/s, modes n = 1..{N}; {describe(sw.damping)}"
+        f"Speed sweep: P = {sw.P / KP:g} kp, e = {sw.e:g} m, section x = {sw.x:g} m, "
+        f"{sw.speeds.size} speeds {c0:g}..{c1:g} m/s, modes n = 1..{sw.modes}; "
+        f"{describe(sw.damping)}"
     )
     st = sw.static
     print(
         "Static reference: "
         + ", ".join(f"{q} = {st[q]['value']:.5g} (load at {st[q]['x_load']:.4g} m)" for q in st)
     )
-    for q in ("w", "v", "theta"):
-        a = sw.amplification[q]
-        if a is None:
-            print(f"{q}: static response is zero; no amplification")
-            continue
-        i = int(np.argmax(a))
-        peaks = (
-            ", ".join(f"{p['speed']:.4g} m/s ({p['amplification']:.4f})" for p in sw.peaks[q])
-            or "none"
-        )
-        print(
-            f"{q}: largest amplification on the grid {a[i]:.4f} at {sw.speeds[i]:.4g} m/s; "
-            f"peaks (refined between grid points): {peaks}"
-        )
-    print(
-        "Resonant speeds (n pi c / l = omega_n): "
-        + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in sw.resonant_speeds)
-    )
-    return 0
+    print_amplification(sw, sw.peaks, "static")
+    print_resonant("Resonant speeds", sw.resonant_speeds)

@@ -27,7 +27,7 @@ from ftvib.cli.options import (
     check_finite,
     excerpt,
     integer,
-    print_json,
+    print_result,
     write_text,
 )
 from ftvib.model.beam import BEAM_FIELDS
@@ -115,11 +115,7 @@ def run(args: argparse.Namespace) -> int:
     if args.csv:
         check_finite(summary, "beam")
         write_text(args.csv, result.to_csv())
-    if args.json:
-        print_json(summary, "beam")
-    else:
-        check_finite(summary, "beam")
-        sys.stdout.write(_as_text(result))
+    print_result(summary, "beam", args.json, lambda: sys.stdout.write(_as_text(result)))
     return 0
 
 

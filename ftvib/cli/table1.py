@@ -10,8 +10,7 @@ from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
     beam_from_args,
-    check_finite,
-    print_json,
+    print_result,
 )
 
 #: The field named when a result is not finite.
@@ -42,10 +41,11 @@ def run(args: argparse.Namespace) -> int:
     cost.check_histories(beam, [float(cases.speed.min())], N, 0.0, histories=len(cases))
     rows = compute_table1(beam, modes=N)
     summary = {"rows": [r.as_json() for r in rows]}
-    if args.json:
-        print_json(summary, FIELD)
-        return 0
-    check_finite(summary, FIELD)
+    print_result(summary, FIELD, args.json, lambda: _print_text(rows, N))
+    return 0
+
+
+def _print_text(rows: list, N: int) -> None:
     print(f"Table 1 at midspan, modes n = 1..{N}; deviation = (computed - paper) / |paper|")
     print(
         f"{'P [kp]':>7} {'e [m]':>5} {'v [m/s]':>7} | {'max w [m]':>9} {'paper':>8} {'dev':>7}"
@@ -60,4 +60,3 @@ def run(args: argparse.Namespace) -> int:
                 f"{'-' if p is None else f'{p:.5f}':>8} {'-' if d is None else f'{d:+.1%}':>7}"
             )
         print(f"{r.P_kp:>7g} {r.e:>5g} {r.speed:>7g} | " + " | ".join(cells))
-    return 0

@@ -23,6 +23,7 @@ from ftvib.cli.moving_options import (
     beam_origin,
     chosen_damping,
     damping_origin,
+    history_columns,
     modes,
     origin,
     origins_line,
@@ -32,9 +33,8 @@ from ftvib.cli.moving_options import (
 from ftvib.cli.options import (
     add_config_argument,
     add_json_argument,
-    check_finite,
     load_from_args,
-    print_json,
+    print_result,
     write_csv,
 )
 from ftvib.forced.damping import describe
@@ -120,12 +120,12 @@ def run(args: argparse.Namespace) -> int:
     summary = {**_summary(cmp), "inputs": {"config": config.source_name, **origins}}
     if args.csv:
         _write_csv(args.csv, cmp)
-    if args.json:
-        print_json(summary, FIELD)
-    else:
-        check_finite(summary, FIELD)
+
+    def text() -> None:
         print(origins_line(config, origins))
         _print_text(cmp)
+
+    print_result(summary, FIELD, args.json, text)
     for w in caught:
         if issubclass(w.category, VehicleWarning):
             sys.stderr.write(f"ftvib: warning: {w.message}\n")
@@ -205,10 +205,9 @@ def _print_text(cmp: Any) -> None:
 
 def _write_csv(path: str, cmp: Any) -> None:
     resp, force = cmp.vehicle, cmp.force
-    cols = [resp.t, resp.x_vehicle, resp.phase, resp.w, resp.v, resp.theta]
+    header, cols = history_columns(resp, "x_vehicle")
     cols += [resp.y, resp.acc, resp.F, force.w, force.v, force.theta]
-    header = ["t_s", "x_vehicle_m", "phase", "w_m", "v_m", "theta_rad", "y_m", "acc_m_s2"]
-    header += ["F_N", "w_force_m", "v_force_m", "theta_force_rad"]
+    header += ["y_m", "acc_m_s2", "F_N", "w_force_m", "v_force_m", "theta_force_rad"]
     write_csv(path, header, cols, FIELD)
 
 
