@@ -11,8 +11,7 @@ import argparse
 import sys
 
 from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
+    finish_parser,
     load_from_args,
     print_json,
 )
@@ -29,9 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "Sec. 3.1, 3.2 and the Conclusions, (5) Table 1 under other readings of the text. "
         "Takes about 15 s.",
     )
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -35,8 +35,8 @@ from ftvib.cli.moving_options import (
     speed_range,
 )
 from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
+    add_csv_argument,
+    finish_parser,
     integer,
     load_from_args,
     print_json,
@@ -90,16 +90,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="N",
         help=f"number of speeds of the sweep, 2..{MAX_STEPS} (default {DEFAULT_STEPS})",
     )
-    p.add_argument(
-        "--csv",
-        metavar="FILE",
-        help="write the time history (t, x_front, phase, w, v, theta); with --sweep the "
+    add_csv_argument(
+        p,
+        "write the time history (t, x_front, phase, w, v, theta); with --sweep the "
         "extremes and amplification per speed",
     )
     p.add_argument("--list-presets", action="store_true", help="list the vehicle presets and exit")
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

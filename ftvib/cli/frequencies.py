@@ -31,9 +31,8 @@ from typing import Any
 
 from ftvib.cli import cost
 from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
     beam_from_args,
+    finish_parser,
     integer,
     print_json,
 )
@@ -71,9 +70,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="D",
         help=f"significant digits of omega_digits, computed with mpmath (default {DEFAULT_DIGITS})",
     )
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    finish_parser(p, run)
 
 
 #: Significant digits a value computed from double-precision inputs is known to.

@@ -57,6 +57,21 @@ def add_json_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print machine-readable JSON on stdout")
 
 
+def add_csv_argument(parser: argparse.ArgumentParser, what: str) -> None:
+    """Add ``--csv FILE``; ``what`` says what the file holds (its help)."""
+    parser.add_argument("--csv", metavar="FILE", help=what)
+
+
+def finish_parser(
+    parser: argparse.ArgumentParser, run: Callable[[argparse.Namespace], int]
+) -> None:
+    """Add ``--config`` and ``--json`` (the last options of the command's ``--help``) and
+    make ``run`` the command's function."""
+    add_config_argument(parser)
+    add_json_argument(parser)
+    parser.set_defaults(func=run)
+
+
 def excerpt(text: object, limit: int = 40) -> str:
     """``repr`` of at most the first ``limit`` characters of ``text`` (``...`` if cut)."""
     s = str(text)

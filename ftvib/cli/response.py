@@ -17,7 +17,10 @@ from ftvib.cli.moving_options import (
     print_history,
     speed,
 )
-from ftvib.cli.options import add_config_argument, add_json_argument
+from ftvib.cli.options import (
+    add_csv_argument,
+    finish_parser,
+)
 from ftvib.forced.damping import describe
 from ftvib.model.units import KP
 
@@ -38,12 +41,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         ("load", "eccentricity", "speed", "at", "after_exit", "modes", "damping"),
         required=("load", "eccentricity", "speed"),
     )
-    p.add_argument(
-        "--csv", metavar="FILE", help="write the time history (t, x_load, phase, w, v, theta)"
-    )
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    add_csv_argument(p, "write the time history (t, x_load, phase, w, v, theta)")
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -15,7 +15,12 @@ from ftvib.cli.moving_options import (
     speed_range,
     sweep_csv,
 )
-from ftvib.cli.options import add_config_argument, add_json_argument, integer, print_result
+from ftvib.cli.options import (
+    add_csv_argument,
+    finish_parser,
+    integer,
+    print_result,
+)
 from ftvib.forced.damping import describe
 from ftvib.model.units import KP
 
@@ -47,12 +52,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         ("at", "after_exit", "modes", "damping"),
         helps={"after_exit": "free vibration after the load left (default 0 s)"},
     )
-    p.add_argument(
-        "--csv", metavar="FILE", help="write speed, extremes and amplification per speed"
-    )
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    add_csv_argument(p, "write speed, extremes and amplification per speed")
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -21,11 +21,11 @@ import numpy as np
 
 from ftvib.cli import cost
 from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
+    add_csv_argument,
     beam_from_args,
     check_finite,
     excerpt,
+    finish_parser,
     integer,
     print_result,
     write_text,
@@ -75,10 +75,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--hold", default="CM", metavar="CM|CS", help="warping constant held fixed (default CM)"
     )
-    p.add_argument("--csv", metavar="FILE", help="also write the table as CSV to FILE")
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    add_csv_argument(p, "also write the table as CSV to FILE")
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

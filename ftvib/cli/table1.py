@@ -7,9 +7,8 @@ import argparse
 from ftvib.cli import cost
 from ftvib.cli.moving_options import add_moving_options, modes
 from ftvib.cli.options import (
-    add_config_argument,
-    add_json_argument,
     beam_from_args,
+    finish_parser,
     print_result,
 )
 
@@ -26,9 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "crosses, for the 18 cases of Table 1, with the printed values and relative deviations.",
     )
     add_moving_options(p, ("modes",))
-    add_config_argument(p)
-    add_json_argument(p)
-    p.set_defaults(func=run)
+    finish_parser(p, run)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -32,6 +32,7 @@ from ftvib.cli.moving_options import (
 )
 from ftvib.cli.options import (
     add_config_argument,
+    add_csv_argument,
     add_json_argument,
     load_from_args,
     print_result,
@@ -63,10 +64,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         },
         modes_default=16,
     )
-    p.add_argument(
-        "--csv",
-        metavar="FILE",
-        help="write the histories (t, x_vehicle, phase, w, v, theta, y, acc, F and the "
+    add_csv_argument(
+        p,
+        "write the histories (t, x_vehicle, phase, w, v, theta, y, acc, F and the "
         "moving force's w, v, theta)",
     )
     add_json_argument(p)
