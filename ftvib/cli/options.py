@@ -65,8 +65,10 @@ def add_csv_argument(parser: argparse.ArgumentParser, what: str) -> None:
 def finish_parser(
     parser: argparse.ArgumentParser, run: Callable[[argparse.Namespace], int]
 ) -> None:
-    """Add ``--config`` and ``--json`` (the last options of the command's ``--help``) and
-    make ``run`` the command's function."""
+    """Add ``--config`` and ``--json`` and make ``run`` the command's function.
+
+    The two options come last in the command's ``--help``.
+    """
     add_config_argument(parser)
     add_json_argument(parser)
     parser.set_defaults(func=run)
