@@ -1,6 +1,7 @@
 """Helpers shared by every CLI sub-command: ``--config``, ``--json``, integers and outputs.
 
-Every command that needs a beam calls :func:`add_config_argument` in its ``register`` and
+Every command that needs a beam gets ``--config`` (and ``--json``) from
+:func:`finish_parser` (or :func:`add_config_argument`) in its ``register`` and calls
 :func:`load_from_args` in its ``run``; every integer option is read by :func:`integer`;
 every command with machine-readable output calls :func:`add_json_argument` and prints with
 :func:`print_json`; every ``--csv`` is written by :func:`write_csv`.  The two printers are
