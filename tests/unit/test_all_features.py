@@ -76,9 +76,13 @@ def test_every_command_runs_on_the_example(
 ) -> None:
     code, out, err = run(capsys, *argv, "--json")
     # The section's mass centre lies 0.14 m below S: `section` warns about the coupling the
-    # paper's model neglects (docs/sections.md); nothing else may write to stderr.
+    # paper's model neglects (docs/sections.md); the sweeps' few speeds are too coarse for
+    # their resonance peaks, which they say; nothing else may write to stderr.
     assert code == 0, err
-    assert err == "" or (argv[0] == "section" and err.startswith("ftvib: warning: the mass centre"))
+    allowed = {"section": "the mass centre", "speed-sweep": "", "convoy": ""}
+    for line in err.splitlines():
+        assert argv[0] in allowed and line.startswith("ftvib: warning: " + allowed[argv[0]])
+        assert argv[0] == "section" or "too coarse for the peak" in line
     data = json.loads(out)
     if damped:
         assert data["damping"] == DAMPED
