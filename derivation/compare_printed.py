@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ftvib.derivation import boundary, elimination, forced, motion, paper_equations
+from ftvib.derivation.span import integrate_terms
 from ftvib.derivation.symbols import (
     CM,
     CS,
@@ -34,6 +35,7 @@ from ftvib.derivation.symbols import (
     m,
     omega,
     t,
+    tau,
     vb,
     x,
     zM,
@@ -218,11 +220,11 @@ def _audit19() -> AuditEntry:
     pT, pPhi = paper_equations.eq19(r)
     n_int = sp.Symbol("n", positive=True, integer=True)
     kl = {k: n_int * sp.pi / l}
-    pT_val = sp.integrate(pT.args[-1].function, (sp.Symbol("tau", real=True), 0, t), conds="none")
+    pT_val = integrate_terms(pT.args[-1].function, tau, 0, t)
     ok_T = _zero(sp.Mul(*pT.args[:-1]) * pT_val - T)
     pPhi_int = [a for a in pPhi.args if isinstance(a, sp.Integral)][0]
     pPhi_fac = sp.Mul(*[a for a in pPhi.args if not isinstance(a, sp.Integral)])
-    pPhi_val = sp.integrate(pPhi_int.function, (sp.Symbol("tau", real=True), 0, t), conds="none")
+    pPhi_val = integrate_terms(pPhi_int.function, tau, 0, t)
     ok_Phi = _zero((pPhi_fac * pPhi_val - Phi).subs(kl))
     derived = (sp.Eq(sp.Function("T_n")(t), T), sp.Eq(Phi_n, Phi))
     if ok_T and ok_Phi:

@@ -40,6 +40,7 @@ from functools import cache
 import sympy as sp
 
 from ftvib.derivation.motion import equations_of_motion
+from ftvib.derivation.span import integrate_terms
 from ftvib.derivation.symbols import (
     Omega,
     P,
@@ -65,17 +66,20 @@ d = sp.Symbol("d", real=True)  # detuning Omega - omega
 t_e = sp.Symbol("t_e", positive=True)  # the time the load leaves the span, l / c
 
 
-def _sift(expr: sp.Expr) -> sp.Expr:
-    """Integrate ``expr`` over ``0 < x < l``, sifting ``DiracDelta(x - c t)`` to ``x = c t``."""
-    expr = sp.expand(expr)
-    out = sp.Integer(0)
-    for term in sp.Add.make_args(expr):
+def _sift(expr: sp.Expr, kl: dict[sp.Symbol, sp.Expr]) -> sp.Expr:
+    """Integrate ``expr`` over ``0 < x < l``, sifting ``DiracDelta(x - c t)`` to ``x = c t``.
+
+    The other terms are integrated with ``k = n pi / l`` (``kl``) by linearity and known
+    antiderivatives (:func:`~ftvib.derivation.span.integrate_terms`), so that ``sin(n pi) = 0``
+    and ``cos(n pi) = (-1)^n`` cancel as they appear.
+    """
+    sifted, rest = sp.Integer(0), sp.Integer(0)
+    for term in sp.Add.make_args(sp.expand(expr)):
         if term.has(sp.DiracDelta):
-            coeff = term.subs(sp.DiracDelta(x - c * t), 1)
-            out += coeff.subs(x, c * t)
+            sifted += term.subs(sp.DiracDelta(x - c * t), 1).subs(x, c * t)
         else:
-            out += sp.integrate(term, (x, 0, l))
-    return sp.simplify(out)
+            rest += term
+    return sifted.subs(kl) + integrate_terms(rest.subs(kl), x, 0, l)
 
 
 @cache
@@ -92,21 +96,21 @@ def modal_equations() -> tuple[sp.Eq, sp.Eq]:
     """
     eq_a, eq_b, eq_c = equations_of_motion(loaded=True)
     X = sp.sin(k * x)
-    vert = _sift(((eq_a.lhs - eq_a.rhs).subs(w, X * T_n).doit()) * X)
+    # k = n pi / l makes the integrals over the span exact: sin(k l) = 0, cos(k l) = +-1.
+    nn = sp.Symbol("n", positive=True, integer=True)
+    kl = {k: nn * sp.pi / l}
+    vert = _sift(((eq_a.lhs - eq_a.rhs).subs(w, X * T_n).doit()) * X, kl)
     mode = {v: r * X * Phi_n, theta: X * Phi_n}
     coupled = _sift(
         (eq_b.lhs - eq_b.rhs).subs(mode).doit() * r * X
-        + (eq_c.lhs - eq_c.rhs).subs(mode).doit() * X
+        + (eq_c.lhs - eq_c.rhs).subs(mode).doit() * X,
+        kl,
     )
-    Mv = sp.integrate(m * X**2, (x, 0, l))
-    Mc = sp.integrate(m * (r * X) ** 2 + ThetaM * X**2, (x, 0, l))
-    # Write sin(k l) = 0 and cos(k l) = +-1 away: k = n pi / l makes the integrals exact.
-    nn = sp.Symbol("n", positive=True, integer=True)
-    kl = {k: nn * sp.pi / l}
-    vert = sp.expand(sp.simplify((vert / Mv.subs(kl)).subs(kl)))
-    coupled = sp.expand(sp.simplify((coupled / Mc.subs(kl)).subs(kl)))
+    Mv = integrate_terms((m * X**2).subs(kl), x, 0, l)
+    Mc = integrate_terms((m * (r * X) ** 2 + ThetaM * X**2).subs(kl), x, 0, l)
     back = {nn: k * l / sp.pi}
-    vert, coupled = vert.subs(back), coupled.subs(back)
+    vert = sp.expand(sp.cancel(vert / Mv)).subs(back)
+    coupled = sp.expand(sp.cancel(coupled / Mc)).subs(back)
     split = []
     for expr, amp in ((vert, T_n), (coupled, Phi_n)):
         load = sum((a for a in sp.Add.make_args(expr) if not a.has(amp)), sp.Integer(0))
@@ -116,12 +120,12 @@ def modal_equations() -> tuple[sp.Eq, sp.Eq]:
 
 @cache
 def duhamel_integral() -> sp.Expr:
-    """``I(Omega, omega, t)``: Duhamel's integral of Eq. (19) for ``Omega != omega``."""
-    expr = sp.integrate(sp.sin(Omega * tau) * sp.sin(omega * (t - tau)), (tau, 0, t), conds="none")
-    if isinstance(expr, sp.Piecewise):
-        expr = next(
-            a.expr for a in expr.args if a.cond is not sp.true and a.cond != sp.Eq(Omega, omega)
-        )
+    """``I(Omega, omega, t)``: Duhamel's integral of Eq. (19) for ``Omega != omega``.
+
+    By the product-to-sum identity and known antiderivatives, verified by differentiation
+    (:func:`~ftvib.derivation.span.integrate_terms`).
+    """
+    expr = integrate_terms(sp.sin(Omega * tau) * sp.sin(omega * (t - tau)), tau, 0, t)
     return sp.simplify(expr)
 
 

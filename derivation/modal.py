@@ -16,6 +16,7 @@ import sympy as sp
 
 from ftvib.derivation.elimination import characteristic_polynomial
 from ftvib.derivation.motion import equations_of_motion
+from ftvib.derivation.span import integrate_terms
 from ftvib.derivation.symbols import (
     ThetaM,
     k,
@@ -65,11 +66,12 @@ def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     a, b = sp.symbols("a b", real=True)
     qa, qb = sp.Function("qa")(t), sp.Function("qb")(t)
     kk = n * sp.pi / l
-    field = {v: qa * sp.sin(kk * x), theta: qb * sp.sin(kk * x)}
-    U = sp.integrate(sp.expand(strain_energy_density().subs(field).doit()), (x, 0, l))
-    T = sp.integrate(sp.expand(kinetic_energy_density().subs(field).doit()), (x, 0, l))
-    U = sp.expand(sp.simplify(U.subs({qa: a, qb: b})))
-    T = sp.expand(sp.simplify(T.subs({sp.Derivative(qa, t): a, sp.Derivative(qb, t): b})))
+    # w is uncoupled from (v, theta) (Eq. 5a): its terms have no part in K, M of (a, b).
+    field = {v: qa * sp.sin(kk * x), theta: qb * sp.sin(kk * x), w: 0}
+    U = integrate_terms(strain_energy_density().subs(field).doit(), x, 0, l)
+    T = integrate_terms(kinetic_energy_density().subs(field).doit(), x, 0, l)
+    U = sp.expand(U.subs({qa: a, qb: b}))
+    T = sp.expand(T.subs({sp.Derivative(qa, t): a, sp.Derivative(qb, t): b}))
     K = sp.hessian(U, (a, b)).subs(n, k * l / sp.pi)
     M = sp.hessian(T, (a, b))
     return sp.simplify(K), sp.simplify(M)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ftvib.derivation.span import integrate_terms
 from ftvib.derivation.symbols import (
     CM,
     CS,
@@ -136,7 +137,7 @@ def eq18(r: sp.Symbol) -> list[sp.Eq]:
     """
     Phi = sp.Function("Phi")(t)
     Psi = sp.sin(k * x)
-    denom = m * sp.integrate((r * Psi) ** 2, (x, 0, l)) + ThetaM * sp.integrate(Psi**2, (x, 0, l))
+    denom = m * integrate_terms((r * Psi) ** 2, x, 0, l) + ThetaM * integrate_terms(Psi**2, x, 0, l)
     return [
         sp.Eq(_d(T_n, t, 2) + omega**2 * T_n, 2 * P / (m * l) * sp.sin(k * c * t)),
         sp.Eq(_d(Phi_n, t, 2) + omega**2 * Phi, e * P / denom * Psi.subs(x, c * t)),
@@ -146,7 +147,7 @@ def eq18(r: sp.Symbol) -> list[sp.Eq]:
 def eq19(r: sp.Symbol) -> list[sp.Expr]:
     """Eq. (19a, b): ``T_n(t)`` and ``Phi_n(t)`` as Duhamel integrals (unevaluated)."""
     Psi = sp.sin(k * x)
-    denom = m * sp.integrate((r * Psi) ** 2, (x, 0, l)) + ThetaM * sp.integrate(Psi**2, (x, 0, l))
+    denom = m * integrate_terms((r * Psi) ** 2, x, 0, l) + ThetaM * integrate_terms(Psi**2, x, 0, l)
     kern = sp.sin(omega * (t - tau))
     return [
         2 * P / (m * l * omega) * sp.Integral(sp.sin(k * c * tau) * kern, (tau, 0, t)),

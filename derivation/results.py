@@ -1,86 +1,47 @@
-"""Every derived object, computed once and cached on disk.
+"""Every derived object, derived when first read and cached on disk step by step.
 
-:func:`load` returns a :class:`Derived` holding the SymPy objects of the derivation (keyed by
-name, see :data:`NAMES`) and the equation audit; :func:`equations` (or ``load().equations``)
-hands them on as a typed :class:`DerivedEquations`, one named field per object (Eqs. 5-19
-and the energies), which is what the kernel specs of :mod:`ftvib.codegen.specs` read.  The cache key is a SHA-256 of the
-derivation's source files, the SymPy version, the ftvib version and the version of the
-stored format, so any change to the derivation or the format invalidates it.  The entry is
-JSON: each object as a tree of class names and arguments (:mod:`ftvib.derivation.exprjson`),
-read back by building only a fixed whitelist of SymPy classes, so no text of the cache is
-ever evaluated.  It goes through the cache protocol (:mod:`ftvib.cache.entry`: atomic
-write, SHA-256 sidecar written last and checked on reading); a corrupt or foreign entry is
-reported on stderr and rebuilt.
+The derivation is the graph of steps of :mod:`ftvib.derivation.steps`.  :func:`equations`
+returns the stage-1 -> stage-2 hand-off, a :class:`DerivedEquations` (one named field per
+object, Eqs. 5-19 and the energies) whose fields are derived only when read: reading a
+field loads the step that derives it (and first the steps it uses) from its cache entry, or
+derives and stores it.  So the kernel specs of :mod:`ftvib.codegen.specs` derive only what
+their kernel reads.  :func:`load` returns a :class:`Derived` with the same objects by name
+(``expr``), their LaTeX and the audit of the printed equations, each also on demand.
+
+Each step has its own entry ``<cache>/derivation/<step>-<key>.json``.  Its key
+(:func:`step_keys`) is a SHA-256 of the source of the step's build function, of the
+derivation modules it calls and every derivation module those import (transitively, read
+from their ``import`` statements), the keys of the steps it uses, the SymPy and ftvib
+versions and the version of the stored format: a change to one module invalidates exactly
+the steps that depend on it.  The entry is JSON: each object as a tree of class names and
+arguments (:mod:`ftvib.derivation.exprjson`), read back by building only a fixed whitelist
+of SymPy classes, so no text of the cache is ever evaluated.  It goes through the cache
+protocol (:mod:`ftvib.cache.entry`: atomic write, SHA-256 sidecar written last and checked
+on reading); a corrupt or foreign entry is reported on stderr and rebuilt.  The steps read
+or derived are kept in memory for the rest of the process.
 """
 
 from __future__ import annotations
 
+import ast
+import hashlib
+import inspect
 import json
-from collections.abc import Callable
-from dataclasses import dataclass, field, fields
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, fields
+from functools import cache
 from importlib import metadata
 from pathlib import Path
-from typing import TypeAlias
+from types import ModuleType
+from typing import Any, TypeAlias
 
 import sympy as sp
 
-from ftvib.cache import entry_path, read_entry, source_hash, write_entry
-from ftvib.derivation import (
-    boundary,
-    damped,
-    elimination,
-    energy,
-    exprjson,
-    forced,
-    modal,
-    motion,
-    overdamped,
-)
+from ftvib.cache import entry_path, read_entry, write_entry
+from ftvib.derivation import exprjson
+from ftvib.derivation.steps import BY_NAME, PRODUCER, STEPS, Step, latex
 
-
-def _builders() -> dict[str, Callable[[], object]]:
-    return {
-        "U": energy.strain_energy_density,
-        "T": energy.kinetic_energy_density,
-        "W": energy.load_work_density,
-        "eom5": lambda: tuple(motion.equations_of_motion(loaded=False)),
-        "eom16": lambda: tuple(motion.equations_of_motion(loaded=True)),
-        "v8": elimination.v_from_theta,
-        "eq9": elimination.eighth_order_equation,
-        "coeffs10": lambda: tuple(elimination.coefficients().values()),
-        "charpoly11": elimination.characteristic_polynomial,
-        "bc12": lambda: tuple(boundary.boundary_conditions()),
-        "bc_operators": lambda: tuple(boundary.operator_symbols()),
-        "bc_matrix": lambda: sp.ImmutableMatrix(boundary.boundary_matrix()),
-        "bc_col_left": lambda: sp.ImmutableMatrix(boundary.scaled_columns()[0]),
-        "bc_col_right": lambda: sp.ImmutableMatrix(boundary.scaled_columns()[1]),
-        "omega_k2": modal.vertical_frequency_squared,
-        "K_n": lambda: sp.ImmutableMatrix(modal.modal_matrices()[0]),
-        "M_n": lambda: sp.ImmutableMatrix(modal.modal_matrices()[1]),
-        "freq_quadratic": lambda: tuple(modal.frequency_quadratic().all_coeffs()),
-        "omega2_lower": lambda: modal.coupled_frequencies_squared()[0],
-        "omega2_upper": lambda: modal.coupled_frequencies_squared()[1],
-        "ratio_r": modal.lateral_per_rotation,
-        "torsion_S": modal.shear_centre_torsion_stiffness,
-        "torque_flex": lambda: tuple(modal.torque_flexibility()),
-        "modal18": lambda: tuple(forced.modal_equations()),
-        "duhamel": forced.duhamel_integral,
-        "duhamel_resonant": forced.duhamel_resonant,
-        "duhamel_stable": forced.duhamel_stable,
-        "duhamel_rate_stable": forced.duhamel_rate_stable,
-        "duhamel_free": forced.duhamel_free,
-        "amp_vertical": forced.vertical_amplitude,
-        "amp_coupled": forced.coupled_amplitude,
-        "duhamel_damped_exact": damped.damped_exact,
-        "duhamel_damped": damped.damped_stable,
-        "duhamel_damped_rate": damped.damped_rate_stable,
-        "duhamel_damped_free": damped.damped_free,
-        "duhamel_damped_free_rate": damped.damped_free_rate,
-        "duhamel_heavy": lambda: overdamped.heavy_forced()[0],
-        "duhamel_heavy_rate": lambda: overdamped.heavy_forced()[1],
-        "duhamel_heavy_free": lambda: overdamped.heavy_free()[0],
-        "duhamel_heavy_free_rate": lambda: overdamped.heavy_free()[1],
-    }
+Progress: TypeAlias = Callable[[str], None] | None
 
 
 Expr: TypeAlias = sp.Expr
@@ -184,116 +145,132 @@ class DerivedEquations:
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of
-#: :attr:`Derived.expr`, of the cache file and of the builders).
+#: :attr:`Derived.expr` and the outputs of the steps but ``audit``).
 NAMES: tuple[str, ...] = tuple(f.name for f in fields(DerivedEquations))
-#: Version of the cache entry's layout (with the tree format of the expressions).
-FORMAT = f"results-1/exprjson-{exprjson.FORMAT}"
+#: Version of a step entry's layout (with the tree format of the expressions).
+FORMAT = f"results-2/exprjson-{exprjson.FORMAT}"
+#: Outputs stored as JSON data rather than SymPy trees.
+PLAIN = frozenset({"audit"})
+
+_PACKAGE = Path(exprjson.__file__).parent
 
 
-@dataclass
-class Derived:
-    """The derivation's results.
-
-    Attributes
-    ----------
-    expr : dict
-        Name -> SymPy object (see :data:`NAMES`).
-    audit : list of dict
-        One entry per audited equation: ``label, title, latex, expression, status, note``.
-    latex : dict
-        Name -> LaTeX of ``expr[name]`` (SymPy's printer).
-    """
-
-    expr: dict[str, object]
-    audit: list[dict[str, str]]
-    latex: dict[str, str] = field(default_factory=dict)
-
-    @property
-    def equations(self) -> DerivedEquations:
-        """The derived objects as a :class:`DerivedEquations` (named, typed fields)."""
-        return DerivedEquations(**self.expr)  # type: ignore[arg-type]
+# -- keys ------------------------------------------------------------------------------------
 
 
-def cache_key() -> str:
-    """SHA-256 of the derivation sources, SymPy's and ftvib's versions and the format's."""
-    here = Path(__file__).parent
-    files = sorted(here.glob("*.py"))
+def _imports(path: Path) -> set[str]:
+    """Return the derivation modules ``path`` imports (``from ftvib.derivation[.x] import``)."""
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_bytes(), str(path))):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            if node.module == "ftvib.derivation":
+                out.update(a.name for a in node.names)
+            elif node.module.startswith("ftvib.derivation."):
+                out.add(node.module.split(".")[2])
+        elif isinstance(node, ast.Import):
+            out.update(
+                a.name.split(".")[2] for a in node.names if a.name.startswith("ftvib.derivation.")
+            )
+    return {m for m in out if (_PACKAGE / f"{m}.py").is_file()}
+
+
+def called_modules(step: Step) -> set[str]:
+    """Return the derivation modules whose functions ``step.build`` calls (names it reads)."""
+    glob = step.build.__globals__
+    return {
+        name
+        for name in step.build.__code__.co_names
+        if isinstance(glob.get(name), ModuleType)
+        and glob[name].__name__.startswith("ftvib.derivation.")
+    }
+
+
+def source_modules(step: Step) -> list[str]:
+    """``called_modules(step)`` and every derivation module they import, transitively, sorted."""
+    todo, seen = list(called_modules(step)), set()
+    while todo:
+        name = todo.pop()
+        if name not in seen:
+            seen.add(name)
+            todo.extend(_imports(_PACKAGE / f"{name}.py") - seen)
+    return sorted(seen)
+
+
+def _versions() -> str:
     try:
         version = metadata.version("ftvib")
     except metadata.PackageNotFoundError:  # pragma: no cover - running from a source tree
         version = "unknown"
-    return source_hash(*files, extra=f"sympy={sp.__version__};ftvib={version};format={FORMAT}")
+    return f"sympy={sp.__version__};ftvib={version};format={FORMAT}"
 
 
-def derive_all(progress: Callable[[str], None] | None = None) -> Derived:
-    """Run the whole derivation (slow: SymPy), without the cache."""
-    from ftvib.derivation.compare_printed import audit_equations
+def compute_keys(source: Callable[[str], bytes]) -> dict[str, str]:
+    """Return step name -> key, with ``source(module)`` the bytes of derivation module ``module``.
 
-    expr: dict[str, object] = {}
-    for name, build in _builders().items():
-        if progress:
-            progress(f"deriving {name}")
-        expr[name] = build()
-    if progress:
-        progress("auditing the printed equations")
-    audit = [
-        {
-            "label": a.label,
-            "title": a.title,
-            "latex": _latex(a.derived),
-            "expression": str(a.derived),
-            "status": a.status,
-            "note": a.note,
-        }
-        for a in audit_equations()
-    ]
-    latex = {name: _latex(obj) for name, obj in expr.items()}
-    return Derived(expr=expr, audit=audit, latex=latex)
-
-
-def _latex(obj: object) -> str:
-    if isinstance(obj, tuple):
-        return r" \\ ".join(sp.latex(o) for o in obj)
-    return sp.latex(obj)
-
-
-def _path() -> Path:
-    return entry_path("derivation", f"{cache_key()[:32]}.json")
-
-
-_MEMO: dict[Path, Derived] = {}
-
-
-def load(progress: Callable[[str], None] | None = None) -> Derived:
-    """Return the derivation's results from the cache, deriving and caching them if needed.
-
-    The result is also kept in memory for the rest of the process.
+    The key of a step hashes its name and outputs, the source of its build function, the
+    source of :mod:`~ftvib.derivation.exprjson` and of :func:`source_modules`, the keys of the steps it uses (``after``) and the
+    versions (SymPy, ftvib, :data:`FORMAT`).
     """
-    path = _path()
-    if path not in _MEMO:
-        _MEMO[path] = _load(path, progress)
-    return _MEMO[path]
+    keys: dict[str, str] = {}
+    for step in STEPS:
+        h = hashlib.sha256()
+        h.update(f"{step.name}|{','.join(step.outputs)}|{_versions()}\n".encode())
+        h.update(inspect.getsource(step.build).encode())
+        for module in ["exprjson", *source_modules(step)]:  # exprjson: the stored trees
+            h.update(f"\n{module}\n".encode())
+            h.update(source(module))
+        for dep in step.after:
+            h.update(f"\nafter {dep} {keys[dep]}".encode())
+        keys[step.name] = h.hexdigest()
+    return keys
 
 
-def equations(progress: Callable[[str], None] | None = None) -> DerivedEquations:
-    """Return the derived objects (from the cache, deriving them if needed), as named fields."""
-    return load(progress).equations
+def step_keys() -> dict[str, str]:
+    """Step name -> the key of its cache entry (:func:`compute_keys` of the installed sources)."""
+    return _installed_keys(_versions())
 
 
-def to_json(derived: Derived) -> str:
-    """Return the cache entry's text for ``derived`` (see :mod:`ftvib.derivation.exprjson`)."""
+@cache
+def _installed_keys(versions: str) -> dict[str, str]:
+    del versions  # part of every key; the argument keys this memo
+    return compute_keys(lambda module: (_PACKAGE / f"{module}.py").read_bytes())
+
+
+def cache_key() -> str:
+    """SHA-256 of every step's key: the key of the whole derivation."""
+    keys = step_keys()
+    return hashlib.sha256("".join(f"{n}={keys[n]};" for n in keys).encode()).hexdigest()
+
+
+def step_path(name: str) -> Path:
+    """Return the path of the cache entry of step ``name``."""
+    return entry_path("derivation", f"{name}-{step_keys()[name][:32]}.json")
+
+
+# -- entries ---------------------------------------------------------------------------------
+
+
+def step_to_json(name: str, values: Mapping[str, object]) -> str:
+    """Return the cache entry's text of step ``name`` with ``values`` (output -> object)."""
     payload = {
         "format": FORMAT,
-        "key": cache_key(),
-        "expr": {name: exprjson.encode(obj) for name, obj in derived.expr.items()},
-        "audit": derived.audit,
-        "latex": derived.latex,
+        "step": name,
+        "key": step_keys()[name],
+        "values": {
+            out: obj if out in PLAIN else exprjson.encode(obj) for out, obj in values.items()
+        },
     }
     return json.dumps(payload, indent=None, sort_keys=True, separators=(",", ":"))
 
 
-def from_json(data: bytes) -> Derived | None:
-    """Return the results stored by :func:`to_json`, or None if they are another version's.
+def _plain_ok(value: object) -> bool:
+    return isinstance(value, list) and all(
+        isinstance(a, dict) and all(isinstance(v, str) for v in a.values()) for a in value
+    )
+
+
+def step_from_json(name: str, data: bytes) -> dict[str, object] | None:
+    """Return the values stored by :func:`step_to_json`, or None if they are another version's.
 
     Raises
     ------
@@ -301,21 +278,155 @@ def from_json(data: bytes) -> Derived | None:
         For a payload that is not one (not JSON, a tree :func:`exprjson.decode` rejects).
     """
     payload = json.loads(data.decode("utf-8"))
-    if payload.get("format") != FORMAT or payload.get("key") != cache_key():
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         return None
-    if set(payload["expr"]) != set(NAMES):
+    if payload.get("step") != name or payload.get("key") != step_keys()[name]:
         return None
-    expr = {name: exprjson.decode(tree) for name, tree in payload["expr"].items()}
-    audit, latex = payload["audit"], payload["latex"]
-    if not isinstance(audit, list) or not isinstance(latex, dict):
+    values = payload["values"]
+    if not isinstance(values, dict) or set(values) != set(BY_NAME[name].outputs):
         return None
-    return Derived(expr=expr, audit=audit, latex=latex)
+    out: dict[str, object] = {}
+    for key, tree in values.items():
+        if key in PLAIN:
+            if not _plain_ok(tree):
+                return None
+            out[key] = tree
+        else:
+            out[key] = exprjson.decode(tree)
+    return out
 
 
-def _load(path: Path, progress: Callable[[str], None] | None) -> Derived:
-    cached = read_entry(path, "derivation", from_json)
-    if cached is not None:
-        return cached
-    derived = derive_all(progress)
-    write_entry(path, to_json(derived).encode("utf-8"))
-    return derived
+_MEMO: dict[Path, dict[str, object]] = {}
+
+
+def load_step(name: str, progress: Progress = None) -> dict[str, object]:
+    """Return the outputs of step ``name``: from memory, its cache entry, or derived and stored.
+
+    The steps it uses are loaded first (and so derived and stored if missing).
+    """
+    path = step_path(name)
+    if path not in _MEMO:
+        _MEMO[path] = _read_or_derive(name, progress)
+    return _MEMO[path]
+
+
+def _read_or_derive(name: str, progress: Progress) -> dict[str, object]:
+    """Step ``name`` from its cache entry, or derived (after the steps it uses) and stored."""
+    path = step_path(name)
+    values = read_entry(path, "derivation", lambda data: step_from_json(name, data))
+    if values is None:
+        step = BY_NAME[name]
+        for dep in step.after:
+            load_step(dep, progress)
+        if progress:
+            progress(f"deriving {name}")
+        values = dict(step.build())
+        write_entry(path, step_to_json(name, values).encode("utf-8"))
+    return values
+
+
+def derive_all(progress: Progress = None) -> dict[str, object]:
+    """Run every step of the derivation (slow: SymPy), without the cache; output -> object."""
+    out: dict[str, object] = {}
+    for step in STEPS:
+        if progress:
+            progress(f"deriving {step.name}")
+        out.update(step.build())
+    return out
+
+
+# -- the hand-off ----------------------------------------------------------------------------
+
+
+class _Objects(Mapping[str, object]):
+    """Name -> derived object (:data:`NAMES`), each loaded with its step on first access."""
+
+    def __init__(self, progress: Progress) -> None:
+        self._progress = progress
+
+    def __getitem__(self, name: str) -> object:
+        if name not in PRODUCER or name in PLAIN:
+            raise KeyError(name)
+        return load_step(PRODUCER[name].name, self._progress)[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(NAMES)
+
+    def __len__(self) -> int:
+        return len(NAMES)
+
+
+class _Latex(Mapping[str, str]):
+    """Name -> SymPy's LaTeX of the derived object, computed on first access."""
+
+    def __init__(self, objects: _Objects) -> None:
+        self._objects = objects
+        self._memo: dict[str, str] = {}
+
+    def __getitem__(self, name: str) -> str:
+        if name not in self._memo:
+            self._memo[name] = latex(self._objects[name])
+        return self._memo[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(NAMES)
+
+    def __len__(self) -> int:
+        return len(NAMES)
+
+
+class _LazyEquations(DerivedEquations):
+    """A :class:`DerivedEquations` whose fields are loaded (or derived) when first read."""
+
+    def __init__(self, objects: _Objects) -> None:  # no dataclass __init__: nothing derived
+        object.__setattr__(self, "_objects", objects)
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_") or name not in PRODUCER or name in PLAIN:
+            raise AttributeError(name)
+        value = self._objects[name]
+        object.__setattr__(self, name, value)  # frozen for callers; kept for the next read
+        return value
+
+
+class Derived:
+    """The derivation's results, each derived (or read from its step's entry) when first read.
+
+    Attributes
+    ----------
+    expr : Mapping
+        Name -> SymPy object (see :data:`NAMES`).
+    latex : Mapping
+        Name -> LaTeX of ``expr[name]`` (SymPy's printer).
+    """
+
+    def __init__(self, progress: Progress = None) -> None:
+        self._progress = progress
+        self.expr: Mapping[str, object] = _Objects(progress)
+        self.latex: Mapping[str, str] = _Latex(self.expr)  # type: ignore[arg-type]
+
+    @property
+    def audit(self) -> list[dict[str, str]]:
+        """One entry per audited equation: ``label, title, latex, expression, status, note``."""
+        return load_step("audit", self._progress)["audit"]  # type: ignore[return-value]
+
+    @property
+    def equations(self) -> DerivedEquations:
+        """The derived objects as a :class:`DerivedEquations` (named, typed, loaded when read)."""
+        return _LazyEquations(self.expr)  # type: ignore[arg-type]
+
+    def complete(self) -> Derived:
+        """Load (or derive and store) every step; return self."""
+        for step in STEPS:
+            load_step(step.name, self._progress)
+        return self
+
+
+def load(progress: Progress = None) -> Derived:
+    """Return the derivation's results; each step is read or derived when first used."""
+    return Derived(progress)
+
+
+def equations(progress: Progress = None) -> DerivedEquations:
+    """Return the derived objects as named fields, each read or derived when first used."""
+    return load(progress).equations

@@ -3,8 +3,9 @@
 Prints, for each audited equation of the paper (Eqs. 5, 8, 9, 10, 11, 12, 16, 18, 19), its
 label, what it is, the audit status (``identical``, ``equivalent`` or ``differs``), the
 note and the derived equation in LaTeX (SymPy's printer).  ``--json`` prints
-``{"equations": [{"label", "latex", "expression", "status", "note"}, ...]}``.  The first run
-derives everything with SymPy (about 20 s) and caches it; later runs read the cache.
+``{"equations": [{"label", "latex", "expression", "status", "note"}, ...]}``.  It loads every
+step of the derivation (:mod:`ftvib.derivation.steps`): the first run derives the missing
+steps with SymPy and caches each; later runs read the cache.
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     """Derive (or load from the cache) and print the audited equations; return 0."""
     from ftvib.derivation.results import load
 
-    derived = load(progress=_progress())  # type: ignore[arg-type]
+    derived = load(progress=_progress()).complete()  # type: ignore[arg-type]
     if args.json:
         print_json(
             {

@@ -23,6 +23,7 @@ Executed code is detected by a sentinel file the planted code would create.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import stat
@@ -259,15 +260,23 @@ def test_kernel_not_made_by_ftvib_is_regenerated_not_run(
 
 
 def test_every_cached_result_round_trips_exactly() -> None:
-    """Each derived object comes back from its JSON tree with the same structure."""
+    """Each derived object comes back from its JSON tree with the same structure, and each
+    step's entry (objects and the equation audit) from its text."""
     derived = results.load()
     for name, obj in derived.expr.items():
         text = json.dumps(exprjson.encode(obj))
         back = exprjson.decode(json.loads(text))
         assert back == obj, name
         assert sp.srepr(back) == sp.srepr(obj), name
-    whole = results.from_json(results.to_json(derived).encode())
-    assert whole is not None and whole.audit == derived.audit and whole.latex == derived.latex
+    for step in results.STEPS:
+        values = results.load_step(step.name)
+        whole = results.step_from_json(step.name, results.step_to_json(step.name, values).encode())
+        assert whole is not None and set(whole) == set(step.outputs), step.name
+        for out, obj in values.items():
+            same = (
+                whole[out] == obj if out in results.PLAIN else sp.srepr(whole[out]) == sp.srepr(obj)
+            )
+            assert same, out
 
 
 @pytest.mark.parametrize(
@@ -325,31 +334,32 @@ def test_python_payload_in_the_derivation_cache_is_not_run(
     monkeypatch.setenv("FTVIB_CACHE_DIR", str(tmp_path / "cache"))
     sentinel = tmp_path / "sentinel"
     calls: list[int] = []
+    real = results.BY_NAME["energy"]
 
-    def derive_all(progress: object = None) -> results.Derived:
+    def build() -> dict[str, object]:
         calls.append(1)
-        expr = {name: sp.Symbol(f"s_{i}") for i, name in enumerate(results.NAMES)}
-        return results.Derived(expr=expr, audit=[], latex={})
+        return {name: sp.Symbol(f"s_{i}") for i, name in enumerate(real.outputs)}
 
-    monkeypatch.setattr(results, "derive_all", derive_all)
-    path = results._path()
-    results._load(path, None)
+    monkeypatch.setitem(results.BY_NAME, "energy", dataclasses.replace(real, build=build))
+    path = results.step_path("energy")
+    results._read_or_derive("energy", None)
     payload = json.loads(path.read_text())
     code = f"__import__('pathlib').Path({str(sentinel)!r}).write_text('ran')"
-    payload["expr"]["U"] = [code, []]
-    payload["expr"]["T"] = code
+    payload["values"]["U"] = [code, []]
+    payload["values"]["T"] = code
     write_entry(path, json.dumps(payload).encode())
     capfd.readouterr()
-    derived = results._load(path, None)
+    values = results._read_or_derive("energy", None)
     assert "cached derivation" in capfd.readouterr().err and calls == [1, 1]
-    assert not sentinel.exists() and derived.expr["U"] == sp.Symbol("s_0")
+    assert not sentinel.exists() and values["U"] == sp.Symbol("s_0")
 
 
 def test_format_version_is_in_the_key(monkeypatch: pytest.MonkeyPatch) -> None:
-    """A new tree format gives a new derivation cache key (old caches are rebuilt)."""
-    key = results.cache_key()
+    """A new tree format gives new derivation cache keys (old caches are rebuilt)."""
+    key, steps = results.cache_key(), results.step_keys()
     monkeypatch.setattr(results, "FORMAT", results.FORMAT + "-next")
     assert results.cache_key() != key
+    assert all(results.step_keys()[n] != steps[n] for n in steps)
 
 
 # ------------------------------------------------------------------ litter

@@ -112,13 +112,15 @@ def test_every_spec_generates() -> None:
 
 
 def test_hand_off_is_typed_and_complete() -> None:
-    """The derivation hands codegen one DerivedEquations: a field for every builder, no more,
-    and immutable (a spec cannot change what another spec reads)."""
+    """The derivation hands codegen one DerivedEquations: a field for every output of the
+    steps (each derived by one step), no more, and immutable (a spec cannot change what
+    another spec reads)."""
     import dataclasses
 
     from ftvib.derivation import results
 
-    assert tuple(results._builders()) == results.NAMES
+    outputs = [o for s in results.STEPS for o in s.outputs if o not in results.PLAIN]
+    assert sorted(outputs) == sorted(results.NAMES) and len(set(outputs)) == len(outputs)
     eq = results.equations()
     assert isinstance(eq, results.DerivedEquations)
     assert set(results.load().expr) == {f.name for f in dataclasses.fields(eq)}

@@ -21,6 +21,7 @@ is what is tested) and use a private cache folder.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
 import stat
@@ -145,16 +146,16 @@ def test_csv_output_is_replaced_only_when_complete(
 
 @pytest.fixture
 def private_derivation(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> list[int]:
-    """A private cache folder and a stand-in for the derivation; returns a call counter."""
+    """A private cache folder and a stand-in for the ``energy`` step; returns a call counter."""
     monkeypatch.setenv("FTVIB_CACHE_DIR", str(tmp_path))
     calls: list[int] = []
+    real = results.BY_NAME["energy"]
 
-    def derive_all(progress: object = None) -> results.Derived:
+    def build() -> dict[str, object]:
         calls.append(1)
-        expr = {name: sp.Symbol(f"s_{i}") for i, name in enumerate(results.NAMES)}
-        return results.Derived(expr=expr, audit=[{"label": "x"}], latex={"a": "b"})
+        return {name: sp.Symbol(f"s_{i}") for i, name in enumerate(real.outputs)}
 
-    monkeypatch.setattr(results, "derive_all", derive_all)
+    monkeypatch.setitem(results.BY_NAME, "energy", dataclasses.replace(real, build=build))
     return calls
 
 
@@ -175,7 +176,7 @@ def corrupt(kind: str, data: Path, ready: Path) -> None:
     elif kind == "not-json":
         seal(data, "definitely { not json")
     elif kind == "other-version":
-        seal(data, '{"expr": {"U": "Symbol(\'x\')"}, "audit": [], "latex": {}}')
+        seal(data, '{"expr": {"U": "Symbol(\'x\')"}, "audit": [], "latex": {}}')  # results-1
     elif kind == "unknown-class":
         seal(data, data.read_text().replace('["Symbol","s_0",{}]', '["Symbol.mro",[]]'))
     elif kind == "old-digest-format":  # the bare hex digest of the earlier layout
@@ -204,18 +205,18 @@ def test_derivation_cache_survives_corruption(
     """Regression (folder, marker-folder): a folder in place of the cached JSON or its
     digest raised IsADirectoryError with a traceback; now every kind of damage, and a tree
     naming a class outside the whitelist, is reported once and rebuilt."""
-    data = results._path()
+    data = results.step_path("energy")
     ready = data.with_name(data.name + ".sha256")
-    results._load(data, None)  # write a valid cache
+    results._read_or_derive("energy", None)  # write a valid cache
     assert data.is_file() and ready.is_file() and private_derivation == [1]
     capfd.readouterr()
     corrupt(kind, data, ready)
-    results._load(data, None)
+    results._read_or_derive("energy", None)
     err = capfd.readouterr().err
     assert "cached derivation" in err and "regenerating it" in err and len(err.splitlines()) == 1
     assert private_derivation == [1, 1]  # rebuilt once
     assert data.is_file() and ready.is_file()
-    results._load(data, None)  # the rebuilt cache is read back, silently
+    results._read_or_derive("energy", None)  # the rebuilt cache is read back, silently
     assert private_derivation == [1, 1] and capfd.readouterr().err == ""
 
 
@@ -233,12 +234,12 @@ def test_full_disk_while_caching_names_the_file(
 def test_foreign_files_in_the_derivation_folder_are_ignored(
     private_derivation: list[int], capfd: pytest.CaptureFixture[str]
 ) -> None:
-    data = results._path()
-    results._load(data, None)
+    data = results.step_path("energy")
+    results._read_or_derive("energy", None)
     (data.parent / "notes.txt").write_text("mine")
     (data.parent / ".stale.json.123.tmp").write_text("half")
     capfd.readouterr()
-    results._load(data, None)
+    results._read_or_derive("energy", None)
     assert private_derivation == [1] and capfd.readouterr().err == ""
     assert (data.parent / "notes.txt").read_text() == "mine"
 
