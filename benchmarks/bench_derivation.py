@@ -24,7 +24,7 @@ from _results import timed, write_result
 
 CODE = {
     "import_sympy": "import sympy",
-    "derive": "from ftvib.derivation.results import load; load()",
+    "derive": "from ftvib.derivation.results import load; load().complete()",
     "kernels": (
         "from ftvib.codegen import kernel; from ftvib.codegen.specs import SPECS\n"
         "[kernel(n, b) for n in SPECS for b in ('numpy', 'mpmath')]"

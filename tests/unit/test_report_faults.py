@@ -33,7 +33,7 @@ def _seed_cache(session_cache: Path, cache: Path) -> None:
     """A cache holding the session's derivation and kernels (no report sections)."""
     from ftvib.derivation.results import load
 
-    load()  # derive into the session cache if no test did so yet
+    load().complete()  # derive every step into the session cache if no test did so yet
     cache.mkdir()
     for sub in ("derivation", "kernels"):
         if (session_cache / sub).is_dir():

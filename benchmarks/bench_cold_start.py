@@ -1,0 +1,172 @@
+"""Cold start: what a command costs on an empty cache, and each derivation step's CPU cost.
+
+Each command (``frequencies``, ``table1``, ``derive``, ``report --format html``) runs in a
+fresh process with a fresh, empty ``FTVIB_CACHE_DIR``, ``REPEATS`` times; the CPU time is
+the child's user + sys (``os.wait4``), the wall time is ``time.perf_counter``; the median
+is reported.  Baseline in the same run: a fresh process running the whole derivation
+without the cache (:func:`ftvib.derivation.results.derive_all`, every step, what every cold
+command paid before the derivation was split into steps).
+
+The per-step table runs each step's build once, in order, in one fresh process
+(``time.process_time``, so each step's time excludes the steps before it, which it finds in
+the in-process memo).  With ``--before REV`` (default ``main``) the same is measured on
+``git archive REV`` of this repository (its ``derivation/results.py`` builders and its
+equation audit, grouped into the same steps), so before and after are one run.
+
+Goals (issue 13): cold ``frequencies`` and ``table1`` <= 4 s CPU, cold ``derive`` <= 10 s,
+cold ``report`` <= 25 s.  Writes ``benchmarks/results/cold_start.json``.  Run with
+``python benchmarks/bench_cold_start.py [--before REV] [--repeats N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+import time
+from pathlib import Path
+from subprocess import DEVNULL
+
+from _results import write_result
+
+ROOT = Path(__file__).resolve().parent.parent
+REPEATS = 3
+GOALS = {"frequencies": 4.0, "table1": 4.0, "derive": 10.0, "report": 25.0}
+COMMANDS = {
+    "frequencies": ["-m", "ftvib", "frequencies"],
+    "table1": ["-m", "ftvib", "table1"],
+    "derive": ["-m", "ftvib", "derive", "--json"],
+    "report": ["-m", "ftvib", "report", "--quiet", "--format", "html", "--out", "{out}"],
+}
+BASELINE = ["-c", "from ftvib.derivation.results import derive_all; derive_all()"]
+
+#: Per-step CPU of the current tree: each step's build, in order, in one process.
+STEP_TIMES = """
+import json, time
+t0 = time.process_time()
+from ftvib.derivation.steps import STEPS
+out = {"import": time.process_time() - t0}
+for step in STEPS:
+    t0 = time.process_time()
+    step.build()
+    out[step.name] = time.process_time() - t0
+print(json.dumps(out))
+"""
+
+#: The same on the tree before the steps (``results._builders()`` and the audit), grouped
+#: by the step that derives each object now.
+STEP_TIMES_BEFORE = """
+import json, sys, time
+t0 = time.process_time()
+from ftvib.derivation import results
+from ftvib.derivation.compare_printed import audit_equations
+out = {"import": time.process_time() - t0}
+group = json.loads(sys.argv[1])
+for name, build in results._builders().items():
+    t0 = time.process_time()
+    build()
+    step = group[name]
+    out[step] = out.get(step, 0.0) + time.process_time() - t0
+t0 = time.process_time()
+audit_equations()
+out["audit"] = time.process_time() - t0
+print(json.dumps(out))
+"""
+
+
+def _run(args: list[str], env: dict[str, str], cwd: Path = ROOT) -> tuple[float, float]:
+    """CPU (user + sys of the child) and wall seconds of ``python args``."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(
+        [sys.executable, *args], env=env, cwd=cwd, stdout=DEVNULL, stderr=DEVNULL
+    )
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - t0
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        raise SystemExit(f"{' '.join(args)} exited {proc.returncode}")
+    return usage.ru_utime + usage.ru_stime, wall
+
+
+def _cold(args: list[str], repeats: int) -> dict[str, float]:
+    """Median CPU and wall seconds of ``repeats`` runs, each with an empty cache."""
+    cpu, wall = [], []
+    for _ in range(repeats):
+        with tempfile.TemporaryDirectory() as tmp:
+            env = dict(os.environ, FTVIB_CACHE_DIR=str(Path(tmp) / "cache"))
+            c, w = _run([a.replace("{out}", str(Path(tmp) / "out")) for a in args], env)
+        cpu.append(c)
+        wall.append(w)
+    return {
+        "cpu_median_s": round(statistics.median(cpu), 2),
+        "wall_median_s": round(statistics.median(wall), 2),
+        "cpu_all_s": [round(c, 2) for c in cpu],
+    }
+
+
+def _json_of(args: list[str], env: dict[str, str], cwd: Path) -> dict[str, float]:
+    out = subprocess.run(
+        [sys.executable, *args], env=env, cwd=cwd, check=True, capture_output=True, text=True
+    )
+    return {k: round(v, 2) for k, v in json.loads(out.stdout.splitlines()[-1]).items()}
+
+
+def _step_table(before: str | None) -> dict[str, dict[str, float]]:
+    """Step -> CPU seconds now (and before, on ``git archive before``)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, FTVIB_CACHE_DIR=str(Path(tmp) / "cache"))
+        table = {"after": _json_of(["-c", STEP_TIMES], env, Path(tmp))}
+        if before:
+            sys.path.insert(0, str(ROOT))
+            from ftvib.derivation.steps import STEPS
+
+            group = {o: s.name for s in STEPS for o in s.outputs}
+            old = Path(tmp) / "before"
+            old.mkdir()
+            archive = subprocess.run(
+                ["git", "archive", before], cwd=ROOT, check=True, capture_output=True
+            ).stdout
+            with tarfile.open(fileobj=__import__("io").BytesIO(archive)) as tar:
+                tar.extractall(old, filter="data")
+            env_old = dict(env, PYTHONPATH=str(old))
+            table["before"] = _json_of(
+                ["-c", STEP_TIMES_BEFORE, json.dumps(group)], env_old, Path(tmp)
+            )
+    return table
+
+
+def main() -> dict:
+    """Run the benchmark and write the results file."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--before", default="main", help="git revision of the 'before' steps")
+    parser.add_argument("--repeats", type=int, default=REPEATS)
+    args = parser.parse_args()
+    steps = _step_table(args.before or None)
+    commands = {name: _cold(cmd, args.repeats) for name, cmd in COMMANDS.items()}
+    baseline = _cold(BASELINE, args.repeats)
+    result = {
+        "commands_cold": commands,
+        "baseline_derive_all_cold": baseline,
+        "steps_cpu_s": steps,
+        "goals_cpu_s": GOALS,
+        "met": {n: commands[n]["cpu_median_s"] <= g for n, g in GOALS.items()},
+        "before_revision": args.before,
+    }
+    write_result(
+        "cold_start",
+        result,
+        timing=f"CPU user+sys of the child (os.wait4) and wall (perf_counter), median of "
+        f"{args.repeats} fresh processes, each with an empty FTVIB_CACHE_DIR; steps: "
+        "time.process_time in one process",
+    )
+    print(json.dumps(result, indent=2))
+    return result
+
+
+if __name__ == "__main__":
+    main()
