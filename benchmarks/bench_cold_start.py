@@ -5,13 +5,14 @@ fresh process with a fresh, empty ``FTVIB_CACHE_DIR``, ``REPEATS`` times; the CP
 the child's user + sys (``os.wait4``), the wall time is ``time.perf_counter``; the median
 is reported.  Baseline in the same run: a fresh process running the whole derivation
 without the cache (:func:`ftvib.derivation.results.derive_all`, every step, what every cold
-command paid before the derivation was split into steps).
+command paid before the derivation was split into steps), and cold ``frequencies`` and
+``derive`` of the ``--before`` tree (``git archive REV``, default ``main``).
 
 The per-step table runs each step's build once, in order, in one fresh process
 (``time.process_time``, so each step's time excludes the steps before it, which it finds in
 the in-process memo).  With ``--before REV`` (default ``main``) the same is measured on
-``git archive REV`` of this repository (its ``derivation/results.py`` builders and its
-equation audit, grouped into the same steps), so before and after are one run.
+the same tree (its ``derivation/results.py`` builders and its equation audit, grouped
+into the same steps), so before and after are one run.
 
 Goals (issue 13): cold ``frequencies`` and ``table1`` <= 4 s CPU, cold ``derive`` <= 10 s,
 cold ``report`` <= 25 s.  Writes ``benchmarks/results/cold_start.json``.  Run with
@@ -21,6 +22,7 @@ cold ``report`` <= 25 s.  Writes ``benchmarks/results/cold_start.json``.  Run wi
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import statistics
@@ -43,6 +45,8 @@ COMMANDS = {
     "derive": ["-m", "ftvib", "derive", "--json"],
     "report": ["-m", "ftvib", "report", "--quiet", "--format", "html", "--out", "{out}"],
 }
+#: The commands also timed on the ``--before`` tree (which derives everything first).
+BEFORE_COMMANDS = ("frequencies", "derive")
 BASELINE = ["-c", "from ftvib.derivation.results import derive_all; derive_all()"]
 
 #: Per-step CPU of the current tree: each step's build, in order, in one process.
@@ -93,13 +97,20 @@ def _run(args: list[str], env: dict[str, str], cwd: Path = ROOT) -> tuple[float,
     return usage.ru_utime + usage.ru_stime, wall
 
 
-def _cold(args: list[str], repeats: int) -> dict[str, float]:
-    """Median CPU and wall seconds of ``repeats`` runs, each with an empty cache."""
+def _cold(args: list[str], repeats: int, tree: Path | None = None) -> dict[str, object]:
+    """Median CPU and wall seconds of ``repeats`` runs, each with an empty cache.
+
+    With ``tree``, the ftvib of that source tree runs (first on ``PYTHONPATH``, and the
+    current folder, which ``python -m`` puts first).
+    """
     cpu, wall = [], []
     for _ in range(repeats):
         with tempfile.TemporaryDirectory() as tmp:
             env = dict(os.environ, FTVIB_CACHE_DIR=str(Path(tmp) / "cache"))
-            c, w = _run([a.replace("{out}", str(Path(tmp) / "out")) for a in args], env)
+            if tree is not None:
+                env["PYTHONPATH"] = str(tree)
+            argv = [a.replace("{out}", str(Path(tmp) / "out")) for a in args]
+            c, w = _run(argv, env, cwd=tree or ROOT)
         cpu.append(c)
         wall.append(w)
     return {
@@ -116,24 +127,28 @@ def _json_of(args: list[str], env: dict[str, str], cwd: Path) -> dict[str, float
     return {k: round(v, 2) for k, v in json.loads(out.stdout.splitlines()[-1]).items()}
 
 
-def _step_table(before: str | None) -> dict[str, dict[str, float]]:
-    """Step -> CPU seconds now (and before, on ``git archive before``)."""
+def _export(revision: str, into: Path) -> Path:
+    """``git archive revision`` of this repository, unpacked into ``into``; return it."""
+    archive = subprocess.run(
+        ["git", "archive", revision], cwd=ROOT, check=True, capture_output=True
+    ).stdout
+    into.mkdir()
+    with tarfile.open(fileobj=io.BytesIO(archive)) as tar:
+        tar.extractall(into, filter="data")
+    return into
+
+
+def _step_table(before: Path | None) -> dict[str, dict[str, float]]:
+    """Step -> CPU seconds now (and on the ``before`` tree)."""
     with tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, FTVIB_CACHE_DIR=str(Path(tmp) / "cache"))
         table = {"after": _json_of(["-c", STEP_TIMES], env, Path(tmp))}
-        if before:
+        if before is not None:
             sys.path.insert(0, str(ROOT))
             from ftvib.derivation.steps import STEPS
 
             group = {o: s.name for s in STEPS for o in s.outputs}
-            old = Path(tmp) / "before"
-            old.mkdir()
-            archive = subprocess.run(
-                ["git", "archive", before], cwd=ROOT, check=True, capture_output=True
-            ).stdout
-            with tarfile.open(fileobj=__import__("io").BytesIO(archive)) as tar:
-                tar.extractall(old, filter="data")
-            env_old = dict(env, PYTHONPATH=str(old))
+            env_old = dict(env, PYTHONPATH=str(before))
             table["before"] = _json_of(
                 ["-c", STEP_TIMES_BEFORE, json.dumps(group)], env_old, Path(tmp)
             )
@@ -143,18 +158,26 @@ def _step_table(before: str | None) -> dict[str, dict[str, float]]:
 def main() -> dict:
     """Run the benchmark and write the results file."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--before", default="main", help="git revision of the 'before' steps")
+    parser.add_argument("--before", default="main", help="git revision of the 'before' tree")
     parser.add_argument("--repeats", type=int, default=REPEATS)
     args = parser.parse_args()
-    steps = _step_table(args.before or None)
-    commands = {name: _cold(cmd, args.repeats) for name, cmd in COMMANDS.items()}
-    baseline = _cold(BASELINE, args.repeats)
+    with tempfile.TemporaryDirectory() as tmp:
+        before = _export(args.before, Path(tmp) / "before") if args.before else None
+        steps = _step_table(before)
+        commands = {name: _cold(cmd, args.repeats) for name, cmd in COMMANDS.items()}
+        baseline = _cold(BASELINE, args.repeats)
+        old = {
+            name: _cold(COMMANDS[name], args.repeats, before)
+            for name in BEFORE_COMMANDS
+            if before is not None
+        }
     result = {
         "commands_cold": commands,
         "baseline_derive_all_cold": baseline,
+        "commands_cold_before": old,
         "steps_cpu_s": steps,
         "goals_cpu_s": GOALS,
-        "met": {n: commands[n]["cpu_median_s"] <= g for n, g in GOALS.items()},
+        "met": {n: commands[n]["cpu_median_s"] <= g for n, g in GOALS.items()},  # type: ignore[operator]
         "before_revision": args.before,
     }
     write_result(

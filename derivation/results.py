@@ -158,7 +158,8 @@ _PACKAGE = Path(exprjson.__file__).parent
 # -- keys ------------------------------------------------------------------------------------
 
 
-def _imports(path: Path) -> set[str]:
+@cache
+def _imports(path: Path) -> frozenset[str]:
     """Return the derivation modules ``path`` imports (``from ftvib.derivation[.x] import``)."""
     out: set[str] = set()
     for node in ast.walk(ast.parse(path.read_bytes(), str(path))):
@@ -171,7 +172,7 @@ def _imports(path: Path) -> set[str]:
             out.update(
                 a.name.split(".")[2] for a in node.names if a.name.startswith("ftvib.derivation.")
             )
-    return {m for m in out if (_PACKAGE / f"{m}.py").is_file()}
+    return frozenset(m for m in out if (_PACKAGE / f"{m}.py").is_file())
 
 
 def called_modules(step: Step) -> set[str]:
