@@ -54,9 +54,11 @@ FALLBACK_DPS = 30
 #: Most entries the mpmath fallback evaluates in one call (it takes ~0.1 ms per entry).
 MAX_FALLBACK = 50_000
 
-#: Entries evaluated per block: the kernels' temporaries stay a few MB (in cache) however
-#: large the input arrays are.
-BLOCK = 1 << 14
+#: Entries evaluated per block: a temporary of both roots is 64 KiB, below glibc's default
+#: mmap threshold (128 KiB), so the temporaries are reused from the heap (and stay in the
+#: L2 cache) instead of being mapped and page-faulted afresh for every block, however large
+#: the input arrays are (``benchmarks/bench_bulk.py``: 2^13 entries already page-faults).
+BLOCK = 1 << 12
 
 _TINY = np.finfo(float).tiny
 
@@ -72,13 +74,14 @@ def natural_groups(args: tuple[Any, ...]) -> tuple[tuple[np.ndarray, ...], np.nd
     Returns
     -------
     groups : tuple of ndarray
-        ``(1, 1, G/E, Jy/l^4, Jz/l^4, Jd/l^4, CM/l^6, zM/l, 1, ThetaM/(m l^2))``; entries may
-        be 0 or inf for inputs of extreme size (those are outside the envelope).
+        ``(1, 1, G/E, Jy/l^4, Jz/l^4, Jd/l^4, CM/l^6, zM/l, 1, ThetaM/(m l^2))`` (the ones are
+        scalars, the others keep the shapes of ``args``); entries may be 0 or inf for inputs
+        of extreme size (those are outside the envelope).
     rate2 : ndarray
         ``E / m`` in 1/s^2 (``omega^2 = omega'^2 E / m``).
     """
     l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM = (np.asarray(a, dtype=float) for a in args)
-    one = np.ones_like(l)
+    one = np.asarray(1.0)  # 0-d: it broadcasts, and l**k, E*x, x/m in a kernel cost nothing
     with np.errstate(all="ignore"):
         l2 = l * l
         l4 = l2 * l2
@@ -100,14 +103,14 @@ def natural_groups(args: tuple[Any, ...]) -> tuple[tuple[np.ndarray, ...], np.nd
 
 def in_envelope(groups: tuple[np.ndarray, ...], n: np.ndarray) -> np.ndarray:
     """Return True where the groups and ``n`` lie inside the verified envelope (broadcast shape)."""
-    ok = np.asarray(n, dtype=float) <= N_SAFE
+    ok: Any = True  # the groups first: they keep their own (smaller) shapes
     for i, g in enumerate(groups):
         if i == 7:  # zM / l: signed, zero or of size inside the envelope
             size = np.abs(g)
             ok = ok & ((size == 0) | ((size >= ENVELOPE_LOW) & (size <= ENVELOPE_HIGH)))
         else:
             ok = ok & (g >= ENVELOPE_LOW) & (g <= ENVELOPE_HIGH)
-    return ok
+    return ok & (np.asarray(n, dtype=float) <= N_SAFE)
 
 
 def _refuse(what: str, value: str) -> InputError:
@@ -122,11 +125,23 @@ def _normal(x: np.ndarray) -> np.ndarray:
     return np.isfinite(x) & (x >= _TINY)
 
 
-def _broadcast(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
+def _aligned(
+    n: Any, args: tuple[Any, ...]
+) -> tuple[tuple[int, ...], np.ndarray, tuple[np.ndarray, ...]]:
+    """Return the broadcast shape and the inputs reshaped to its number of axes.
+
+    The inputs are not broadcast (a size-1 axis stays 1): an expression of the beam
+    parameters alone is then evaluated once per parameter set, not once per ``n``.
+    """
     arrays = [np.asarray(n, dtype=float), *(np.asarray(a, dtype=float) for a in args)]
     shape = np.broadcast_shapes(*(a.shape for a in arrays))
-    n_b, *rest = (np.broadcast_to(a, shape) for a in arrays)
-    return n_b, tuple(rest)
+    n_a, *rest = (a.reshape((1,) * (len(shape) - a.ndim) + a.shape) for a in arrays)
+    return shape, n_a, tuple(rest)
+
+
+def _part(a: np.ndarray, rows: tuple[slice, ...]) -> np.ndarray:
+    """Return the entries of aligned array ``a`` in block ``rows`` (size-1 axes kept whole)."""
+    return a[tuple(r if a.shape[k] != 1 else slice(None) for k, r in enumerate(rows))]
 
 
 def _blocks(shape: tuple[int, ...]) -> list[tuple[slice, ...]]:
@@ -159,11 +174,11 @@ def vertical_omega2(n: Any, args: tuple[Any, ...]) -> np.ndarray:
 
     Evaluated in blocks of about :data:`BLOCK` entries (:func:`_blocks`).
     """
-    n_b, a = _broadcast(n, args)
-    out = np.empty(n_b.shape)
+    shape, n_a, a = _aligned(n, args)
+    out = np.empty(shape)
     done = 0
-    for rows in _blocks(n_b.shape):
-        out[rows], count = _vertical_block(n_b[rows], tuple(x[rows] for x in a), done)
+    for rows in _blocks(shape):
+        out[rows], count = _vertical_block(_part(n_a, rows), tuple(_part(x, rows) for x in a), done)
         done += count
     return out
 
@@ -172,10 +187,12 @@ def _vertical_block(
     n_b: np.ndarray, a: tuple[np.ndarray, ...], done: int
 ) -> tuple[np.ndarray, int]:
     groups, rate2 = natural_groups(a)
+    shape = np.broadcast_shapes(n_b.shape, *(x.shape for x in a))
     with np.errstate(all="ignore"):
         w2 = np.asarray(kernel("omega_k2")(n_b, groups), dtype=float) * rate2
-    w2 = np.array(np.broadcast_to(w2, n_b.shape))
+    w2 = np.array(np.broadcast_to(w2, shape))
     bad = ~(in_envelope(groups, n_b) & _normal(w2))
+    n_b, a = np.broadcast_to(n_b, shape), tuple(np.broadcast_to(x, shape) for x in a)
     points = _fallback_points(bad, done) if np.any(bad) else np.empty((0, n_b.ndim), int)
     if len(points):
         mp_k = kernel("omega_k2", "mpmath")
@@ -214,13 +231,13 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
         vector of ``K_n - omega^2 M_n`` from its better-conditioned row
         (:func:`ftvib.free.sine_modes.mode_vectors`).
     """
-    n_b, a = _broadcast(n, args)
-    omega2 = np.empty(n_b.shape + (2,))
-    v_part = np.empty(n_b.shape + (2,))
-    theta_part = np.empty(n_b.shape + (2,))
+    shape, n_a, a = _aligned(n, args)
+    omega2 = np.empty(shape + (2,))
+    v_part = np.empty(shape + (2,))
+    theta_part = np.empty(shape + (2,))
     done = 0
-    for rows in _blocks(n_b.shape):
-        block = _coupled_block(n_b[rows], tuple(x[rows] for x in a), done)
+    for rows in _blocks(shape):
+        block = _coupled_block(_part(n_a, rows), tuple(_part(x, rows) for x in a), done)
         omega2[rows], v_part[rows], theta_part[rows], count = block
         done += count
     return omega2, v_part, theta_part
@@ -229,7 +246,10 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
 def _coupled_block(
     n_b: np.ndarray, a: tuple[np.ndarray, ...], done: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-    """:func:`coupled` on one block; also returns the number of mpmath fallbacks."""
+    """:func:`coupled` on one block; also returns the number of mpmath fallbacks.
+
+    ``n_b`` and ``a`` broadcast to the block's shape (they are not broadcast here).
+    """
     groups, rate2 = natural_groups(a)
     span = a[0]
     with np.errstate(all="ignore"):
@@ -238,11 +258,17 @@ def _coupled_block(
         Zn, Psi = _null_vector(kernel("modal_KM")(n_b, groups), w2n, np)
         v_part, theta_part = _normalise(Zn * span[..., None], Psi, np)
         omega2 = w2n * rate2[..., None]
+    full = np.broadcast_shapes(n_b.shape, *(x.shape for x in a)) + (2,)
+    omega2, v_part, theta_part = (
+        q if q.shape == full else np.array(np.broadcast_to(q, full))
+        for q in (omega2, v_part, theta_part)
+    )
     bad = ~in_envelope(groups, n_b) | ~np.all(
         _normal(omega2) & np.isfinite(v_part) & np.isfinite(theta_part), axis=-1
     )
     count = 0
     if np.any(bad):
+        n_b, a = np.broadcast_to(n_b, bad.shape), tuple(np.broadcast_to(x, bad.shape) for x in a)
         count = _fallback_coupled(n_b, a, bad, omega2, v_part, theta_part, done)
     return omega2, v_part + 0.0, theta_part + 0.0, count
 
@@ -286,20 +312,22 @@ def null_vector(
     ``d1 d2 = K12^2`` at a root, the other one is then small and the chosen row is
     accurate.  At ``zM = 0`` it gives exactly ``Psi = 0`` (lateral) or ``Z = 0``.
     """
-    d1 = K11 - w2 * M11
-    d2 = K22 - w2 * M22
-    e1 = np.abs(K11) + np.abs(w2 * M11)
-    e2 = np.abs(K22) + np.abs(w2 * M22)
+    wM1, wM2 = w2 * M11, w2 * M22
+    d1, d2 = K11 - wM1, K22 - wM2
+    e1 = np.abs(K11) + np.abs(wM1)
+    e2 = np.abs(K22) + np.abs(wM2)
     use1 = np.abs(d1) * e2 >= np.abs(d2) * e1
-    ones = np.ones_like(d1)
-    return np.where(use1, -K12 * ones, d2), np.where(use1, d1, -K12 * ones)
+    return np.where(use1, -K12, d2), np.where(use1, d1, -K12)
 
 
 def _normalise(Z: Any, Psi: Any, lib: Any) -> tuple[Any, Any]:
     """Return the unit vector along ``(Z, Psi)`` with ``Psi > 0`` (else ``Z > 0``)."""
     if lib is np:
         norm = np.hypot(Z, Psi)
-        sign = np.where(Psi != 0, np.sign(Psi), np.sign(Z))
+        sign = np.sign(Psi)
+        zero = Psi == 0
+        if np.any(zero):
+            sign = np.where(zero, np.sign(Z), sign)
         return sign * Z / norm, sign * Psi / norm
     norm = mpmath.hypot(Z, Psi)
     sign = mpmath.sign(Psi) if Psi != 0 else mpmath.sign(Z)

@@ -90,8 +90,9 @@ def default_range(parameter: str, beam: Beam | None = None) -> tuple[float, floa
     return lo, hi
 
 
-#: Frequencies (parameter sets x count) ranked per block by :func:`ranked_coupled_batch`.
-BATCH_BLOCK = 1 << 14
+#: Frequencies (parameter sets x count) ranked per block by :func:`ranked_coupled_batch`:
+#: one block of :func:`ftvib.free.closed_form.coupled` (see its ``BLOCK``).
+BATCH_BLOCK = 1 << 12
 
 
 def ranked_coupled_batch(
@@ -136,15 +137,15 @@ def _ranked_block(
     """:func:`ranked_coupled_batch` for one block of parameter sets (entries shaped (1, P))."""
     n = np.arange(1, count + 1, dtype=float)[:, None]
     w2, v_part, theta_part = coupled(n, args)  # (count, P, 2), guarded (ftvib.free.closed_form)
-    omega2 = np.concatenate([w2[..., 0], w2[..., 1]])
-    nn = np.concatenate([n, n]) * np.ones(w2.shape[1:2])
-    Z = np.concatenate([v_part[..., 0], v_part[..., 1]])
-    Psi = np.concatenate([theta_part[..., 0], theta_part[..., 1]])
-    M11, M22 = args[8], args[9]  # m and ThetaM: M11 / M22 = m / ThetaM (modal_KM)
-    lateral = M11 * Z**2 > M22 * Psi**2
+    # Candidates along axis 0: n = 1..count on the lower branch, then on the upper one.
+    candidates = lambda q: np.concatenate([q[..., 0], q[..., 1]])  # noqa: E731
+    omega2 = candidates(w2)
     order = np.argsort(omega2, axis=0, kind="stable")[:count]
     pick = lambda q: np.take_along_axis(q, order, axis=0).T  # noqa: E731
-    return np.sqrt(pick(omega2)), pick(nn).astype(int), pick(lateral)
+    Z, Psi = pick(candidates(v_part)), pick(candidates(theta_part))
+    M11, M22 = np.ravel(args[8]), np.ravel(args[9])  # m and ThetaM: M11/M22 = m/ThetaM (modal_KM)
+    lateral = M11[:, None] * Z**2 > M22[:, None] * Psi**2
+    return np.sqrt(pick(omega2)), order.T % count + 1, lateral
 
 
 @dataclass(frozen=True)
