@@ -61,8 +61,14 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Build the parser with every registered sub-command."""
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """Build the parser with every registered sub-command, or only with ``command``.
+
+    A sub-command's module imports what its command runs, so registering only the one
+    named on the command line (when it is a registered name; argparse matches sub-command
+    names exactly) keeps the other commands' libraries out of a light command's start-up.
+    The parser then reads that command line exactly as the full one does.
+    """
     from ftvib import __version__
 
     parser = _Parser(prog="ftvib", description=__doc__.splitlines()[0])
@@ -72,6 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     commands = command_modules()
     if not commands:
         parser.error("no sub-commands are registered: install ftvib (pip install .)")
+    if command in {name for name, _ in commands}:
+        commands = [(name, module) for name, module in commands if name == command]
     for _name, module in commands:
         importlib.import_module(module).register(sub)
     return parser
@@ -136,7 +144,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     result that is not finite is refused by the printers (:mod:`ftvib.cli.options`), so
     the warnings would only repeat it on stderr.
     """
-    parser = build_parser()
+    given = sys.argv[1:] if argv is None else argv
+    parser = build_parser(given[0] if given else None)
     if argv is not None:
         _check_argv(parser, argv)
     args = parser.parse_args(argv)

@@ -25,7 +25,6 @@ from dataclasses import dataclass
 from typing import Generic, TypeVar
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 #: Number of grid local maxima (per row) refined as candidates for the global maximum.
 N_CANDIDATES = 3
@@ -118,6 +117,8 @@ def minimise_bracketed(
         The minimiser found and its value (the caller compares it with its grid point:
         Brent's method may end at a local minimum if ``f`` is not unimodal on the bracket).
     """
+    from scipy.optimize import minimize_scalar  # ~0.2 s to import: only when refining
+
     res = minimize_scalar(f, bounds=(lo, hi), method="bounded", options={"xatol": xatol})
     return float(res.x), float(res.fun)
 

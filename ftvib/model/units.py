@@ -4,6 +4,9 @@ The paper works in the technical (MKS-force) system: kilopond ``kp`` (kilogram-f
 metre and second, so a line mass is in ``kp s^2/m^2`` and a polar mass moment per length in
 ``kp s^2``.  pint has no ``kp``; the registry (:func:`registry`) defines it as ``kilogram_force``.  Everything is
 converted to SI internally; outputs say their units.
+
+pint is imported when it is first needed: a quantity text read before comes from
+:mod:`ftvib.model.unit_memo` without it.
 """
 
 from __future__ import annotations
@@ -13,10 +16,13 @@ import re
 from fractions import Fraction
 from functools import lru_cache
 from importlib import resources
+from typing import TYPE_CHECKING
 
-import pint
-
+from ftvib.model import unit_memo
 from ftvib.model.errors import InputError
+
+if TYPE_CHECKING:  # pint is imported when a unit is first parsed (it costs ~0.2 s)
+    import pint
 
 #: The dimension each model quantity must have (pint dimensionality strings).
 DIMENSIONS: dict[str, str] = {
@@ -132,6 +138,8 @@ def registry() -> pint.UnitRegistry:
     knot, mph, kph, bar, ...), with pint's own definitions: the same factors as pint's full
     registry, built in milliseconds instead of about 0.2 s.
     """
+    import pint
+
     ureg: pint.UnitRegistry = pint.UnitRegistry(None)
     text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
     ureg.load_definitions(text.splitlines())
@@ -141,6 +149,8 @@ def registry() -> pint.UnitRegistry:
 @lru_cache(maxsize=1)
 def exact_registry() -> pint.UnitRegistry:
     """Return the units of :func:`registry` with exact rational factors (``Fraction``)."""
+    import pint
+
     ureg: pint.UnitRegistry = pint.UnitRegistry(None, non_int_type=Fraction)
     text = resources.files("ftvib").joinpath(UNITS_RESOURCE).read_text(encoding="utf-8")
     ureg.load_definitions(text.splitlines())
@@ -158,12 +168,17 @@ def exact_quantity(text: str, kind: str, field: str) -> Fraction:
     :func:`parse_quantity`'s double-precision product.
     """
     parse_quantity(text, kind, field)
+    remembered = unit_memo.lookup(kind, text, exact=True)
+    if remembered is not None:
+        return Fraction(remembered)
     match = _NUMBER_UNIT.match(text)
     assert match is not None  # validated above
     ureg = exact_registry()
     unit = ureg.parse_units(match.group("unit").strip())
     factor = ureg.Quantity(Fraction(1), unit).to(SI_UNITS[kind]).magnitude
-    return Fraction(match.group("number")) * Fraction(factor)
+    value = Fraction(match.group("number")) * Fraction(factor)
+    unit_memo.remember(kind, text, str(value), exact=True)
+    return value
 
 
 def parse_quantity(text: object, kind: str, field: str) -> float:
@@ -200,6 +215,9 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
         raise InputError(field, f"expected a string with a number and a unit (e.g. '1 {expected}')")
     if len(text) > 200:
         raise InputError(field, "value is too long to be a quantity")
+    remembered = unit_memo.lookup(kind, text)
+    if remembered is not None:  # pint accepted this text before (ftvib.model.unit_memo)
+        return float(remembered)
     match = _NUMBER_UNIT.match(text)
     if match is None:
         raise InputError(
@@ -237,12 +255,15 @@ def parse_quantity(text: object, kind: str, field: str) -> float:
     magnitude = float(number)
     if not math.isfinite(magnitude):
         raise InputError(field, f"{text!r} is not a finite number")
+    import pint
+
     try:
         value = float(ureg.Quantity(magnitude, unit).to(expected).magnitude)
     except (TypeError, ValueError, pint.errors.PintError):
         raise InputError(field, f"cannot convert {text!r} to {expected}") from None
     if not math.isfinite(value):
         raise InputError(field, f"{text!r} is not a finite number in {expected}")
+    unit_memo.remember(kind, text, repr(value))
     return value
 
 

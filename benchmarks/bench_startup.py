@@ -1,0 +1,82 @@
+"""Start-up: whole-process cost of light warm commands beside the imports they cannot avoid.
+
+Timed, each as a fresh process (warm cache: the kernels and the quantity memo of
+:mod:`ftvib.model.unit_memo` are written by one untimed run first):
+
+* ``ftvib --help``, ``ftvib frequencies`` and
+  ``ftvib response --load "1500 kp" --eccentricity "1 m" --speed "20 m/s"``;
+* the baselines in the same run: ``python -c "import numpy, mpmath"`` (what the kernels and
+  the guarded closed form need: the floor of a light command) and
+  ``python -c "import numpy, pint"`` (the floor if pint had to be imported).
+
+CPU time is user + sys of the child (:func:`resource.getrusage` of the children, before and
+after each run), wall time by :func:`time.perf_counter`; medians of :data:`REPEAT` runs.
+Writes ``benchmarks/results/startup.json``.  Run with ``python benchmarks/bench_startup.py``.
+"""
+
+from __future__ import annotations
+
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from typing import Any
+
+from _results import show, write_result
+
+#: Runs per command.
+REPEAT = 10
+
+MOVING = ["--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"]
+FTVIB = [sys.executable, "-m", "ftvib"]
+
+COMMANDS: dict[str, list[str]] = {
+    "ftvib --help": [*FTVIB, "--help"],
+    "ftvib frequencies": [*FTVIB, "frequencies"],
+    "ftvib response": [*FTVIB, "response", *MOVING],
+    "baseline: import numpy, mpmath": [sys.executable, "-c", "import numpy, mpmath"],
+    "baseline: import numpy, pint": [sys.executable, "-c", "import numpy, pint"],
+}
+
+TIMING = (
+    "each a fresh process: CPU = user + sys of the child (resource.getrusage(RUSAGE_CHILDREN) "
+    "before and after), wall = time.perf_counter; medians of the repeats after one untimed run"
+)
+
+
+def run_once(argv: list[str]) -> tuple[float, float]:
+    """CPU and wall seconds of one run of ``argv`` (output discarded, must succeed)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return cpu, wall
+
+
+def measure(argv: list[str], repeat: int = REPEAT) -> dict[str, Any]:
+    """Median CPU and wall seconds of ``repeat`` runs after one untimed run."""
+    run_once(argv)
+    runs = [run_once(argv) for _ in range(repeat)]
+    return {
+        "cpu_seconds": statistics.median(r[0] for r in runs),
+        "wall_seconds": statistics.median(r[1] for r in runs),
+        "cpu_runs": [r[0] for r in runs],
+    }
+
+
+def main() -> dict:
+    """Time every command and write ``benchmarks/results/startup.json``."""
+    result: dict[str, Any] = {
+        "case": "light warm commands, whole process",
+        "goal": "light command <= 0.3 s CPU",
+        "commands": {name: measure(argv) for name, argv in COMMANDS.items()},
+        "repeat": REPEAT,
+    }
+    return write_result("startup", result, TIMING)
+
+
+if __name__ == "__main__":
+    show(main())
