@@ -13,7 +13,8 @@ each scaled by a factor drawn uniformly in ``[0.5, 2]`` (seed 13).  Each measure
 in a fresh child process (``multiprocessing``, spawn): CPU time (user + sys of the child,
 :func:`resource.getrusage`), wall time, and the child's peak resident set size
 (``ru_maxrss``), which includes the interpreter and numpy (measured alone as
-``idle_rss_mib``).  Medians of :data:`REPEAT` runs.
+``idle_rss_mib``); the system time and minor page faults of the computation are recorded
+too (a page-fault-bound pass shows there).  Medians of :data:`REPEAT` runs.
 
 Writes ``benchmarks/results/bulk.json``.  Run with ``python benchmarks/bench_bulk.py``
 (a warm kernel cache is assumed, as for a user's second run).
@@ -38,7 +39,8 @@ REPEAT = 3
 
 TIMING = (
     "each run in a fresh spawned child: CPU = user + sys of the child (resource.getrusage), "
-    "wall = time.perf_counter, peak RSS = ru_maxrss of the child; medians of the repeats"
+    "wall = time.perf_counter, peak RSS = ru_maxrss of the child; medians of the repeats; "
+    "each run is (cpu, wall, rss MiB, sys, minor faults)"
 )
 
 
@@ -95,7 +97,10 @@ def _child(method: str, queue: Any) -> None:
         METHODS[method](args)
     r1 = resource.getrusage(resource.RUSAGE_SELF)
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    queue.put((cpu, time.perf_counter() - t0, r1.ru_maxrss / 1024.0))
+    faults = r1.ru_minflt - r0.ru_minflt
+    queue.put(
+        (cpu, time.perf_counter() - t0, r1.ru_maxrss / 1024.0, r1.ru_stime - r0.ru_stime, faults)
+    )
 
 
 def measure(method: str, repeat: int = REPEAT) -> dict[str, Any]:
@@ -108,8 +113,15 @@ def measure(method: str, repeat: int = REPEAT) -> dict[str, Any]:
         proc.start()
         runs.append(queue.get())
         proc.join()
-    cpu, wall, rss = (statistics.median(r[k] for r in runs) for k in range(3))
-    return {"cpu_seconds": cpu, "wall_seconds": wall, "peak_rss_mib": rss, "runs": runs}
+    cpu, wall, rss, sys_cpu, faults = (statistics.median(r[k] for r in runs) for k in range(5))
+    return {
+        "cpu_seconds": cpu,
+        "wall_seconds": wall,
+        "peak_rss_mib": rss,
+        "sys_seconds": sys_cpu,
+        "minor_page_faults": faults,
+        "runs": runs,
+    }
 
 
 def main() -> dict:

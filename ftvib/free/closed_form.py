@@ -54,11 +54,12 @@ FALLBACK_DPS = 30
 #: Most entries the mpmath fallback evaluates in one call (it takes ~0.1 ms per entry).
 MAX_FALLBACK = 50_000
 
-#: Entries evaluated per block: a temporary of both roots is 64 KiB, below glibc's default
-#: mmap threshold (128 KiB), so the temporaries are reused from the heap (and stay in the
-#: L2 cache) instead of being mapped and page-faulted afresh for every block, however large
-#: the input arrays are (``benchmarks/bench_bulk.py``: 2^13 entries already page-faults).
-BLOCK = 1 << 12
+#: Entries evaluated per block: a temporary of both roots is 32 KiB, far below glibc's
+#: mmap and trim thresholds (128 KiB), so the temporaries are reused from the heap (and stay
+#: in the L2 cache) instead of being mapped and page-faulted afresh for every block, however
+#: large the input arrays are (``benchmarks/bench_bulk.py``: 2^12 entries already
+#: page-faults in a fresh process, ~0.3 million minor faults for 10^7 entries).
+BLOCK = 1 << 11
 
 _TINY = np.finfo(float).tiny
 
@@ -232,11 +233,14 @@ def coupled(n: Any, args: tuple[Any, ...]) -> tuple[np.ndarray, np.ndarray, np.n
         (:func:`ftvib.free.sine_modes.mode_vectors`).
     """
     shape, n_a, a = _aligned(n, args)
+    blocks = _blocks(shape)
+    if len(blocks) == 1:
+        return _coupled_block(n_a, a, 0)[:3]
     omega2 = np.empty(shape + (2,))
     v_part = np.empty(shape + (2,))
     theta_part = np.empty(shape + (2,))
     done = 0
-    for rows in _blocks(shape):
+    for rows in blocks:
         block = _coupled_block(_part(n_a, rows), tuple(_part(x, rows) for x in a), done)
         omega2[rows], v_part[rows], theta_part[rows], count = block
         done += count

@@ -92,7 +92,7 @@ def default_range(parameter: str, beam: Beam | None = None) -> tuple[float, floa
 
 #: Frequencies (parameter sets x count) ranked per block by :func:`ranked_coupled_batch`:
 #: one block of :func:`ftvib.free.closed_form.coupled` (see its ``BLOCK``).
-BATCH_BLOCK = 1 << 12
+BATCH_BLOCK = 1 << 11
 
 
 def ranked_coupled_batch(
