@@ -10,7 +10,8 @@ generation, ~20 s in a fresh cache, is excluded):
 2. ``determinant``: the first 10 coupled frequencies of the paper's beam as roots of the
    8x8 determinant at 30 significant digits (:func:`ftvib.free.determinant.roots.find_roots`).
    Baseline: the same 10 frequencies from ``numpy.linalg.eigvals`` of the 2x2 problems of
-   ``n = 1..10`` of that beam (double precision).  Target < 10 s.
+   ``n = 1..10`` of that beam (double precision).  Target < 10 s.  Both are also timed in
+   CPU seconds (best of the same repeats) for the README's performance row ``determinant``.
 
 Run from the repository root: ``python benchmarks/bench_frequencies.py``.
 """
@@ -21,7 +22,7 @@ import json
 import sys
 
 import numpy as np
-from _results import best_of, write_result
+from _results import best_of, cpu_wall_best_of, row, write_result
 
 from ftvib.codegen import kernel
 from ftvib.free.determinant.roots import find_roots
@@ -61,9 +62,9 @@ def main() -> int:
     agree_cf = float(np.max(np.abs(np.stack([low, high], -1) / eig**2 - 1.0)))
 
     beam = paper_beam()
-    t_det, modes = best_of(lambda: find_roots(beam, 10, 30), 3)
+    cpu_det, t_det, modes = cpu_wall_best_of(lambda: find_roots(beam, 10, 30), 3)
     n = np.arange(1, 11, dtype=float)
-    t_eig10, eig10 = best_of(lambda: eig_baseline(n, beam_args(beam)), 50)
+    cpu_eig10, t_eig10, eig10 = cpu_wall_best_of(lambda: eig_baseline(n, beam_args(beam)), 50)
     ranked = np.sort(eig10.ravel())[:10]
     agree_det = max(abs(float(m.omega) / w - 1.0) for m, w in zip(modes, ranked, strict=True))
 
@@ -83,15 +84,27 @@ def main() -> int:
             "roots": 10,
             "digits": 30,
             "seconds": t_det,
+            "cpu_seconds": cpu_det,
             "target_seconds": 10.0,
             "meets_target": t_det < 10.0,
             "baseline": "numpy.linalg.eigvals of the 2x2 problems n = 1..10, double precision",
             "baseline_seconds": t_eig10,
+            "baseline_cpu_seconds": cpu_eig10,
             "ratio_to_baseline": t_det / t_eig10,
             "max_relative_difference_to_baseline": agree_det,
         },
     }
-    write_result("frequencies", result)
+    determinant = row(
+        "determinant",
+        cpu_s=cpu_det,
+        wall_s=t_det,
+        baseline=result["determinant"]["baseline"],
+        baseline_cpu_s=cpu_eig10,
+        baseline_wall_s=t_eig10,
+        repeats=3,
+        statistic="best",
+    )
+    write_result("frequencies", result, rows=[determinant])
     sys.stdout.write(json.dumps(result, indent=2) + "\n")
     return 0
 
