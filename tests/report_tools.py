@@ -1,7 +1,8 @@
 """Helpers for the report tests that run external programs (LaTeX, headless Chromium).
 
 Importable from any test module (pytest puts ``tests/`` on ``sys.path`` for its
-``conftest.py``).  The skip rule: outside CI a missing program skips the test; in CI (``CI``
+``conftest.py``).  :func:`build_report` builds a real report in this process (the session
+fixtures of ``conftest.py`` use it).  The skip rule: outside CI a missing program skips the test; in CI (``CI``
 set) it fails it, because ``.ci/run`` installs TeX and ``chromium-headless-shell``.
 """
 
@@ -10,7 +11,9 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pytest
 from PIL import Image
@@ -84,3 +87,48 @@ def equation_page(tmp_path: Path, css: str, body: str, name: str, font_px: int) 
         encoding="utf-8",
     )
     return path
+
+
+@dataclass(frozen=True)
+class SessionReport:
+    """A report built in this process by :func:`build_report`, with what it was built from.
+
+    ``context`` and ``data`` are what :func:`ftvib.reports.content.build_context` returned
+    (the rendered context and the :class:`~ftvib.reports.content.base.ReportData` whose
+    memoised steps the sections computed); ``progress`` holds the command's progress lines.
+    """
+
+    out: Path
+    formats: tuple[str, ...]
+    failures: tuple[str, ...]
+    progress: tuple[str, ...]
+    context: dict[str, Any]
+    data: Any
+
+
+def build_report(out: Path, config: Path | None, formats: list[str]) -> SessionReport:
+    """``ftvib report`` of ``config`` (None: the default input) into ``out``, in this process.
+
+    Runs :func:`ftvib.reports.command.build_report`, the command's own function, and keeps
+    the context and data its :func:`~ftvib.reports.content.build_context` call returned.
+    """
+    import ftvib.reports.content as content
+    from ftvib.reports.command import build_report as build
+
+    built: list[Any] = []
+    original = content.build_context
+
+    def keep(*args: Any, **kwargs: Any) -> Any:
+        built.append(original(*args, **kwargs))
+        return built[-1]
+
+    failures: list[str] = []
+    progress: list[str] = []
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(content, "build_context", keep)
+        path = None if config is None else str(config)
+        build(path, str(out), formats, progress.append, failures)
+    (one,) = built
+    return SessionReport(
+        out, tuple(formats), tuple(failures), tuple(progress), one.context, one.data
+    )

@@ -2,7 +2,9 @@
 
 Runs each command of the README with ``--json`` (text where a command has no JSON) on the
 paper's bridge and on ``examples/bridge_all_features.toml``, and writes the HTML and TeX
-report for both inputs; prints one ``sha256  name`` line per output.
+report for both inputs; prints one ``sha256  name`` line per output.  Both inputs have at
+least the report (HTML and TeX) and the ``--json`` of ``frequencies``, ``table1``,
+``response`` and ``audit`` (names ending in ``-all`` are the example's).
 
 Usage (from the checkout, with ftvib installed)::
 
@@ -13,7 +15,12 @@ This is a regression record of the code's own outputs, not a validation: a chang
 output on purpose (a fixed bug, a new report section) changes its hash, and the record is
 taken again.  SHA-256 digests inside the outputs (the derivation's cache key hashes its
 source files) and names of the package's modules (a moved module is not a change of
-behaviour) are masked, and so is the checkout's location (outputs name the example files).  It takes about two minutes on two cores (two cold reports).
+behaviour) are masked, and so is the checkout's location (outputs name the example files).
+It takes a few minutes on two cores (a cold derivation, two reports, two audits).
+
+``--check`` exits 1 when a saved output changed or is missing; an output the saved record
+does not have (a case added since) is listed as new and does not fail the check.
+``docs/testing.md`` says when to take the record.
 """
 
 from __future__ import annotations
@@ -36,11 +43,13 @@ COMMANDS: dict[str, list[str]] = {
     "config-show": ["config", "--show"],
     "config-check": ["config", "--check", ALL, "--json"],
     "frequencies": ["frequencies", "--json"],
+    "frequencies-all": ["frequencies", "--config", ALL, "--json"],
     "frequencies-det": ["frequencies", "--method", "determinant", "--count", "4", "--json"],
     "sweep": ["sweep", "--parameter", "Jd", "--steps", "3", "--json"],
     "response": ["response", *MOVING, "--json"],
     "response-all": ["response", "--config", ALL, *MOVING, "--json"],
     "table1": ["table1", "--json"],
+    "table1-all": ["table1", "--config", ALL, "--json"],
     "speed-sweep": [
         "speed-sweep",
         *MOVING[:4],
@@ -67,6 +76,7 @@ COMMANDS: dict[str, list[str]] = {
     ],
     "vehicle": ["vehicle", "--config", ALL, "--modes", "4", "--json"],
     "audit": ["audit", "--json"],
+    "audit-all": ["audit", "--config", ALL, "--json"],
     "derive": ["derive", "--json"],
     "section": ["section", "--config", SECTION, "--json"],
 }
@@ -125,10 +135,13 @@ def main() -> int:
     saved = dict(
         reversed(line.split()) for line in Path(args.check).read_text().splitlines() if line
     )
-    changed = [n for n in sorted(set(saved) | set(now)) if saved.get(n) != now.get(n)]
+    changed = [n for n in sorted(saved) if saved[n] != now.get(n)]
+    new = sorted(set(now) - set(saved))
     for name in changed:
-        print(f"changed: {name}")
-    print(f"{len(now) - len(changed)} of {len(now)} outputs identical")
+        print(f"changed: {name}" if name in now else f"missing: {name}")
+    for name in new:
+        print(f"new (not in {args.check}): {name}")
+    print(f"{len(saved) - len(changed)} of {len(saved)} saved outputs identical")
     return 1 if changed else 0
 
 

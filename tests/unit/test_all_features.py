@@ -4,21 +4,20 @@ Coverage: the example parses with ``[section]``, ``[damping]``, ``[loads]`` and
 ``[vehicle]``, and its beam is the one computed from ``[section]``; every command that
 reads an input file runs on it (in-process through ``ftvib.cli.main.main``, small ``--modes``)
 and the damped ones record the config's damping; the four optional report sections build
-without failures on the section's beam and say that they use the damping.  The full report
-(``ftvib report``, about 100 s on 2 cores) is the slow test at the end.  ``ftvib audit``
+without failures on the section's beam and say that they use the damping.  Both report
+tests inspect one full report (``ftvib report``, about 100 s on 2 cores), built once per
+session in this process (``all_features_report`` of ``conftest.py``).  ``ftvib audit``
 is not run: it audits the paper's printed inputs (about 35 s) whatever the file.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 from cli_tools import run
+from report_tools import SessionReport
 
 from ftvib.input.config import load_config
 from ftvib.input.section import parse_section
@@ -94,19 +93,24 @@ def test_every_command_runs_on_the_example(
     assert code == 0 and out
 
 
-def test_optional_report_sections_use_the_section_beam_and_the_damping() -> None:
-    from ftvib.reports.content import active_sections, build_section
-    from ftvib.reports.content.base import ReportData
+@pytest.mark.slow
+@pytest.mark.xdist_group("all_features_report")  # one worker builds the session's report
+def test_optional_report_sections_use_the_section_beam_and_the_damping(
+    all_features_report: SessionReport,
+) -> None:
+    """The four sections of the session's report of the example: built, none failed, on the
+    section's beam with the config's damping (the steps its ``ReportData`` computed)."""
+    from ftvib.reports.content import active_sections
 
     cfg = load_config(F)
     assert {"crosssection", "damping", "convoy", "vehicle"} <= set(active_sections(cfg))
-    data = ReportData(cfg)
+    data = all_features_report.data
     assert data.beam == cfg.beam
+    sections = {s["id"]: s for s in all_features_report.context["sections"]}
     text = {}
     for name in ("crosssection", "damping", "convoy", "vehicle"):
-        sec = build_section(name, data)
-        assert not sec.failures, (name, sec.failures)
-        text[name] = " ".join(b.get("text", "") for b in sec.blocks)
+        assert not [f for f in all_features_report.failures if f.startswith(f"{name}:")], name
+        text[name] = " ".join(b.get("text", "") for b in sections[name]["blocks"])
     # The sections' computations ran on the beam from [section] with the config's damping.
     convoy = data.step("convoy response", lambda: None)
     vehicle = data.step("sprung-mass vehicle: integration and moving force", lambda: None)
@@ -117,18 +121,15 @@ def test_optional_report_sections_use_the_section_beam_and_the_damping() -> None
 
 
 @pytest.mark.slow
-def test_full_report_has_all_four_optional_sections(tmp_path: Path) -> None:
-    """``ftvib report`` on the example: every section, none failed (about 100 s)."""
+@pytest.mark.xdist_group("all_features_report")
+def test_full_report_has_all_four_optional_sections(all_features_report: SessionReport) -> None:
+    """``ftvib report`` on the example: every section, none failed (about 100 s); the
+    report is the session's (``all_features_report`` of ``conftest.py``, in this process)."""
     from ftvib.reports.content import convoy, crosssection, damping, vehicle
 
-    out = tmp_path / "report"
-    proc = subprocess.run(
-        [sys.executable, "-m", "ftvib", "report", "--config", F, "--out", str(out),
-         "--format", "html"],
-        capture_output=True, text=True, timeout=900, env=dict(os.environ),
-    )  # fmt: skip
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    html = (out / "report.html").read_text(encoding="utf-8")
+    html = (all_features_report.out / "report.html").read_text(encoding="utf-8")
     for mod in (crosssection, damping, convoy, vehicle):
         assert mod.TITLE in html, mod.TITLE
-    assert "could not be computed" not in html and "failed" not in proc.stderr
+    assert "could not be computed" not in html
+    assert all_features_report.failures == ()
+    assert not any("failed" in line for line in all_features_report.progress)

@@ -212,7 +212,10 @@ def test_default_location_is_named_when_unset(
     finally:
         kernel.cache_clear()
     assert code == 2 and out == ""
-    assert err.startswith(f"ftvib: error: {root}: {root} is writable by group or others")
+    assert err == error_line(  # the line is cut at 200 characters for a long path
+        f"{root}: {root} is writable by group or others "
+        f"(mode 0777); refusing to use it (chmod go-w {root})"
+    )
 
 
 def test_cache_folder_checks_each_level(private_cache: Path) -> None:

@@ -39,21 +39,26 @@ def test_sample_pdf_builds(tmp_path: Path) -> None:
     assert {"report.tex", "influence-lines.pdf", "report.pdf"} <= names
 
 
-@pytest.mark.tex
-def test_pdf_only_keeps_only_the_pdf(tmp_path: Path) -> None:
+@pytest.fixture(scope="module")
+def hostile_pdf_only(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The hostile sample written as a PDF only (one LaTeX run shared by two tests)."""
     require("the pdf build", "latexmk", "pdflatex")
-    out = tmp_path / "report"
+    out = tmp_path_factory.mktemp("hostile-pdf") / "report"
     write_report(out, hostile_context(), {"pdf"})
+    return out
+
+
+@pytest.mark.tex
+def test_pdf_only_keeps_only_the_pdf(hostile_pdf_only: Path) -> None:
+    out = hostile_pdf_only
     assert sorted(p.name for p in out.iterdir()) == [".ftvib-report", "report.pdf"]
 
 
 @pytest.mark.tex
-def test_hostile_strings_typeset(tmp_path: Path) -> None:
-    require("the pdf build", "latexmk", "pdflatex")
+def test_hostile_strings_typeset(hostile_pdf_only: Path) -> None:
     if shutil.which("pdftotext") is None:
         pytest.skip("pdftotext (poppler-utils) is not installed")
-    out = tmp_path / "report"
-    write_report(out, hostile_context(), {"pdf"})
+    out = hostile_pdf_only
     text = subprocess.run(
         ["pdftotext", str(out / "report.pdf"), "-"], capture_output=True, text=True, check=True
     ).stdout

@@ -5,8 +5,11 @@ session's derivation and kernels, ``--format html,tex``, the second process on):
 killed once while its worker process is running, at two seeded random times, and once while
 its temporary report directory exists; after each kill the worker ends with its parent.
 Then a run to completion: no ``.out.tmp-*``, ``.out.old-*``, worker folder or other file in
-the runs' ``TMPDIR`` is left, no worker process is running, and the HTML and LaTeX are byte-identical to an uninterrupted
-run in a cache of its own.  The unit tests of the pieces (stale siblings, a read-only
+the runs' ``TMPDIR`` is left, no worker process is running, and the HTML and LaTeX are
+byte-identical to an uninterrupted run in a cache of its own: the session's report of the
+same input (``paper_report`` of ``conftest.py``, built in the session's cache, which the
+killed runs never touch; that it does not depend on the process or the formats is
+``test_rebuild_is_byte_identical`` of ``tests/validation/test_report_paper.py``).  The unit tests of the pieces (stale siblings, a read-only
 report directory, progress lines) are in ``test_report_render.py``.
 """
 
@@ -22,6 +25,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from report_tools import SessionReport
 
 #: Seed of the random kill times.
 SEED = 20050479
@@ -110,14 +114,14 @@ def _temp_files(cache: Path) -> list[str]:
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("paper_report")  # one worker builds the session's report
 @pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs Linux /proc")
 def test_killed_runs_leave_nothing_and_the_last_run_is_exact(
-    tmp_path: Path, ftvib_cache_dir: Path
+    tmp_path: Path, ftvib_cache_dir: Path, paper_report: SessionReport
 ) -> None:
     """Kill -9 at a worker, two random times and a temporary folder; then run to the end."""
-    cache, ref_cache = tmp_path / "cache", tmp_path / "ref-cache"
+    cache = tmp_path / "cache"
     _seed_cache(ftvib_cache_dir, cache)
-    shutil.copytree(cache, ref_cache)
     out = tmp_path / "work" / "out"
     out.parent.mkdir()
     rng = random.Random(SEED)
@@ -142,10 +146,5 @@ def test_killed_runs_leave_nothing_and_the_last_run_is_exact(
     assert not _workers(cache)
     assert _temp_files(cache) == []
 
-    ref = tmp_path / "ref" / "out"
-    ref.parent.mkdir()
-    proc = _report(ref, ref_cache)
-    _, err = proc.communicate(timeout=600)
-    assert proc.returncode == 0, err.decode()
     for name in ("report.html", "report.tex"):
-        assert (out / name).read_bytes() == (ref / name).read_bytes(), name
+        assert (out / name).read_bytes() == (paper_report.out / name).read_bytes(), name

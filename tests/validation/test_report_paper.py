@@ -8,7 +8,8 @@ load cases; Figs. 3-12 of the paper are present (HTML data URIs, LaTeX includes,
 files); the HTML and LaTeX are byte-identical when rebuilt in another process with another
 hash seed and without the figure cache; the PDF builds (marker ``tex``); Chromium renders
 the page non-blank with MathML laid out (marker ``browser``).  The report is built once per
-test session (session fixture); the rebuild reuses the session's derivation cache.
+test session (the session fixture ``paper_report`` of ``conftest.py``, shared with the other
+tests that inspect it); the rebuild reuses the session's derivation cache.
 """
 
 from __future__ import annotations
@@ -21,10 +22,16 @@ from html import unescape
 from pathlib import Path
 
 import pytest
-from report_tools import chromium, dark_fraction, equation_page, ink_box, require, screenshot
+from report_tools import (
+    SessionReport,
+    chromium,
+    dark_fraction,
+    equation_page,
+    ink_box,
+    require,
+    screenshot,
+)
 
-from ftvib.reports import latex_available
-from ftvib.reports.command import build_report
 from ftvib.reports.environments import read_css
 
 #: Section ids in the paper's order (the appendix is rendered separately).
@@ -41,14 +48,14 @@ SECTIONS = (
 #: Figure names of the paper's Figs. 3-12.
 PAPER_FIGURES = ("fig3-parametric", *(f"fig{n}-influence" for n in range(4, 13)))
 
+#: Under ``pytest -n N --dist loadgroup`` the tests of the session's report share a worker.
+pytestmark = pytest.mark.xdist_group("paper_report")
+
 
 @pytest.fixture(scope="session")
-def report_dir(tmp_path_factory: pytest.TempPathFactory, ftvib_cache_dir: Path) -> Path:
-    """The paper's report, built once (with the PDF when TeX is installed)."""
-    out = tmp_path_factory.mktemp("paper-report") / "report"
-    formats = ["html", "tex"] + (["pdf"] if latex_available() else [])
-    build_report(None, str(out), formats)
-    return out
+def report_dir(paper_report: SessionReport) -> Path:
+    """The paper's report, built once per session (with the PDF when TeX is installed)."""
+    return paper_report.out
 
 
 @pytest.fixture(scope="session")
