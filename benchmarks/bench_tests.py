@@ -28,8 +28,10 @@ ROOT = Path(__file__).resolve().parents[1]
 COMMAND = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"]
 
 
-def run_suite(extra: list[str]) -> tuple[int, float, float, str]:
-    """``(exit status, CPU s, wall s, pytest's last line)`` of one suite run, fresh cache."""
+def run_suite(extra: list[str]) -> tuple[int, float, float, str, tuple[float, float]]:
+    """``(exit status, CPU s, wall s, pytest's last line, load average before and after)``
+    of one suite run with a fresh cache."""
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="ftvib-bench-tests-") as cache:
         env = dict(os.environ, FTVIB_CACHE_DIR=cache, HYPOTHESIS_PROFILE="ci")
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -41,12 +43,13 @@ def run_suite(extra: list[str]) -> tuple[int, float, float, str]:
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     lines = run.stdout.strip().splitlines()
-    return run.returncode, cpu, wall, lines[-1] if lines else run.stderr[-300:]
+    last = lines[-1] if lines else run.stderr[-300:]
+    return run.returncode, cpu, wall, last, (load_before, os.getloadavg()[0])
 
 
 def main(extra: list[str]) -> int:
     """Run the suite once and write the result; exit 1 if the suite failed."""
-    status, cpu, wall, summary = run_suite(extra)
+    status, cpu, wall, summary, load = run_suite(extra)
     suite = row(
         "tests",
         cpu_s=cpu,
@@ -60,6 +63,8 @@ def main(extra: list[str]) -> int:
     result = {
         "description": __doc__.splitlines()[0],
         "command": " ".join(["python", *COMMAND[1:], *extra]),
+        "pytest_addopts": os.environ.get("PYTEST_ADDOPTS", ""),
+        "load_average_1min_before_after": load,
         "exit_status": status,
         "pytest_summary": summary,
         "cpu_seconds": cpu,
