@@ -50,20 +50,52 @@ _add_checkout_stages()
 
 __version__ = "0.1.0"
 
-_LAZY = {"Beam", "MovingLoad", "paper_beam"}
+#: Names imported on first use, and the module each comes from.
+_LAZY = {
+    **dict.fromkeys(("Beam", "MovingLoad", "paper_beam"), "ftvib.model.beam"),
+    **dict.fromkeys(("InputError",), "ftvib.model.errors"),
+    **dict.fromkeys(
+        (
+            "Config",
+            "beam",
+            "config",
+            "load_beam",
+            "load_config",
+            "frequencies",
+            "response",
+            "speed_sweep",
+            "equations",
+            "FrequencyResult",
+            "ResponseResult",
+            "SpeedSweepResult",
+            "Equation",
+            "Equations",
+        ),
+        "ftvib.api",
+    ),
+}
 
 
 def __getattr__(name: str) -> Any:
-    """``ftvib.Beam``, ``ftvib.MovingLoad``, ``ftvib.paper_beam``, imported on first use.
+    """Import a public name on first use: the beam types and the notebook API (:mod:`ftvib.api`).
 
     Lazy so that importing an earlier stage (``ftvib.derivation``, ``ftvib.codegen``) does
-    not load the solver stage (and pint) through this package's ``__init__``.
+    not load the solver stage (and pint) through this package's ``__init__``, and
+    ``import ftvib`` loads neither numpy nor pint.
     """
-    if name in _LAZY:
+    if name not in _LAZY:
+        raise AttributeError(f"module 'ftvib' has no attribute {name!r}")
+    if _LAZY[name] == "ftvib.model.beam":
         from ftvib.model import beam
 
         return getattr(beam, name)
-    raise AttributeError(f"module 'ftvib' has no attribute {name!r}")
+    if _LAZY[name] == "ftvib.model.errors":
+        from ftvib.model import errors
+
+        return getattr(errors, name)
+    from ftvib import api
+
+    return getattr(api, name)
 
 
-__all__ = ["Beam", "MovingLoad", "paper_beam", "__version__"]
+__all__ = [*_LAZY, "__version__"]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from typing import Any
 
 from ftvib.cli.options import add_json_argument, print_json
 
@@ -42,20 +43,7 @@ def run(args: argparse.Namespace) -> int:
 
     derived = load(progress=_progress())  # type: ignore[arg-type]
     if args.json:
-        print_json(
-            {
-                "equations": [
-                    {
-                        "label": a["label"],
-                        "latex": a["latex"],
-                        "expression": a["expression"],
-                        "status": a["status"],
-                        "note": a["note"],
-                    }
-                    for a in derived.audit
-                ]
-            }
-        )
+        print_json(as_json(derived.audit))
         return 0
     out = sys.stdout
     for a in derived.audit:
@@ -68,3 +56,23 @@ def run(args: argparse.Namespace) -> int:
     }
     out.write(", ".join(f"{v} {k}" for k, v in counts.items()) + "\n")
     return 0
+
+
+def as_json(audit: list[dict[str, Any]]) -> dict[str, Any]:
+    """Return the content of ``ftvib derive --json``: the audited equations.
+
+    ``audit`` is the ``audit`` of :func:`ftvib.derivation.results.load`; each entry has the keys
+    ``label, latex, expression, status, note`` (the module docstring).
+    """
+    return {
+        "equations": [
+            {
+                "label": a["label"],
+                "latex": a["latex"],
+                "expression": a["expression"],
+                "status": a["status"],
+                "note": a["note"],
+            }
+            for a in audit
+        ]
+    }

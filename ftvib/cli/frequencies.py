@@ -36,6 +36,7 @@ from ftvib.cli.options import (
     integer,
     print_json,
 )
+from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 
 #: Defaults of the options.
@@ -79,51 +80,89 @@ DOUBLE_DIGITS = 15
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
-    from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
-    from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
-    from ftvib.free.frequencies import (
-        MAX_COUNT,
-        MAX_DIGITS,
-        METHODS,
-        coupled_frequencies,
-        vertical_frequencies,
-    )
-
-    if args.method not in METHODS:
-        raise InputError(
-            "--method", f"unknown method {args.method!r}; choose {' or '.join(METHODS)}"
-        )
-    det = args.method == "determinant"
-    count = integer(args.count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
-    digits = integer(args.digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
-    if det:
-        cost.check_determinant(count, digits)
-    beam = beam_from_args(args)
-    digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
-    vertical = vertical_frequencies(beam, count)
-    coupled = coupled_frequencies(beam, count, digits, args.method)
+    count, digits = check_options(args.count, args.digits, args.method)
+    vertical, coupled, digits_true = table(beam_from_args(args), count, digits, args.method)
     if args.json:
-        print_json(
-            {
-                "vertical": [{"n": v.n, "omega": v.omega} for v in vertical],
-                "coupled": [
-                    {
-                        "rank": c.rank,
-                        "n": c.n,
-                        "branch": c.branch,
-                        "omega": c.omega,
-                        "omega_digits": c.omega_digits,
-                        "lateral_per_rotation": _finite_or_none(c.lateral_per_rotation),
-                    }
-                    for c in coupled
-                ],
-                "digits_true": digits_true,
-            },
-            "beam",
-        )
+        print_json(as_json(vertical, coupled, digits_true), "beam")
     else:
         sys.stdout.write(_as_text(vertical, coupled, args.method, digits, digits_true))
     return 0
+
+
+def check_options(count: object, digits: object, method: str) -> tuple[int, int]:
+    """Check ``--method``, ``--count`` and ``--digits`` (in this order) and the cost guard.
+
+    Parameters
+    ----------
+    count, digits : int or str
+        ``--count`` and ``--digits`` (read by :func:`~ftvib.cli.options.integer`).
+    method : str
+        ``--method``: ``"closed-form"`` or ``"determinant"``.
+
+    Returns
+    -------
+    tuple of int
+        ``count`` and ``digits``.
+
+    Raises
+    ------
+    InputError
+        Naming the option that is out of range, or ``--count`` when the determinant's
+        cost guard (:func:`ftvib.cli.cost.check_determinant`) refuses the pair.
+    """
+    from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
+    from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
+    from ftvib.free.frequencies import MAX_COUNT, MAX_DIGITS, METHODS
+
+    if method not in METHODS:
+        raise InputError("--method", f"unknown method {method!r}; choose {' or '.join(METHODS)}")
+    det = method == "determinant"
+    n = integer(count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
+    d = integer(digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
+    if det:
+        cost.check_determinant(n, d)
+    return n, d
+
+
+def table(beam: Beam, count: int, digits: int, method: str) -> tuple[list[Any], list[Any], int]:
+    """Compute both tables of ``ftvib frequencies`` (options checked by :func:`check_options`).
+
+    Returns
+    -------
+    vertical : list of VerticalFrequency
+        The first ``count`` vertical bending frequencies (Eq. 7).
+    coupled : list of CoupledFrequency
+        The first ``count`` coupled frequencies, ranked over all ``n`` and both branches.
+    digits_true : int
+        How many of the ``digits`` are true to the input as written.
+    """
+    from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
+
+    digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
+    return (
+        vertical_frequencies(beam, count),
+        coupled_frequencies(beam, count, digits, method),
+        digits_true,
+    )
+
+
+def as_json(vertical: list[Any], coupled: list[Any], digits_true: int) -> dict[str, Any]:
+    """Return the content of ``ftvib frequencies --json`` (the module docstring's layout)."""
+    return {
+        "vertical": [{"n": v.n, "omega": v.omega} for v in vertical],
+        "coupled": [
+            {
+                "rank": c.rank,
+                "n": c.n,
+                "branch": c.branch,
+                "omega": c.omega,
+                "omega_digits": c.omega_digits,
+                "lateral_per_rotation": _finite_or_none(c.lateral_per_rotation),
+            }
+            for c in coupled
+        ],
+        "digits_true": digits_true,
+    }
 
 
 def _finite_or_none(x: float) -> float | None:

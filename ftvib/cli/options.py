@@ -154,6 +154,16 @@ def print_json(obj: Any, field: str = "input") -> None:
     sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False, default=_to_json) + "\n")
 
 
+def json_data(obj: Any, field: str = "input") -> Any:
+    """Return ``obj`` as the plain data that :func:`print_json` prints and ``json.load`` reads.
+
+    Lists for tuples and numpy arrays, floats for numpy scalars, strings for paths; a NaN
+    or infinite value is refused the same way (naming ``field``).
+    """
+    check_finite(obj, field)
+    return json.loads(json.dumps(obj, allow_nan=False, default=_to_json))
+
+
 def print_result(summary: Any, field: str, as_json: bool, text: Callable[[], object]) -> None:
     """Print ``summary`` as JSON (``--json``), else the text that ``text()`` prints.
 

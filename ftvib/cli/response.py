@@ -7,6 +7,7 @@ which they occur, and the truncation estimate; ``--csv`` writes the time history
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
@@ -22,7 +23,11 @@ from ftvib.cli.options import (
     finish_parser,
 )
 from ftvib.forced.damping import describe
+from ftvib.input.config import Config
 from ftvib.model.units import KP
+
+if TYPE_CHECKING:
+    from ftvib.forced.response import Response
 
 #: The field named when a result is not finite: the inputs that produce it.
 FIELD = "load"
@@ -47,19 +52,29 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the response."""
+    resp = compute(args)
+    print_history(args, resp, resp.summary(), FIELD, "x_load", lambda: _print_text(resp))
+    return 0
+
+
+def compute(args: argparse.Namespace, config: Config | None = None) -> Response:
+    """Check the options of ``args`` and compute the response, as ``ftvib response`` does.
+
+    ``args`` holds the options by their ``dest`` names (``load, eccentricity, speed, at,
+    after_exit, modes, damping`` and, unless ``config`` is given, ``config``); every bad
+    value raises the command's :class:`~ftvib.model.errors.InputError`.
+    """
     from ftvib.forced.magnitude import check_moving_load
     from ftvib.forced.response import moving_load_response
     from ftvib.model.beam import MovingLoad
 
     P, e = load_and_eccentricity(args)
     c = speed(args.speed)
-    opts = passage(args)
+    opts = passage(args, config)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=opts.t_after)
     cost.check_histories(beam, [c], opts.modes, opts.t_after)
-    resp = moving_load_response(beam, MovingLoad(P=P, e=e, speed=c), **opts.keywords())
-    print_history(args, resp, resp.summary(), FIELD, "x_load", lambda: _print_text(resp))
-    return 0
+    return moving_load_response(beam, MovingLoad(P=P, e=e, speed=c), **opts.keywords())
 
 
 def _print_text(resp) -> None:  # noqa: ANN001 - a Response

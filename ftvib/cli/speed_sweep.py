@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
 
 from ftvib.cli import cost
 from ftvib.cli.moving_options import (
@@ -22,7 +23,11 @@ from ftvib.cli.options import (
     print_result,
 )
 from ftvib.forced.damping import describe
+from ftvib.input.config import Config
 from ftvib.model.units import KP
+
+if TYPE_CHECKING:
+    from ftvib.forced.speed_sweep import SpeedSweep
 
 #: Most speeds of a sweep (the cost guard, :mod:`ftvib.cli.cost`, bounds speeds x modes).
 MAX_STEPS = 100_000
@@ -58,6 +63,22 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the sweep and print it."""
+    sw = compute(args)
+    for warning in sw.warnings:
+        sys.stderr.write(f"ftvib: warning: {warning}\n")
+    if args.csv:
+        sweep_csv(args.csv, sw, FIELD)
+    print_result(sw.as_json(), FIELD, args.json, lambda: _print_text(sw))
+    return 0
+
+
+def compute(args: argparse.Namespace, config: Config | None = None) -> SpeedSweep:
+    """Check the options of ``args`` and run the sweep, as ``ftvib speed-sweep`` does.
+
+    ``args`` holds the options by their ``dest`` names (``load, eccentricity, c_from, c_to,
+    steps, at, after_exit, modes, damping`` and, unless ``config`` is given, ``config``);
+    every bad value raises the command's :class:`~ftvib.model.errors.InputError`.
+    """
     import numpy as np
 
     from ftvib.forced.magnitude import check_moving_load
@@ -66,17 +87,11 @@ def run(args: argparse.Namespace) -> int:
     P, e = load_and_eccentricity(args)
     c0, c1 = speed_range(args.c_from, args.c_to)
     steps = integer(args.steps, "--steps", 2, MAX_STEPS)
-    opts = passage(args)
+    opts = passage(args, config)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c0, c1], speed_field="--to", t_after=opts.t_after)
     cost.check_histories(beam, [c0, c1], opts.modes, opts.t_after, histories=steps, field="--steps")
-    sw = speed_sweep(beam, P, e, np.linspace(c0, c1, steps), **opts.keywords())
-    for warning in sw.warnings:
-        sys.stderr.write(f"ftvib: warning: {warning}\n")
-    if args.csv:
-        sweep_csv(args.csv, sw, FIELD)
-    print_result(sw.as_json(), FIELD, args.json, lambda: _print_text(sw))
-    return 0
+    return speed_sweep(beam, P, e, np.linspace(c0, c1, steps), **opts.keywords())
 
 
 def _print_text(sw) -> None:  # noqa: ANN001 - a SpeedSweep

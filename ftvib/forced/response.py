@@ -144,7 +144,14 @@ class Response:
     damping: Damping | None = None
 
     def summary(self) -> dict:
-        """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s)."""
+        """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s).
+
+        Returns
+        -------
+        dict
+            For ``w``, ``v`` and ``theta`` their extremes with time, load position and
+            phase; ``modes``, ``truncation_estimate`` and ``damping``.
+        """
         out: dict = {}
         for q in QUANTITIES:
             record = extremes_record(self.extremes[q], "x_load")

@@ -113,7 +113,15 @@ class SpeedSweep:
     warnings: tuple[str, ...] = ()
 
     def as_json(self) -> dict:
-        """Return the sweep as in ``ftvib speed-sweep --json`` (SI units; ``P`` also in kp)."""
+        """Return the sweep as in ``ftvib speed-sweep --json`` (SI units, but ``P`` in kp).
+
+        Returns
+        -------
+        dict
+            The inputs, the speeds, the extremes of ``w``, ``v``, ``theta`` per speed, the
+            static reference, the amplification, the resonant speeds, the refined peaks,
+            the damping and the warnings.
+        """
         return {
             "P": self.P / KP,
             "e": self.e,

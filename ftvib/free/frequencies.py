@@ -50,7 +50,17 @@ GUARD_DIGITS = 10
 
 @dataclass(frozen=True)
 class VerticalFrequency:
-    """One vertical bending frequency, Eq. (7): ``n`` and ``omega`` (rad/s)."""
+    """One vertical bending frequency, Eq. (7).
+
+    Attributes
+    ----------
+    n : int
+        Half-wave number of the mode shape ``sin(n pi x / l)``.
+    omega : float
+        Circular frequency (rad/s), double precision.
+    omega_digits : str or None
+        ``omega`` with the requested significant digits (mpmath), or None.
+    """
 
     n: int
     omega: float

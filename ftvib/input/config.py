@@ -198,6 +198,27 @@ def parse_config(text: str, name: str) -> Config:
         raise InputError("config", f"{shown} is not valid TOML: {str(exc)[:80]}") from None
     except RecursionError:
         raise InputError("config", f"{shown}: nested too deeply") from None
+    return parse_tables(doc, text, name)
+
+
+def parse_tables(doc: dict[str, Any], text: str, name: str) -> Config:
+    """Validate the tables of an input file (parsed TOML, or the same as Python dicts).
+
+    Parameters
+    ----------
+    doc
+        ``{table name: {key: value}}``, as :func:`tomllib.loads` returns it.
+    text
+        The source text, kept as ``source_text``.
+    name
+        Where it came from (used in messages and kept as ``source_name``).
+
+    Raises
+    ------
+    InputError
+        Naming the offending field, as :func:`parse_config` does.
+    """
+    shown = shown_name(name)
     if not doc:
         raise InputError("config", f"{shown} is empty (it needs a [beam] table)")
     reject_unknown("config", doc, tuple(_TABLES), "table", prefix="")

@@ -165,6 +165,11 @@ def paper_beam() -> Beam:
     Printed: l = 50 m, Jy = 0.277 m^4, zM = 1.376 m, Jz = 1.654 m^4, Jd = 6e-5 m^4,
     CM = 0.88 m^6, m = 2512 kp s^2/m^2, ThetaM = 1476.6 kp s^2.  Not printed (assumptions):
     E = 2.1e10 kp/m^2 and G = 8.1e9 kp/m^2, the usual steel values of the paper's era.
+
+    Returns
+    -------
+    Beam
+        The bridge in SI units, with the exact decimal values of the inputs.
     """
     kp = Fraction("9.80665")
     exact = {

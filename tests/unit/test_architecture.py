@@ -40,10 +40,13 @@ LAZY_EDGES: tuple[tuple[str, str, str], ...] = (
     ("ftvib.cli.*", "*", "a command imports its solvers in run(): the parser stays cheap"),
     ("ftvib.reports.command", "*", "the report command, registered in the same parser"),
     ("ftvib", "ftvib.model.beam", "`import ftvib` stays cheap (ftvib.Beam on first use)"),
+    ("ftvib", "ftvib.model.errors", "`import ftvib` stays cheap (ftvib.InputError on first use)"),
+    ("ftvib", "ftvib.api", "`import ftvib` stays cheap (the notebook API on first use)"),
 )
 
 #: The rooms of the solver stage (``docs/architecture.md``).
 ROOMS = (
+    "api",
     "audit",
     "checks",
     "cli",

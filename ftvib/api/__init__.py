@@ -1,0 +1,50 @@
+"""The notebook API: beams, results with tables and figures, the derived equations.
+
+A thin layer over the solver stage and the commands, for Jupyter and scripts::
+
+    import ftvib
+
+    beam = ftvib.paper_beam()                      # or ftvib.load_config("my.toml")
+    ftvib.frequencies(beam, count=5)               # a table in Jupyter; .plot() draws it
+    r = ftvib.response(beam, load="50000 kp", eccentricity="2 m", speed="25 m/s")
+    r.to_dict()["theta"]["max"]                    # the same content as `ftvib response --json`
+
+Beams come from the paper (:func:`~ftvib.model.beam.paper_beam`), an input file
+(:func:`load_config`, :func:`load_beam`) or keyword arguments with unit strings
+(:func:`beam`, :func:`config`), validated by the input file's own parser.  Each result
+(:class:`FrequencyResult`, :class:`ResponseResult`, :class:`SpeedSweepResult`,
+:class:`Equations`) is a frozen record whose ``to_dict()`` is the content of the command's
+``--json`` (built by the command's own function), whose ``_repr_html_()`` is an HTML table
+and, where a picture fits, whose ``plot()`` returns a matplotlib figure.  The computations
+are the commands' (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
+:mod:`ftvib.cli.speed_sweep`, :mod:`ftvib.cli.derive`), so a bad value raises the same
+:class:`~ftvib.model.errors.InputError`, naming the command's option (``--speed``).
+"""
+
+from ftvib.api.beams import beam, config, load_beam, load_config
+from ftvib.api.compute import equations, frequencies, response, speed_sweep
+from ftvib.api.results import (
+    Equation,
+    Equations,
+    FrequencyResult,
+    ResponseResult,
+    SpeedSweepResult,
+)
+from ftvib.input.config import Config
+
+__all__ = [
+    "Config",
+    "Equation",
+    "Equations",
+    "FrequencyResult",
+    "ResponseResult",
+    "SpeedSweepResult",
+    "beam",
+    "config",
+    "equations",
+    "frequencies",
+    "load_beam",
+    "load_config",
+    "response",
+    "speed_sweep",
+]

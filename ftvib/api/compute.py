@@ -1,0 +1,226 @@
+"""The notebook API's computations: the commands' own functions, called with Python values.
+
+:func:`frequencies`, :func:`response` and :func:`speed_sweep` check their options and
+compute with the functions of ``ftvib frequencies``, ``ftvib response`` and
+``ftvib speed-sweep`` (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
+:mod:`ftvib.cli.speed_sweep`), so every bad value raises the command's
+:class:`~ftvib.model.errors.InputError` naming its option (``--speed: must be positive``);
+:func:`equations` reads the derivation as ``ftvib derive`` does.  Quantities are unit
+strings (``"1500 kp"``, ``"20 m/s"``), as on the command line.  No equation is implemented here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+from typing import Any
+
+from ftvib.api.beams import as_config
+from ftvib.api.results import (
+    Equation,
+    Equations,
+    FrequencyResult,
+    ResponseResult,
+    SpeedSweepResult,
+)
+from ftvib.cli import frequencies as frequencies_cmd
+from ftvib.cli import response as response_cmd
+from ftvib.cli import speed_sweep as speed_sweep_cmd
+from ftvib.input.config import Config
+from ftvib.model.beam import Beam
+
+#: What a beam argument may be: a beam, a configuration, or ``None`` (the paper's bridge).
+BeamLike = Beam | Config | None
+
+
+def frequencies(
+    beam: BeamLike = None,
+    *,
+    count: int = frequencies_cmd.DEFAULT_COUNT,
+    method: str = frequencies_cmd.DEFAULT_METHOD,
+    digits: int = frequencies_cmd.DEFAULT_DIGITS,
+) -> FrequencyResult:
+    """Compute the natural frequencies of a beam (``ftvib frequencies``).
+
+    Parameters
+    ----------
+    beam : Beam or Config, optional
+        The beam (default: the paper's bridge).
+    count : int
+        Number of modes in each table.
+    method : {"closed-form", "determinant"}
+        Coupled frequencies from Eq. (11) with sine modes, or from the roots of the 8x8
+        boundary-condition determinant of Eqs. (12)-(13) (needs ``zM != 0``).
+    digits : int
+        Significant digits of ``omega_digits``, computed with mpmath.
+
+    Returns
+    -------
+    FrequencyResult
+        The vertical (Eq. 7) and coupled frequencies.
+
+    Raises
+    ------
+    InputError
+        Naming ``--count``, ``--digits`` or ``--method`` for a bad option.
+    """
+    config = as_config(beam)
+    n, d = frequencies_cmd.check_options(count, digits, method)
+    vertical, coupled, digits_true = frequencies_cmd.table(config.beam, n, d, method)
+    return FrequencyResult(
+        source=config.source_name,
+        method=method,
+        digits=d,
+        digits_true=digits_true,
+        vertical=tuple(vertical),
+        coupled=tuple(coupled),
+    )
+
+
+def _options(
+    load: str,
+    eccentricity: str,
+    at: str | None,
+    after_exit: str | None,
+    modes: int | None,
+    damping: object,
+    **more: object,
+) -> argparse.Namespace:
+    """Return the options of a moving-load command as its parser would (``dest`` names).
+
+    A damping ratio given as a number becomes the option's text (``0.02``).
+    """
+    if isinstance(damping, (int, float)) and not isinstance(damping, bool):
+        damping = repr(damping)
+    return argparse.Namespace(
+        load=load,
+        eccentricity=eccentricity,
+        at=at,
+        after_exit=after_exit,
+        modes=modes,
+        damping=damping,
+        **more,
+    )
+
+
+def response(
+    beam: BeamLike = None,
+    *,
+    load: str,
+    eccentricity: str,
+    speed: str,
+    at: str | None = None,
+    after_exit: str | None = None,
+    modes: int | None = None,
+    damping: float | str | None = None,
+) -> ResponseResult:
+    """Compute the response at a section to one passage of the load (``ftvib response``).
+
+    Parameters
+    ----------
+    beam : Beam or Config, optional
+        The beam (default: the paper's bridge); a :class:`Config` brings its ``[damping]``.
+    load : str
+        The force ``P``, e.g. ``"1500 kp"``.
+    eccentricity : str
+        Its eccentricity ``e``, e.g. ``"1 m"``.
+    speed : str
+        Its speed, e.g. ``"20 m/s"``.
+    at : str, optional
+        The section, in ``[0, span]`` (default midspan).
+    after_exit : str, optional
+        Free vibration after the load left, e.g. ``"2 s"`` (default none).
+    modes : int, optional
+        Half-wave numbers ``n = 1..modes`` (default that of the command).
+    damping : float or str, optional
+        One modal damping ratio for every mode (``0.02`` or ``"2 %"``); default: the
+        configuration's ``[damping]``, else undamped as in the paper.
+
+    Returns
+    -------
+    ResponseResult
+        The time history, its extremes and the truncation estimate (Eqs. 16-19).
+
+    Raises
+    ------
+    InputError
+        Naming the command's option (``--load``, ``--speed``, ...) for a bad value.
+    """
+    args = _options(load, eccentricity, at, after_exit, modes, damping, speed=speed)
+    config = as_config(beam)
+    return ResponseResult(config.source_name, response_cmd.compute(args, config))
+
+
+def speed_sweep(
+    beam: BeamLike = None,
+    *,
+    load: str,
+    eccentricity: str,
+    from_speed: str,
+    to_speed: str,
+    steps: int = 200,
+    at: str | None = None,
+    after_exit: str | None = None,
+    modes: int | None = None,
+    damping: float | str | None = None,
+) -> SpeedSweepResult:
+    """Compute extremes and amplification over evenly spaced speeds (``ftvib speed-sweep``).
+
+    Parameters
+    ----------
+    beam : Beam or Config, optional
+        The beam (default: the paper's bridge).
+    load, eccentricity : str
+        The force and its eccentricity, e.g. ``"1500 kp"`` and ``"1 m"``.
+    from_speed, to_speed : str
+        The first and last speed (``--from``, ``--to``), e.g. ``"5 m/s"``, ``"100 m/s"``.
+    steps : int
+        Number of speeds.
+    at, after_exit, modes, damping
+        As for :func:`response`.
+
+    Returns
+    -------
+    SpeedSweepResult
+        The sweep; each of its warnings (a grid too coarse for a resonance peak) is also
+        issued as a :class:`UserWarning`.
+
+    Raises
+    ------
+    InputError
+        Naming the command's option (``--from``, ``--steps``, ...) for a bad value.
+    """
+    args = _options(
+        load,
+        eccentricity,
+        at,
+        after_exit,
+        modes,
+        damping,
+        c_from=from_speed,
+        c_to=to_speed,
+        steps=steps,
+    )
+    config = as_config(beam)
+    sweep = speed_sweep_cmd.compute(args, config)
+    for text in sweep.warnings:
+        warnings.warn(text, UserWarning, stacklevel=2)
+    return SpeedSweepResult(config.source_name, sweep)
+
+
+def equations() -> Equations:
+    """Return the paper's equations derived with SymPy and audited (``ftvib derive``).
+
+    The first call may run the derivation (about 20 s) and caches it.
+
+    Returns
+    -------
+    Equations
+        Displayed as LaTeX in Jupyter; ``derived`` holds the SymPy objects.
+    """
+    from ftvib.derivation.results import load
+
+    derived = load()
+    keys = ("label", "title", "latex", "expression", "status", "note")
+    items: list[Any] = [Equation(**{k: a[k] for k in keys}) for a in derived.audit]
+    return Equations(tuple(items), derived=derived.equations)
