@@ -1,4 +1,5 @@
-"""A convoy on the paper's bridge: two lanes cancel torsion, a train of axles resonates.
+"""A convoy on the paper's bridge: two lanes cancel torsion, a train of axles resonates
+====================================================================================
 
 Two results of the superposition of the paper's single-load solution (Eqs. 17-19):
 
@@ -19,7 +20,9 @@ from __future__ import annotations
 
 import math
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from ftvib import paper_beam
 from ftvib.free.sine_modes import vertical_omegas
@@ -64,6 +67,30 @@ def main() -> dict[str, float]:
     }
 
 
+def figure() -> Figure:
+    """Draw the midspan ``w`` and ``theta`` of one LM1 tandem and of two in opposite lanes."""
+    beam = paper_beam()
+    tandem = packaged_presets()["lm1-tandem"].axles
+    cases = {
+        "one tandem, e = 2 m": Convoy.from_axles([Axle(a.P, 2.0, a.offset) for a in tandem]),
+        "two tandems, e = +2 m and -2 m": Convoy.from_axles(
+            [Axle(a.P, s * 2.0, a.offset) for s in (1, -1) for a in tandem]
+        ),
+    }
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, layout="constrained")
+    for label, convoy in cases.items():
+        r = convoy_response(beam, convoy, speed=20.0)
+        top.plot(r.t, r.w, label=label)
+        bottom.plot(r.t, r.theta, label=label)
+    top.set_ylabel("w [m]")
+    bottom.set_ylabel("theta [rad]")
+    bottom.set_xlabel("t [s]")
+    top.legend()
+    return fig
+
+
 if __name__ == "__main__":
     for key, value in main().items():
         print(f"{key:>26} = {value:.6g}")
+    figure()
+    plt.show()

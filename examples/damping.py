@@ -1,4 +1,5 @@
-"""Damping and the resonance of a moving force on a plain beam.
+"""Damping and the resonance of a moving force on a plain beam
+===========================================================
 
 The moving force of ``moving_force_plain_beam.py`` (Fryba 1972, Ch. 1) with viscous modal
 damping ``zeta`` in every mode (Chopra, *Dynamics of Structures*, 2012, Ch. 4, chapter-level; the damped
@@ -19,7 +20,9 @@ from __future__ import annotations
 
 import math
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.response import moving_load_response
@@ -81,6 +84,22 @@ def main() -> dict[str, float]:
     return out
 
 
+def figure() -> Figure:
+    """Draw the amplification against the speed parameter for each damping ratio."""
+    c_cr = float(vertical_omegas(BEAM, 1)[0]) * BEAM.span / math.pi
+    alpha = np.linspace(0.05, 1.5, 59)
+    fig, ax = plt.subplots(layout="constrained")
+    for zeta in RATIOS:
+        sweep = speed_sweep(BEAM, P, 0.0, alpha * c_cr, damping=Damping(ratio=zeta))
+        ax.plot(alpha, sweep.amplification["w"], label=f"damping ratio {zeta:g}")
+    ax.set_xlabel("speed parameter alpha = c / c_cr")
+    ax.set_ylabel("dynamic amplification of w at midspan")
+    ax.legend()
+    return fig
+
+
 if __name__ == "__main__":
     for key, value in main().items():
         print(f"{key}: {value:.4f}")
+    figure()
+    plt.show()

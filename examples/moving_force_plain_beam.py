@@ -1,4 +1,5 @@
-"""The classic moving force on a simply supported beam: dynamic amplification against speed.
+"""The classic moving force on a simply supported beam: dynamic amplification against speed
+========================================================================================
 
 A constant force ``P`` crosses a simply supported Euler-Bernoulli beam at constant speed ``c``
 (Fryba, *Vibration of Solids and Structures under Moving Loads*, 1972, Ch. 1; Olsson, J. Sound
@@ -27,7 +28,9 @@ from __future__ import annotations
 
 import math
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.figure import Figure
 
 from ftvib.forced.speed_sweep import speed_sweep
 from ftvib.free.sine_modes import vertical_omegas
@@ -79,6 +82,20 @@ def main() -> dict[str, float]:
     }
 
 
+def figure() -> Figure:
+    """Draw the midspan amplification against the speed parameter ``alpha``."""
+    alpha = np.linspace(0.02, 1.5, 75)
+    fig, ax = plt.subplots(layout="constrained")
+    ax.plot(alpha, amplification(alpha), "-", label="32 modes")
+    ax.plot(alpha, amplification(alpha, modes=1), "--", label="one mode")
+    ax.set_xlabel("speed parameter alpha = c / c_cr")
+    ax.set_ylabel("dynamic amplification of w at midspan")
+    ax.legend()
+    return fig
+
+
 if __name__ == "__main__":
     for key, value in main().items():
         print(f"{key}: {value:.4f}")
+    figure()
+    plt.show()

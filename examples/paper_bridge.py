@@ -1,4 +1,5 @@
-"""The paper's bridge: its first coupled frequencies and the Table 1 findings.
+"""The paper's bridge: its first coupled frequencies and the Table 1 findings
+==========================================================================
 
 Michaltsos, Sarantithou & Sophianopoulos, J. Sound Vib. 280 (2005), Sec. 3: a 50 m simply
 supported steel bridge with a monosymmetric open section (the inputs printed in Sec. 3.1,
@@ -17,6 +18,10 @@ Run ``python examples/paper_bridge.py``.
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+import ftvib
 from ftvib import paper_beam
 from ftvib.free.frequencies import coupled_frequencies
 from ftvib.paper.table1 import compute_table1
@@ -50,6 +55,15 @@ def main() -> dict[str, object]:
     }
 
 
+def figure() -> Figure:
+    """Draw the first coupled frequencies and the response to Table 1's worst case.
+
+    The worst case: P = 50 000 kp, e = 2 m, 25 m/s (the notebook API, :mod:`ftvib.api`).
+    """
+    ftvib.frequencies(count=6).plot()
+    return ftvib.response(load="50000 kp", eccentricity="2 m", speed="25 m/s").plot()
+
+
 if __name__ == "__main__":
     result = main()
     for n, branch, omega, digits in zip(
@@ -62,3 +76,5 @@ if __name__ == "__main__":
         print(f"n = {n} {branch:9s}  omega_sigma = {omega:.5g} rad/s  (determinant: {digits})")
     w = [d for d in result["w_deviation"] if d is not None]
     print(f"Table 1, w: computed/printed - 1 from {min(w):+.1%} to {max(w):+.1%}")
+    figure()
+    plt.show()

@@ -1,4 +1,5 @@
-"""A monosymmetric plate girder from its plates: section properties and first frequencies.
+"""A monosymmetric plate girder from its plates: section properties and first frequencies
+======================================================================================
 
 A steel plate girder of 30 m span, overall depth 1860 mm, top flange 400 x 25 mm, bottom
 flange 700 x 35 mm, web 14 mm (E = 210 GPa, G = 81 GPa, steel 7850 kg/m^3), is given by
@@ -22,6 +23,10 @@ from __future__ import annotations
 
 from typing import Any
 
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+import ftvib
 from ftvib.checks.section_fe import available, compare
 from ftvib.crosssection import i_girder, section_input
 from ftvib.crosssection.closed_form import monosymmetric_i
@@ -49,6 +54,15 @@ def main() -> dict[str, Any]:
     return out
 
 
+def figure() -> Figure:
+    """Draw the first frequencies of the girder (the notebook API, :mod:`ftvib.api`)."""
+    section = section_input("I", i_girder(DEPTH, B1, T1, B2, T2, TW))
+    beam = Beam(span=30.0, E=210e9, G=81e9, **section.fields())
+    return ftvib.frequencies(beam, count=4, digits=15).plot()
+
+
 if __name__ == "__main__":
     for key, value in main().items():
         print(f"{key}: {value}")
+    figure()
+    plt.show()

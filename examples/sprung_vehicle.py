@@ -1,4 +1,5 @@
-"""A truck-like sprung mass on the paper's bridge, compared with the paper's moving force.
+"""A truck-like sprung mass on the paper's bridge, compared with the paper's moving force
+======================================================================================
 
 The paper's worst case (Table 1: the heavy load of 50 000 kp at 25 m/s with eccentricity
 2 m) replaced by a vehicle of the same weight: a 45 t body on a suspension with a bounce
@@ -14,6 +15,9 @@ weight (no loss of contact) and the body's acceleration peaks at 0.84 m/s^2.
 from __future__ import annotations
 
 import math
+
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
 from ftvib import paper_beam
 from ftvib.model.units import KP
@@ -57,6 +61,23 @@ def main() -> dict[str, float]:
     }
 
 
+def figure() -> Figure:
+    """Draw the midspan ``w`` under the truck and the force, and the truck's contact force."""
+    resp = vehicle_response(paper_beam(), truck(), modes=MODES)
+    force = compare(resp).force
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, layout="constrained")
+    top.plot(resp.t, resp.w, label="sprung truck")
+    top.plot(force.t, force.w, "--", label="moving force of the same weight")
+    top.set_ylabel("w at midspan [m]")
+    top.legend()
+    bottom.plot(resp.t, resp.F / resp.vehicle.weight)
+    bottom.set_ylabel("contact force / weight")
+    bottom.set_xlabel("t [s]")
+    return fig
+
+
 if __name__ == "__main__":
     for key, value in main().items():
         print(f"{key:>24} = {value:.6g}")
+    figure()
+    plt.show()
