@@ -62,9 +62,7 @@ class DerivationDirective(SphinxDirective):
                 box += _math(block["latex"], True)
                 out.append(box)
                 status, note = block.get("status"), block.get("note")
-                head = " - ".join(
-                    x for x in (f"Eq. ({label})" if label else None, status) if x
-                )
+                head = " - ".join(x for x in (f"Eq. ({label})" if label else None, status) if x)
                 line = _paragraph(f"{head}: {note}" if head and note else head or note or "")
                 line["classes"].append("ftvib-audit")
                 out.append(line)
