@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from ftvib.api import html, plots
+from ftvib.api import plots, tables
 from ftvib.cli import derive as derive_cmd
 from ftvib.cli import frequencies as frequencies_cmd
 from ftvib.cli.moving_options import UNITS
@@ -71,12 +71,12 @@ class FrequencyResult:
 
     def _repr_html_(self) -> str:
         """Return the two frequency tables as HTML."""
-        vertical = html.table(
+        vertical = tables.table(
             f"Vertical bending frequencies omega_kn, Eq. (7) - {self.source}",
             ["n", "omega [rad/s]", "f [Hz]"],
             [(v.n, v.omega, frequency_hz(v.omega)) for v in self.vertical],
         )
-        coupled = html.table(
+        coupled = tables.table(
             f"Coupled lateral-torsional frequencies ({self.method}), "
             f"{self.digits} digits, {self.digits_true} true to the input",
             ["rank", "n", "branch", "omega [rad/s]", "f [Hz]", "Z/Psi [m/rad]"],
@@ -92,7 +92,7 @@ class FrequencyResult:
                 for c in self.coupled
             ],
         )
-        return html.block(vertical, coupled)
+        return tables.block(vertical, coupled)
 
     def plot(self) -> Figure:
         """Draw omega against the half-wave number ``n``: vertical, lateral and torsional.
@@ -152,7 +152,7 @@ class ResponseResult:
             else []
         )
         header = ["extreme", "value", "t [s]", "x_load [m]", "phase", "change N/2->N"]
-        return html.block(html.table(caption, header, rows), html.notes(warn))
+        return tables.block(tables.table(caption, header, rows), tables.notes(warn))
 
     def plot(self) -> Figure:
         """Draw the time histories of ``w``, ``v`` and ``theta`` with their extremes.
@@ -211,13 +211,13 @@ class SpeedSweepResult:
             f"({sw.speeds.size} speeds): P = {sw.P:.6g} N, e = {sw.e:g} m, x = {sw.x:g} m; "
             f"{describe(sw.damping)} - {self.source}"
         )
-        peaks = html.table(caption, ["response", "what", "speed [m/s]", "amplification"], rows)
-        resonant = html.table(
+        peaks = tables.table(caption, ["response", "what", "speed [m/s]", "amplification"], rows)
+        resonant = tables.table(
             "Resonant speeds (n pi c / l = omega_n)",
             ["mode", "n", "omega [rad/s]", "speed [m/s]"],
             [(r["mode"], r["n"], r["omega"], r["speed"]) for r in sw.resonant_speeds],
         )
-        return html.block(peaks, resonant, html.notes(sw.warnings))
+        return tables.block(peaks, resonant, tables.notes(sw.warnings))
 
     def plot(self) -> Figure:
         """Draw the amplification of ``w``, ``v``, ``theta`` against the speed.
@@ -305,8 +305,8 @@ class Equations:
 
     def _repr_html_(self) -> str:
         """Return the audit table as HTML: label, title, status, note and LaTeX (as text)."""
-        return html.block(
-            html.table(
+        return tables.block(
+            tables.table(
                 "Equations of the paper derived with SymPy, and the audit of the printed ones",
                 ["Eq.", "what", "status", "note", "LaTeX"],
                 [(e.label, e.title, e.status, e.note, e.latex) for e in self.equations],
