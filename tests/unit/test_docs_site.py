@@ -54,7 +54,10 @@ def test_every_public_name_has_an_api_entry() -> None:
 
 def test_every_example_has_a_gallery_page_with_its_figure() -> None:
     site = _site()
+    index = (site / "auto_examples" / "index.html").read_text(encoding="utf-8")
+    assert "<h1>Gallery of examples" in index  # the header, not examples/README.md as rST
     for name in EXAMPLES:
+        assert f'href="{name}.html' in index, name
         page = (site / "auto_examples" / f"{name}.html").read_text(encoding="utf-8")
         images = re.findall(rf'src="(\.\./_images/sphx_glr_{name}_\d+\.png)"', page)
         assert images, name
