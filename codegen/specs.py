@@ -16,6 +16,11 @@ kernel                  arguments                             returns (paper equ
 ``charpoly``            ``omega, beam``                       alpha, beta, gamma, delta, epsilon, Eq. (10)
 ``bc_column``           ``rho, omega, beam``                  the 8 entries of a column of the Eq. (12)-(13) matrix,
                                                               basis exp(rho x) then basis exp(rho (x - l))
+``charpoly_<P>``        ``omega, beam``                       degenerate section, reduced problem ``P`` (``CM0``,
+                                                              ``zM0_lateral``, ``zM0_torsion``, ``zM0_CM0_torsion``):
+                                                              its characteristic polynomial in s = rho^2
+``bc_column_<P>``       ``rho, omega, beam``                  its 2N boundary rows in the basis exp(rho x), then in
+                                                              exp(rho (x - l)), then (thetabar, vbar) per exp(rho x)
 ``duhamel``             ``Omega, omega, t``                   I(Omega, omega, t), Eq. (19), stable form
 ``duhamel_rate``        ``Omega, omega, t``                   dI/dt, stable form
 ``duhamel_free``        ``Omega, omega, t, t_e``              I after the load left at t_e (free vibration)
@@ -128,6 +133,41 @@ def _bc_column(d: DerivedEquations) -> tuple:
     return (rho, omega), [*left, *right]
 
 
+def _reduced(
+    name: str,
+    charpoly: Callable[[DerivedEquations], Any],
+    column: Callable[[DerivedEquations], Any],
+) -> tuple[KernelSpec, KernelSpec]:
+    """Return the specs ``charpoly_<name>``, ``bc_column_<name>`` of a degenerate section's problem."""
+
+    def build_charpoly(d: DerivedEquations) -> tuple:
+        from ftvib.derivation.symbols import omega
+
+        return (omega,), list(charpoly(d))
+
+    def build_column(d: DerivedEquations) -> tuple:
+        from ftvib.derivation.symbols import omega, rho
+
+        return (rho, omega), list(column(d))
+
+    return (
+        KernelSpec(
+            f"charpoly_{name}",
+            ("omega", "beam"),
+            f"coefficients in s = rho^2 (highest first) of the reduced problem {name} "
+            "(derivation/degenerate.py)",
+            build_charpoly,
+        ),
+        KernelSpec(
+            f"bc_column_{name}",
+            ("rho", "omega", "beam"),
+            f"column of the reduced problem {name} for root rho: the boundary rows in the basis "
+            "exp(rho x), then in exp(rho (x - l)), then (thetabar, vbar) per exp(rho x)",
+            build_column,
+        ),
+    )
+
+
 def _free_rate(d: DerivedEquations) -> Any:
     from ftvib.derivation.symbols import t
 
@@ -208,6 +248,14 @@ SPECS: dict[str, KernelSpec] = {
             "column of the Eq. (12)-(13) matrix for root rho: 8 entries for the basis exp(rho x), "
             "then 8 for exp(rho (x - l))",
             _bc_column,
+        ),
+        *_reduced("CM0", lambda d: d.charpoly_CM0, lambda d: d.bc_col_CM0),
+        *_reduced("zM0_lateral", lambda d: d.charpoly_zM0_lateral, lambda d: d.bc_col_zM0_lateral),
+        *_reduced("zM0_torsion", lambda d: d.charpoly_zM0_torsion, lambda d: d.bc_col_zM0_torsion),
+        *_reduced(
+            "zM0_CM0_torsion",
+            lambda d: d.charpoly_zM0_CM0_torsion,
+            lambda d: d.bc_col_zM0_CM0_torsion,
         ),
         _integral(
             "duhamel",

@@ -13,7 +13,9 @@ multiplying by ``m z_M omega^2`` gives the eighth-order equation (9),
 ``alpha thetabar^(8) + beta thetabar^(6) + gamma thetabar^(4) + delta thetabar'' +
 epsilon thetabar = 0``, with the coefficients (10), and ``thetabar = exp(rho x)`` gives the
 characteristic polynomial (11).  Requires ``z_M != 0``: for ``z_M = 0`` lateral bending and
-torsion decouple and Eq. (8) does not exist.
+torsion decouple and Eq. (8) does not exist.  Each function takes ``zero``, the section
+parameters set to zero in the energy (:mod:`~ftvib.derivation.degenerate`): the same steps
+then give the reduced equation, e.g. of order six for ``C_M = 0``.
 """
 
 from __future__ import annotations
@@ -30,9 +32,9 @@ COEFFICIENT_NAMES = ("alpha", "beta", "gamma", "delta", "epsilon")
 
 
 @cache
-def separated_equations() -> list[sp.Expr]:
+def separated_equations(zero: frozenset[sp.Symbol] = frozenset()) -> list[sp.Expr]:
     """Eqs. (5b), (5c) for harmonic motion: expressions in ``vbar(x)``, ``thetabar(x)`` (= 0)."""
-    eqs = equations_of_motion(loaded=False)[1:]
+    eqs = equations_of_motion(loaded=False, zero=zero)[1:]
     harmonic = {v: vb * sp.cos(omega * t), theta: thb * sp.cos(omega * t)}
     out = []
     for eq in eqs:
@@ -42,9 +44,9 @@ def separated_equations() -> list[sp.Expr]:
 
 
 @cache
-def v_from_theta() -> sp.Expr:
+def v_from_theta(zero: frozenset[sp.Symbol] = frozenset()) -> sp.Expr:
     """Eq. (8): the lateral shape function ``vbar`` in terms of ``thetabar`` and derivatives."""
-    eq_b, eq_c = separated_equations()
+    eq_b, eq_c = separated_equations(zero)
     v4 = sp.Symbol("vbar4")
     v0 = sp.Symbol("vbar0")
     d4 = sp.Derivative(vb, (x, 4))
@@ -54,13 +56,13 @@ def v_from_theta() -> sp.Expr:
 
 
 @cache
-def eighth_order_equation() -> sp.Expr:
+def eighth_order_equation(zero: frozenset[sp.Symbol] = frozenset()) -> sp.Expr:
     """Eq. (9): the left side of the eighth-order equation in ``thetabar`` (= 0).
 
     Normalised as in the paper: Eq. (5b) with (8) substituted, times ``m z_M omega^2``.
     """
-    eq_b, _ = separated_equations()
-    vexpr = v_from_theta()
+    eq_b, _ = separated_equations(zero)
+    vexpr = v_from_theta(zero)
     d4v = sp.diff(vexpr, x, 4)
     expr = eq_b.subs(sp.Derivative(vb, (x, 4)), d4v).subs(vb, vexpr)
     expr = sp.expand(expr * sp.Symbol("m", positive=True) * zM * omega**2)
@@ -79,9 +81,9 @@ def coefficients() -> dict[str, sp.Expr]:
 
 
 @cache
-def characteristic_polynomial() -> sp.Expr:
+def characteristic_polynomial(zero: frozenset[sp.Symbol] = frozenset()) -> sp.Expr:
     """Eq. (11): ``alpha rho^8 + beta rho^6 + gamma rho^4 + delta rho^2 + epsilon``."""
-    expr = eighth_order_equation()
+    expr = eighth_order_equation(zero)
     ansatz = sp.exp(rho * x)
     poly = sp.expand(sp.simplify(expr.subs(thb, ansatz).doit() / ansatz))
     return sp.collect(poly, rho)

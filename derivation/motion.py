@@ -26,13 +26,18 @@ from ftvib.derivation.symbols import CM, CS, Jz, P, t, theta, v, w, x, zM
 
 
 @cache
-def equations_of_motion(loaded: bool = True) -> list[sp.Eq]:
+def equations_of_motion(
+    loaded: bool = True, zero: frozenset[sp.Symbol] = frozenset()
+) -> list[sp.Eq]:
     """Return the three equations of motion ``[w, v, theta]`` as ``Eq(operator, load)``.
 
     Parameters
     ----------
     loaded
         If True, Eq. (16) with the moving load; else Eq. (5) (free vibration).
+    zero
+        Section parameters set to zero in the energy before the variation (a degenerate
+        section, :mod:`~ftvib.derivation.degenerate`); empty for the paper's model.
 
     Returns
     -------
@@ -40,7 +45,7 @@ def equations_of_motion(loaded: bool = True) -> list[sp.Eq]:
         The left sides hold the stiffness and inertia operators (with ``C_M``; use
         :func:`with_CS` for the paper's ``C_S`` form), the right sides the load.
     """
-    L = lagrangian_density()
+    L = lagrangian_density().subs({s: 0 for s in zero})
     if not loaded:
         L = L.subs(P, 0)
     eqs = euler_equations(L, [w, v, theta], [x, t])

@@ -28,6 +28,7 @@ from ftvib.cache import entry_path, read_entry, source_hash, write_entry
 from ftvib.derivation import (
     boundary,
     damped,
+    degenerate,
     elimination,
     energy,
     exprjson,
@@ -54,6 +55,22 @@ def _builders() -> dict[str, Callable[[], object]]:
         "bc_matrix": lambda: sp.ImmutableMatrix(boundary.boundary_matrix()),
         "bc_col_left": lambda: sp.ImmutableMatrix(boundary.scaled_columns()[0]),
         "bc_col_right": lambda: sp.ImmutableMatrix(boundary.scaled_columns()[1]),
+        # degenerate sections (derivation/degenerate.py): characteristic polynomial in
+        # s = rho^2 and boundary-matrix column (with the shape) of each reduced problem
+        "charpoly_CM0": lambda: degenerate.reduced_problem("CM0").charpoly,
+        "bc_col_CM0": lambda: sp.ImmutableMatrix(degenerate.reduced_problem("CM0").columns()),
+        "charpoly_zM0_lateral": lambda: degenerate.reduced_problem("zM0_lateral").charpoly,
+        "bc_col_zM0_lateral": lambda: sp.ImmutableMatrix(
+            degenerate.reduced_problem("zM0_lateral").columns()
+        ),
+        "charpoly_zM0_torsion": lambda: degenerate.reduced_problem("zM0_torsion").charpoly,
+        "bc_col_zM0_torsion": lambda: sp.ImmutableMatrix(
+            degenerate.reduced_problem("zM0_torsion").columns()
+        ),
+        "charpoly_zM0_CM0_torsion": lambda: degenerate.reduced_problem("zM0_CM0_torsion").charpoly,
+        "bc_col_zM0_CM0_torsion": lambda: sp.ImmutableMatrix(
+            degenerate.reduced_problem("zM0_CM0_torsion").columns()
+        ),
         "omega_k2": modal.vertical_frequency_squared,
         "K_n": lambda: sp.ImmutableMatrix(modal.modal_matrices()[0]),
         "M_n": lambda: sp.ImmutableMatrix(modal.modal_matrices()[1]),
@@ -112,6 +129,14 @@ class DerivedEquations:
     bc_matrix, bc_col_left, bc_col_right : sympy.ImmutableMatrix
         The 8x8 boundary matrix and one column of it in the bases ``exp(rho x)`` and
         ``exp(rho (x - l))``.
+    charpoly_CM0, charpoly_zM0_lateral, charpoly_zM0_torsion, charpoly_zM0_CM0_torsion : tuple of sympy.Expr
+        Degenerate sections (:mod:`~ftvib.derivation.degenerate`): the characteristic
+        polynomial of each reduced problem in ``s = rho^2``, highest power first (``C_M = 0``:
+        a cubic; ``z_M = 0``: lateral and torsional quadratics; ``z_M = C_M = 0``: linear).
+    bc_col_CM0, bc_col_zM0_lateral, bc_col_zM0_torsion, bc_col_zM0_CM0_torsion : sympy.ImmutableMatrix
+        Their boundary-matrix column of one root (fork conditions from the boundary terms)
+        in the bases ``exp(rho x)`` and ``exp(rho (x - l))``, then ``(thetabar, vbar)`` of
+        the solution ``exp(rho x)``.
     omega_k2 : sympy.Expr
         omega_kn^2 of the vertical modes (7), in ``k``.
     K_n, M_n : sympy.ImmutableMatrix
@@ -155,6 +180,14 @@ class DerivedEquations:
     bc_matrix: Matrix
     bc_col_left: Matrix
     bc_col_right: Matrix
+    charpoly_CM0: Exprs
+    bc_col_CM0: Matrix
+    charpoly_zM0_lateral: Exprs
+    bc_col_zM0_lateral: Matrix
+    charpoly_zM0_torsion: Exprs
+    bc_col_zM0_torsion: Matrix
+    charpoly_zM0_CM0_torsion: Exprs
+    bc_col_zM0_CM0_torsion: Matrix
     omega_k2: Expr
     K_n: Matrix
     M_n: Matrix

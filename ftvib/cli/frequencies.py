@@ -3,8 +3,9 @@
 Prints the first ``--count`` vertical bending frequencies ``omega_kn`` (Eq. 7) and the
 first ``--count`` coupled lateral-torsional frequencies ``omega_sigma`` ranked by omega
 over all ``n`` and both branches, from the closed form (Eq. 11 with sine modes) or from
-the roots of the 8x8 boundary-condition determinant (Eqs. 12-13), with ``--digits``
-significant digits computed in mpmath.
+the roots of the 8x8 boundary-condition determinant (Eqs. 12-13; for a degenerate section
+with ``zM``, ``CM`` or ``Jd`` zero, the determinants of its reduced problems), with
+``--digits`` significant digits computed in mpmath.
 
 ``--json`` prints exactly::
 
@@ -62,7 +63,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=DEFAULT_METHOD,
         metavar="METHOD",
         help="coupled frequencies from 'closed-form' (Eq. 11, sine modes) or 'determinant' "
-        f"(roots of the 8x8 determinant, Eqs. 12-13; needs zM != 0); default {DEFAULT_METHOD}",
+        f"(roots of the 8x8 determinant, Eqs. 12-13, or of the reduced problems of a section with "
+        f"zM, CM or Jd zero); default {DEFAULT_METHOD}",
     )
     p.add_argument(
         "--digits",
@@ -79,6 +81,7 @@ DOUBLE_DIGITS = 15
 
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
+    from ftvib.free.determinant.problems import describe
     from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
     from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
     from ftvib.free.frequencies import (
@@ -122,7 +125,12 @@ def run(args: argparse.Namespace) -> int:
             "beam",
         )
     else:
-        sys.stdout.write(_as_text(vertical, coupled, args.method, digits, digits_true))
+        route = (
+            "closed form, Eq. (11) with sin(n pi x/l)"
+            if args.method == "closed-form"
+            else describe(beam)
+        )
+        sys.stdout.write(_as_text(vertical, coupled, route, digits, digits_true))
     return 0
 
 
@@ -131,7 +139,7 @@ def _finite_or_none(x: float) -> float | None:
 
 
 def _as_text(
-    vertical: list[Any], coupled: list[Any], method: str, digits: int, digits_true: int
+    vertical: list[Any], coupled: list[Any], route: str, digits: int, digits_true: int
 ) -> str:
     two_pi = 2.0 * math.pi
     lines = [
@@ -142,11 +150,6 @@ def _as_text(
         lines.append(
             f"{v.n:>4}  {v.omega:>16.10g}  {v.omega / two_pi:>12.6g}  {two_pi / v.omega:>12.6g}"
         )
-    route = (
-        "closed form, Eq. (11) with sin(n pi x/l)"
-        if method == "closed-form"
-        else "roots of the 8x8 determinant, Eqs. (12)-(13)"
-    )
     width = max(len("omega [rad/s]"), *(len(c.omega_digits) for c in coupled))
     lines += [
         "",

@@ -126,17 +126,20 @@ def section_input(
     ------
     InputError
         If the section is not open, connected and monosymmetric, or a property that
-        :class:`ftvib.model.beam.Beam` needs positive is not (e.g. ``CM = 0`` of a section whose
-        plates all meet in one point and have no thickness warping).
+        :class:`ftvib.model.beam.Beam` needs positive is not (``CM = Jd = 0``: no torsional
+        stiffness; ``CM = 0`` alone, plates all meeting in one point without thickness
+        warping, is a degenerate section the solvers treat).
     """
     props = props if props is not None else thin_walled_properties(plates)
     for x in extras:
         if x.y < 0:
             raise InputError("section.mass", f"{x.name}: y must not be negative")
     mass = mass_properties(props, density, extras)
-    if not props.CM > 0:
+    if not (props.CM > 0 or props.Jd > 0):
         raise InputError(
-            "section", "the warping constant CM is zero; the beam of Eqs. (5) needs CM > 0"
+            "section",
+            "the warping constant CM and the torsion constant Jd are both zero: the section "
+            "has no torsional stiffness",
         )
     warnings = []
     if props.max_t_over_b > THICK_WARNING:

@@ -18,7 +18,8 @@ and ``omega^2 = omega'^2 E / m``, ``Z = Z' l``.  For real beams the groups lie b
 1e-25 and 10, whatever units the input was written in.
 
 Envelope.  Where every positive group lies in ``[ENVELOPE_LOW, ENVELOPE_HIGH]``,
-``zM/l`` is 0 or of size in that range too, and ``n <= N_SAFE``, the double-precision
+``zM/l``, ``Jd/l^4`` and ``CM/l^6`` are each 0 (a degenerate section) or of size in that
+range too, and ``n <= N_SAFE``, the double-precision
 results agree with mpmath to 1e-12 relative (frequencies) and the mode vectors are
 backward accurate to 1e-12 (``tests/unit/test_numerics_hard.py`` checks this, with the
 fallback disabled, on draws that include the corners of the envelope; 3000 draws of the
@@ -59,6 +60,9 @@ MAX_FALLBACK = 50_000
 BLOCK = 1 << 14
 
 _TINY = np.finfo(float).tiny
+
+#: Indices in the packed beam of the groups that may be exactly zero: ``Jd, CM, zM``.
+_MAY_BE_ZERO = (5, 6, 7)
 
 
 def natural_groups(args: tuple[Any, ...]) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
@@ -102,7 +106,7 @@ def in_envelope(groups: tuple[np.ndarray, ...], n: np.ndarray) -> np.ndarray:
     """Return True where the groups and ``n`` lie inside the verified envelope (broadcast shape)."""
     ok = np.asarray(n, dtype=float) <= N_SAFE
     for i, g in enumerate(groups):
-        if i == 7:  # zM / l: signed, zero or of size inside the envelope
+        if i in _MAY_BE_ZERO:  # zero or of size inside the envelope (zM / l is signed)
             size = np.abs(g)
             ok = ok & ((size == 0) | ((size >= ENVELOPE_LOW) & (size <= ENVELOPE_HIGH)))
         else:

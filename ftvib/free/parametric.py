@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from ftvib.free.closed_form import coupled
-from ftvib.model.beam import BEAM_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
+from ftvib.model.beam import BEAM_FIELDS, NON_NEGATIVE_FIELDS, POSITIVE_FIELDS, Beam, paper_beam
 from ftvib.model.errors import InputError
 from ftvib.model.units import SI_UNITS, registry
 from ftvib.model.validate import check_int
@@ -258,7 +258,8 @@ def sweep(
         raise InputError(parameter, "values must be a non-empty 1-D sequence")
     if not np.all(np.isfinite(values)):
         raise InputError(parameter, "values must be finite")
-    if parameter in POSITIVE_FIELDS and np.any(values <= 0):
+    # a sweep stays inside the sections of the paper's kind (degenerate ones are single points)
+    if parameter in (*POSITIVE_FIELDS, *NON_NEGATIVE_FIELDS) and np.any(values <= 0):
         raise InputError(parameter, "values must be positive")
     fields: dict[str, Any] = dict(beam.as_dict())
     fields[parameter] = values

@@ -14,6 +14,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
+from ftvib.derivation.cases import ZERO_FIELDS, admissible
 from ftvib.model.errors import InputError
 from ftvib.model.units import KP
 
@@ -33,7 +34,12 @@ BEAM_FIELDS: dict[str, tuple[str, str, str]] = {
 }
 
 #: Fields that must be strictly positive (zM is a signed offset and may be zero).
-POSITIVE_FIELDS = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "m", "ThetaM")
+POSITIVE_FIELDS = ("span", "E", "G", "Jy", "Jz", "m", "ThetaM")
+
+#: Fields that may be zero (a degenerate section, ``ftvib.derivation.degenerate``) but not
+#: negative; not both: with ``CM = Jd = 0`` the rotation about the shear centre has no
+#: stiffness (its strain energy vanishes for every ``theta(x)`` with ``v = -zM theta``).
+NON_NEGATIVE_FIELDS = ("Jd", "CM")
 
 #: Smallest magnitude of a non-zero input: below it a double is subnormal (fewer than 16
 #: significant digits) and every result computed from it loses digits.
@@ -65,9 +71,9 @@ class Beam:
         Principal second moments of area in m^4 (``Jy`` for vertical bending ``w``,
         ``Jz`` for lateral bending ``v``).
     Jd : float
-        Saint-Venant torsion constant in m^4.
+        Saint-Venant torsion constant in m^4 (may be 0 if ``CM > 0``).
     CM : float
-        Warping constant about the shear centre in m^6.
+        Warping constant about the shear centre in m^6 (may be 0 if ``Jd > 0``).
     zM : float
         Signed distance from centroid S to shear centre M in m.
     m : float
@@ -100,7 +106,15 @@ class Beam:
                 raise InputError(f"beam.{name}", "must be finite")
             if name in POSITIVE_FIELDS and value <= 0:
                 raise InputError(f"beam.{name}", "must be positive")
+            if name in NON_NEGATIVE_FIELDS and value < 0:
+                raise InputError(f"beam.{name}", "must not be negative")
             _check_not_subnormal(value, f"beam.{name}")
+        if not admissible(frozenset(n for n in ZERO_FIELDS if getattr(self, n) == 0)):
+            raise InputError(
+                "beam.Jd",
+                "must be positive when CM = 0: with CM = Jd = 0 the section has no torsional "
+                "stiffness (a rotation about the shear centre costs no strain energy)",
+            )
         for name, value in self.exact.items():
             if name not in BEAM_FIELDS or not isinstance(value, Fraction):
                 raise InputError(f"beam.{name}", "exact value must be a Fraction of a field")

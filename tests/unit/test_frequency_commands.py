@@ -3,7 +3,7 @@
 Coverage: the documented ``--json`` shape of ``frequencies`` exactly
 (keys, order, ``count`` entries, ranks, digit strings), the readable tables with units, the
 determinant method agreeing with the closed form, ``--config`` with ``zM = 0``
-(``lateral_per_rotation`` null; determinant refused), ``sweep`` JSON and CSV, and every
+(``lateral_per_rotation`` null; the determinant by the decoupled problems), ``sweep`` JSON and CSV, and every
 bad input giving exit status 2, one line ``ftvib: error: <field>: <problem>`` on stderr
 and nothing on stdout.
 """
@@ -91,11 +91,15 @@ def test_zero_zM_closed_form_json_has_null_ratio(
             assert c["lateral_per_rotation"] == 0.0
 
 
-def test_zero_zM_determinant_refused(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+def test_zero_zM_determinant_decouples(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     path = _zero_zM_config(tmp_path)
-    code, out, err = run(capsys, "frequencies", "--config", str(path), "--method", "determinant")
-    assert (code, out) == (2, "")
-    assert err.startswith("ftvib: error: beam.zM: ") and err.count("\n") == 1
+    args = ("frequencies", "--config", str(path), "--json", "--count", "4", "--digits", "20")
+    _, out_cf, _ = run(capsys, *args)
+    code, out_det, err = run(capsys, *args, "--method", "determinant")
+    assert (code, err) == (0, "")
+    for a, b in zip(json.loads(out_cf)["coupled"], json.loads(out_det)["coupled"], strict=True):
+        assert (a["rank"], a["n"], a["branch"]) == (b["rank"], b["n"], b["branch"])
+        assert a["omega_digits"] == b["omega_digits"]
 
 
 @pytest.mark.parametrize(

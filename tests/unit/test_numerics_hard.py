@@ -11,7 +11,7 @@ Coverage:
   :class:`InputError` (never NaN, inf, 0 or a wrong finite number);
 * very high mode numbers: ``omega2_coupled`` at ``n = 1e5``; 1e5 vertical modes;
 * ``zM = 0`` exactly (and ``-0.0``): finite modes, ``Z/Psi = inf`` or 0, ``v == 0`` in the
-  response;
+  response, the determinant's decoupled problems;
 * very slender and very stocky sections (``G Jd l^2 / (E CM)`` from 1e-5 to 1e12): closed
   form, determinant (where it applies; refused with a message where the double scan cannot
   resolve the roots) and response; no floating-point warnings although ``exp(r l)``
@@ -43,6 +43,7 @@ from ftvib.codegen import kernel
 from ftvib.forced.error_bound import MAX_RELATIVE_ROUNDING, rounding_bounds
 from ftvib.forced.response import moving_load_response
 from ftvib.forced.series import modal_series
+from ftvib.free.determinant.modes import energy_branch
 from ftvib.free.determinant.roots import UnresolvedError, find_roots
 from ftvib.free.frequencies import coupled_frequencies
 from ftvib.free.sine_modes import beam_args, coupled_modes, vertical_omegas
@@ -239,9 +240,11 @@ def test_zero_zM_response_has_no_lateral_deflection(zM: float) -> None:
     assert np.all(np.isfinite(resp.theta)) and resp.extremes["theta"].max.value > 0
 
 
-def test_zero_zM_determinant_refused() -> None:
-    with pytest.raises(InputError, match="zM"):
-        find_roots(paper_beam().with_(zM=-0.0), 1)
+def test_negative_zero_zM_determinant_decouples() -> None:
+    """zM = -0.0 is zM = 0: the lateral and torsional problems of the degenerate section."""
+    modes = find_roots(paper_beam().with_(zM=-0.0), 2, 15)
+    assert [m.n for m in modes] == [1, 1]
+    assert {energy_branch(m, paper_beam())[0] for m in modes} == {"lateral", "torsional"}
 
 
 # ------------------------------------------------------------------ slender and stocky

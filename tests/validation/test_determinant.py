@@ -13,7 +13,7 @@ plate girder, Trahair 1993; a channel used as a U-girder, AISC Design Guide 9).
 
 Coverage: first 10 coupled frequencies at 30 digits (all three beams), the same ranking,
 ``n`` and branch; mode shapes from the null vector vs the sine modes; the acceptance test
-rejecting a degenerate null vector; ``zM = 0`` refused; weak coupling ``zM -> 0`` tends to
+rejecting a degenerate null vector; ``zM = 0`` by the decoupled problems; weak coupling ``zM -> 0`` tends to
 the uncoupled frequencies as ``zM^2``.
 """
 
@@ -32,7 +32,6 @@ from ftvib.free.determinant.roots import find_roots
 from ftvib.free.frequencies import coupled_frequencies
 from ftvib.free.sine_modes import mp_beam
 from ftvib.model.beam import paper_beam
-from ftvib.model.errors import InputError
 
 BEAMS = {"paper_bridge": paper_beam, "plate_girder": plate_girder, "u_girder": u_girder}
 
@@ -108,10 +107,14 @@ def test_degenerate_null_vector_is_rejected() -> None:
         assert not accept(null_mode(omega, B))  # and a non-root fails criterion 1
 
 
-def test_zero_zM_is_refused() -> None:
-    with pytest.raises(InputError) as info:
-        find_roots(paper_beam().with_(zM=0.0), 3)
-    assert info.value.field == "beam.zM"
+def test_zero_zM_gives_the_decoupled_problems() -> None:
+    """zM = 0: the lateral and torsional problems (tests/validation/test_degenerate_sections.py)."""
+    beam = paper_beam().with_(zM=0.0)
+    closed = coupled_frequencies(beam, 3)
+    det = find_roots(beam, 3, 20)
+    for a, b in zip(closed, det, strict=True):
+        assert float(b.omega) == pytest.approx(a.omega, rel=1e-14)  # both double roundings
+        assert (a.n, a.branch) == (b.n, energy_branch(b, beam)[0])
 
 
 def test_weak_coupling_tends_to_uncoupled_as_zM_squared() -> None:

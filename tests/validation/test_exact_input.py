@@ -27,24 +27,11 @@ from pathlib import Path
 
 import mpmath
 import pytest
+from paper_input import PAPER_STRINGS
 
 from ftvib.free.determinant.roots import find_roots
 from ftvib.free.frequencies import coupled_frequencies
 from ftvib.input.config import load_config
-
-#: The default input file's values as written (value, unit factor to SI), paper Sec. 3.1.
-PAPER_STRINGS = {
-    "span": ("50", "1"),
-    "E": ("2.1e10", "9.80665"),
-    "G": ("8.1e9", "9.80665"),
-    "Jy": ("0.277", "1"),
-    "Jz": ("1.654", "1"),
-    "Jd": ("6e-5", "1"),
-    "CM": ("0.88", "1"),
-    "zM": ("1.376", "1"),
-    "m": ("2512", "9.80665"),
-    "ThetaM": ("1476.6", "9.80665"),
-}
 
 
 def reference_omegas(count: int, dps: int = 80) -> list[mpmath.mpf]:

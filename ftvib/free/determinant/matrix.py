@@ -14,6 +14,11 @@ Scaling.  A column uses the basis ``exp(rho x)`` (``x0 = 0``) if ``Re rho <= 0``
 ``exp(rho (x - l))`` (``x0 = l``) if ``Re rho > 0``, so no entry grows like
 ``exp(|rho| l)``; rows are then scaled to unit max-norm and columns to unit 2-norm.
 These scalings are positive and continuous in ``omega``, so they move no root.
+
+Degenerate sections.  Every function takes the :class:`~ftvib.free.determinant.problems.Problem`
+to solve (default: the paper's); a reduced problem of order ``2N`` (``zM``, ``CM`` or ``Jd``
+zero, :mod:`ftvib.free.determinant.problems`) has a polynomial of degree ``N`` in ``s`` and a
+``2N x 2N`` matrix, built the same way from its own kernels.
 """
 
 from __future__ import annotations
@@ -25,26 +30,7 @@ import mpmath
 import numpy as np
 
 from ftvib.codegen import kernel
-from ftvib.model.beam import Beam
-from ftvib.model.errors import InputError
-
-
-def check_beam(beam: Beam) -> None:
-    """Refuse a beam the determinant route cannot treat (``zM = 0``).
-
-    Raises
-    ------
-    InputError
-        If ``beam.zM == 0``: Eq. (8) divides by ``zM`` (lateral bending and torsion
-        decouple; use the closed form).
-    """
-    if beam.zM == 0.0:
-        raise InputError(
-            "beam.zM",
-            "must be non-zero for the determinant method (Eq. 8 divides by zM); "
-            "use the closed form for zM = 0",
-        )
-
+from ftvib.free.determinant.problems import PAPER, Problem
 
 # ------------------------------------------------------------------ roots of Eq. (11)
 
@@ -87,16 +73,19 @@ def _polished_roots(coeffs: Sequence[Any]) -> list[Any] | None:
         else:
             return None
         roots.append(z)
+    if len(roots) < 2:
+        return roots
     sep = min(abs(a - b) for i, a in enumerate(roots) for b in roots[i + 1 :])
     if not sep > mpmath.mpf(10) ** (-(mpmath.mp.dps // 4)) * max(abs(r) for r in roots):
         return None  # close roots: Newton may have converged twice to one of them
     return roots
 
 
-def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
+def characteristic_roots(omega: Any, B: Sequence[Any], problem: Problem = PAPER) -> list[Any]:
     """Return the eight roots ``rho_j`` of Eq. (11) at ``omega``, in canonical order (mpmath).
 
-    The four roots ``s = rho^2`` of the quartic (11) come from :func:`_polished_roots`
+    (``2N`` roots of the polynomial of ``problem``.)  The four roots ``s = rho^2`` of the
+    quartic (11) come from :func:`_polished_roots`
     (:func:`mpmath.polyroots` where that declines); roots whose imaginary part is below
     half the working precision are snapped to the real axis; then they are sorted.
 
@@ -106,8 +95,10 @@ def characteristic_roots(omega: Any, B: Sequence[Any]) -> list[Any]:
         Circular frequency (rad/s), an mpmath number (current precision is used).
     B
         Packed beam tuple as mpmath numbers (:func:`ftvib.free.sine_modes.mp_beam`).
+    problem
+        The problem (:mod:`ftvib.free.determinant.problems`).
     """
-    coeffs = kernel("charpoly", "mpmath")(omega, B)
+    coeffs = kernel(problem.charpoly, "mpmath")(omega, B)
     s_roots = _polished_roots(coeffs)
     if s_roots is None:
         s_roots = mpmath.polyroots(coeffs, maxsteps=200, extraprec=mpmath.mp.prec)
@@ -133,20 +124,24 @@ def basis_origin(rho: Any, span: Any) -> Any:
     return span if mpmath.re(rho) > 0 else 0
 
 
-def boundary_matrix(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> Any:
+def boundary_matrix(
+    omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None, problem: Problem = PAPER
+) -> Any:
     """Return the 8x8 matrix of Eqs. (12)-(13) in the scaled basis (mpmath, not equilibrated).
 
     Column ``j`` holds the eight boundary operators (``theta, theta'', v, v''`` at 0, then
-    at ``l``) applied to ``exp(rho_j (x - x0_j))`` (kernel ``bc_column``).
+    at ``l``) applied to ``exp(rho_j (x - x0_j))`` (kernel ``bc_column``); for a reduced
+    ``problem`` the ``2N`` operators of its kernel.
     """
     if rho is None:
-        rho = characteristic_roots(omega, B)
-    col = kernel("bc_column", "mpmath")
-    M = mpmath.matrix(8, 8)
+        rho = characteristic_roots(omega, B, problem)
+    col = kernel(problem.column, "mpmath")
+    size = 2 * problem.size
+    M = mpmath.matrix(size, size)
     for j, r in enumerate(rho):
         entries = col(r, omega, B)
-        part = entries[8:] if mpmath.re(r) > 0 else entries[:8]
-        for i in range(8):
+        part = entries[size : 2 * size] if mpmath.re(r) > 0 else entries[:size]
+        for i in range(size):
             M[i, j] = part[i]
     return M
 
@@ -171,10 +166,10 @@ def equilibrate(M: Any) -> tuple[Any, list[Any]]:
     return A, scale
 
 
-def normalised_determinant(omega: Any, B: Sequence[Any]) -> Any:
+def normalised_determinant(omega: Any, B: Sequence[Any], problem: Problem = PAPER) -> Any:
     """Real, phase-normalised determinant ``Re(det(M') / i^N)`` (mpmath); see module notes."""
-    rho = characteristic_roots(omega, B)
-    A, _ = equilibrate(boundary_matrix(omega, B, rho))
+    rho = characteristic_roots(omega, B, problem)
+    A, _ = equilibrate(boundary_matrix(omega, B, rho, problem))
     n_neg = sum(1 for r in rho if mpmath.re(r) == 0 and mpmath.im(r) > 0)
     try:
         det = mpmath.det(A)

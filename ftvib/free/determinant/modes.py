@@ -9,7 +9,10 @@ Two kinds of mode, each giving ``Psi_n(x) = thetabar(x)`` (rad) and ``Z_n(x) = v
   (:mod:`ftvib.free.determinant`), ``thetabar = sum_j k_j exp(rho_j (x - x0_j))`` (Eq. 13) and
   ``vbar = sum_j k_j B_v(rho_j) exp(rho_j (x - x0_j))`` (Eq. 8), where
   ``B_v(rho)`` is entry 3 of kernel ``bc_column`` (the Eq. 8 operator applied to
-  ``exp(rho x)``, divided by it).
+  ``exp(rho x)``, divided by it).  For a reduced problem of a degenerate section
+  (:mod:`ftvib.free.determinant.problems`) the unknown is ``thetabar`` or ``vbar`` and both
+  shapes come from the shape entries of its column kernel (``thetabar = sum_j k_j
+  B_theta(rho_j) exp(...)``; ``B_theta = 0`` for the lateral problem of ``zM = 0``).
 
 Acceptance test of a determinant root (:func:`accept`), documented here because it decides
 what counts as an eigenvalue:
@@ -17,7 +20,7 @@ what counts as an eigenvalue:
 1. *Boundary conditions*: the smallest singular value of the equilibrated matrix (unit
    columns) is below ``10^-(dps/2)``: the null vector satisfies the eight conditions (12)
    to half the working precision.
-2. *Non-trivial shape*: ``max_x |thetabar(x)|`` over 65 points of ``[0, l]`` is at least
+2. *Non-trivial shape*: ``max_x |thetabar(x)|`` (the unknown of the problem) over 65 points of ``[0, l]`` is at least
    :data:`MIN_SHAPE_RATIO` times ``sum_j |k_j|``.  Each scaled basis function has modulus
    at most 1 on ``[0, l]``, so the ratio is at most 1; a genuine mode (a sine) gives about
    0.5-1, while a degenerate null vector (two equal roots ``rho_i = rho_j`` give
@@ -43,6 +46,7 @@ from ftvib.free.determinant.matrix import (
     characteristic_roots,
     equilibrate,
 )
+from ftvib.free.determinant.problems import PAPER, Problem
 from ftvib.model.beam import Beam
 
 #: Smallest ``max |thetabar| / sum |k_j|`` of an accepted mode (criterion 2).
@@ -82,7 +86,7 @@ class DeterminantMode:
     span : mpmath.mpf
         ``l`` (m).
     rho, k, bv, x0 : tuple
-        Characteristic roots, coefficients (scaled so that ``thetabar`` is real with
+        Characteristic roots, coefficients (scaled so that the unknown is real with
         maximum 1 on the sample points), ``B_v(rho_j)`` and basis origins.
     sigma_min : mpmath.mpf
         Smallest singular value of the equilibrated matrix (criterion 1).
@@ -92,6 +96,9 @@ class DeterminantMode:
         ``max |Im thetabar| / max |thetabar|`` after removing the phase (criterion 3).
     dps : int
         Working precision (decimal digits) it was computed at.
+    bt : tuple or None
+        ``B_theta(rho_j)`` of a reduced problem; None for the paper's (``thetabar`` is the
+        unknown, ``B_theta = 1``).
     """
 
     omega: Any
@@ -104,12 +111,18 @@ class DeterminantMode:
     shape_ratio: Any
     imag_ratio: Any
     dps: int
+    bt: tuple[Any, ...] | None = None
+
+    def _theta_weights(self) -> list[Any]:
+        if self.bt is None:
+            return list(self.k)
+        return [kj * b for kj, b in zip(self.k, self.bt, strict=True)]
 
     def theta_mp(self, x: Any) -> Any:
         """``thetabar(x)`` at one point, mpmath (complex; real up to rounding)."""
         return mpmath.fsum(
             kj * mpmath.exp(r * (x - x0))
-            for kj, r, x0 in zip(self.k, self.rho, self.x0, strict=True)
+            for kj, r, x0 in zip(self._theta_weights(), self.rho, self.x0, strict=True)
         )
 
     def v_mp(self, x: Any) -> Any:
@@ -128,7 +141,7 @@ class DeterminantMode:
 
     def theta(self, x: np.ndarray) -> np.ndarray:
         """``Psi(x) = thetabar(x)`` (rad), double precision."""
-        return self._eval(x, self.k)
+        return self._eval(x, self._theta_weights())
 
     def v(self, x: np.ndarray) -> np.ndarray:
         """``Z(x) = vbar(x)`` (m), double precision (Eq. 8)."""
@@ -151,22 +164,28 @@ def _null_vector(A: Any) -> tuple[list[Any], Any]:
     smallest singular value is ``10^-digits`` or less and the next one is of order 1, so
     each step gains the whole working precision.  ``|A k|`` (unit ``k``) bounds the smallest
     singular value from above, which is what criterion 1 needs.  A matrix singular to the
-    last bit (two equal columns) falls back to the SVD.
+    last bit (two equal columns), or one where the iteration leaves a residual above half
+    the working precision (the small matrices of degenerate sections, whose null vectors
+    can be orthogonal to the starting vector), falls back to the SVD.
     """
     k = mpmath.matrix([mpmath.mpc(1)] * A.rows)
     try:
         for _ in range(2):
             k = mpmath.lu_solve(A, k)
             k = k / mpmath.norm(k)
+        residual = mpmath.norm(A * k)
+        if residual < mpmath.mpf(10) ** (-(mpmath.mp.dps // 2)):
+            return [k[i] for i in range(A.rows)], residual
     except (TypeError, ZeroDivisionError):
-        # Exactly singular to the last bit (mpmath's LU finds no pivot): the SVD's last
-        # right singular vector instead.
-        _, S, V = mpmath.svd_c(A)
-        return [mpmath.conj(V[V.rows - 1, j]) for j in range(A.cols)], S[len(S) - 1]
-    return [k[i] for i in range(A.rows)], mpmath.norm(A * k)
+        pass  # exactly singular to the last bit: mpmath's LU finds no pivot
+    # the SVD's last right singular vector
+    _, S, V = mpmath.svd_c(A)
+    return [mpmath.conj(V[V.rows - 1, j]) for j in range(A.cols)], S[len(S) - 1]
 
 
-def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) -> DeterminantMode:
+def null_mode(
+    omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None, problem: Problem = PAPER
+) -> DeterminantMode:
     """Return the mode of the null vector of the matrix at ``omega`` (mpmath; :func:`_null_vector`).
 
     Parameters
@@ -178,11 +197,13 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
     rho
         The characteristic roots to use (default: :func:`ftvib.free.determinant.matrix.characteristic_roots`);
         given explicitly only to exercise the acceptance test on degenerate input.
+    problem
+        The problem (:mod:`ftvib.free.determinant.problems`; default the paper's).
     """
     if rho is None:
-        rho = characteristic_roots(omega, B)
+        rho = characteristic_roots(omega, B, problem)
     rho = tuple(rho)
-    A, scale = equilibrate(boundary_matrix(omega, B, rho))
+    A, scale = equilibrate(boundary_matrix(omega, B, rho, problem))
     kprime, sigma_min = _null_vector(A)
     k = [kp / s for kp, s in zip(kprime, scale, strict=True)]
     span = B[0]
@@ -202,8 +223,11 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
         factor = mpmath.conj(peak) / abs(peak) ** 2
         imag_ratio = max(abs(mpmath.im(v * factor)) for v in vals)
     k_scaled = tuple(kj * factor for kj in k)
-    col = kernel("bc_column", "mpmath")
-    bv = tuple(col(r, omega, B)[2] for r in rho)
+    col = kernel(problem.column, "mpmath")
+    entries = [col(r, omega, B) for r in rho]
+    bv = tuple(e[problem.v_entry] for e in entries)
+    t = problem.theta_entry
+    bt = None if t is None else tuple(e[t] for e in entries)
     return DeterminantMode(
         omega=omega,
         span=span,
@@ -215,6 +239,7 @@ def null_mode(omega: Any, B: Sequence[Any], rho: Sequence[Any] | None = None) ->
         shape_ratio=shape_ratio,
         imag_ratio=imag_ratio,
         dps=mpmath.mp.dps,
+        bt=bt,
     )
 
 

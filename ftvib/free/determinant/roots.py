@@ -57,8 +57,9 @@ import numpy as np
 
 from ftvib.codegen import kernel
 from ftvib.free.closed_form import ENVELOPE_HIGH, ENVELOPE_LOW, in_envelope, natural_groups
-from ftvib.free.determinant.matrix import check_beam, normalised_determinant
+from ftvib.free.determinant.matrix import normalised_determinant
 from ftvib.free.determinant.modes import accept, null_mode
+from ftvib.free.determinant.problems import PAPER, Problem, problems_for
 from ftvib.free.sine_modes import beam_args, mp_beam
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
@@ -104,18 +105,23 @@ class UnresolvedError(InputError):
 # ------------------------------------------------------------------ double-precision scan
 
 
-def _s_roots_np(omega: np.ndarray, args: tuple[float, ...]) -> np.ndarray:
-    """Sorted, snapped roots ``s`` of Eq. (11) for each omega: shape (N, 4) complex."""
+def _s_roots_np(omega: np.ndarray, args: tuple[float, ...], problem: Problem = PAPER) -> np.ndarray:
+    """Sorted, snapped roots ``s`` of Eq. (11) for each omega: shape (N, 4) complex.
+
+    (Shape ``(N, problem.size)`` for a reduced problem.)
+    """
     c = [
         np.broadcast_to(np.asarray(ci, dtype=float), omega.shape)
-        for ci in kernel("charpoly")(omega, [np.float64(x) for x in args])
+        for ci in kernel(problem.charpoly)(omega, [np.float64(x) for x in args])
     ]
     a = [ci / c[0] for ci in c]
     if not all(np.all(np.isfinite(ai)) for ai in a):
         raise UnresolvedError("the coefficients of Eq. (10) overflow")
-    comp = np.zeros(omega.shape + (4, 4))
+    size = problem.size
+    comp = np.zeros(omega.shape + (size, size))
     comp[:, 0, :] = -np.stack(a[1:], axis=-1)
-    comp[:, 1, 0] = comp[:, 2, 1] = comp[:, 3, 2] = 1.0
+    for i in range(1, size):
+        comp[:, i, i - 1] = 1.0
     s = np.linalg.eigvals(comp).astype(complex)
     real = np.abs(s.imag) <= 1e-9 * np.abs(s)
     s = np.where(real, s.real + 0j, s)
@@ -123,18 +129,23 @@ def _s_roots_np(omega: np.ndarray, args: tuple[float, ...]) -> np.ndarray:
     return np.take_along_axis(s, order, axis=-1)
 
 
-def _scan_values(omega: np.ndarray, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+def _scan_values(
+    omega: np.ndarray, args: tuple[float, ...], problem: Problem = PAPER
+) -> tuple[np.ndarray, np.ndarray]:
     """Normalised determinant (N,) and phases ``k_j l / pi`` (N, 4) on a grid (numpy)."""
     # Both bases are evaluated and one is picked per column: the other one may overflow
     # (exp(rho l) for Re rho > 0), which is harmless, so floating-point warnings are off.
     with np.errstate(all="ignore"):
-        s = _s_roots_np(omega, args)
+        s = _s_roots_np(omega, args, problem)
+        size = 2 * problem.size
         root = np.sqrt(s)
-        rho = np.stack([-root, root], axis=-1).reshape(omega.shape + (8,))
-        entries = kernel("bc_column")(rho, omega[:, None], [np.float64(x) for x in args])
-        full = np.stack([np.broadcast_to(np.asarray(e, dtype=complex), rho.shape) for e in entries])
+        rho = np.stack([-root, root], axis=-1).reshape(omega.shape + (size,))
+        entries = kernel(problem.column)(rho, omega[:, None], [np.float64(x) for x in args])
+        full = np.stack(
+            [np.broadcast_to(np.asarray(e, dtype=complex), rho.shape) for e in entries[: 2 * size]]
+        )
         right = rho.real > 0
-        M = np.where(right[None], full[8:], full[:8])  # (8 rows, N, 8 cols)
+        M = np.where(right[None], full[size:], full[:size])  # (rows, N, cols)
         M = np.moveaxis(M, 0, 1)  # (N, rows, cols)
         if not np.all(np.isfinite(M)):
             raise UnresolvedError("boundary-condition entries overflow")
@@ -148,13 +159,15 @@ def _scan_values(omega: np.ndarray, args: tuple[float, ...]) -> tuple[np.ndarray
     return det.real, phase
 
 
-def phase_count(omega: float, args: tuple[float, ...]) -> int:
+def phase_count(omega: float, args: tuple[float, ...], problem: Problem = PAPER) -> int:
     """Return the number of integers passed by the ``k_j l / pi`` up to ``omega`` (zeros of the sines)."""
-    _, phase = _scan_values(np.array([float(omega)]), args)
+    _, phase = _scan_values(np.array([float(omega)]), args, problem)
     return int(np.sum(np.floor(phase[0])))
 
 
-def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+def scan_grid(
+    omega_max: float, args: tuple[float, ...], problem: Problem = PAPER
+) -> tuple[np.ndarray, np.ndarray]:
     """Return a grid on ``(0, omega_max]`` with phase steps below :data:`MAX_PHASE_STEP`.
 
     Returns
@@ -165,7 +178,7 @@ def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np
     n = 64
     omega = omega_max * (np.arange(1, n + 1) / n) ** 2  # uniform in sqrt(omega)
     for _ in range(40):
-        det, phase = _scan_values(omega, args)
+        det, phase = _scan_values(omega, args, problem)
         step = np.max(np.abs(np.diff(phase, axis=0)), axis=1)
         bad = np.nonzero(step > MAX_PHASE_STEP)[0]
         if bad.size == 0:
@@ -177,7 +190,7 @@ def scan_grid(omega_max: float, args: tuple[float, ...]) -> tuple[np.ndarray, np
 
 
 def candidate_brackets(
-    omega: np.ndarray, det: np.ndarray, args: tuple[float, ...]
+    omega: np.ndarray, det: np.ndarray, args: tuple[float, ...], problem: Problem = PAPER
 ) -> list[tuple[float, float]]:
     """Return the intervals with a sign change of the determinant.
 
@@ -195,21 +208,23 @@ def candidate_brackets(
             and logd[i] < logd[i + 1]
             and sign[i - 1] == sign[i] == sign[i + 1]
         ):
-            brackets += _subdivide(float(omega[i - 1]), float(omega[i + 1]), args, depth=3)
+            brackets += _subdivide(
+                float(omega[i - 1]), float(omega[i + 1]), args, depth=3, problem=problem
+            )
     return sorted(set(brackets))
 
 
 def _subdivide(
-    a: float, b: float, args: tuple[float, ...], depth: int
+    a: float, b: float, args: tuple[float, ...], depth: int, problem: Problem = PAPER
 ) -> list[tuple[float, float]]:
     w = np.linspace(a, b, 33)
-    d, _ = _scan_values(w, args)
+    d, _ = _scan_values(w, args, problem)
     sign = np.sign(d)
     found = [(float(w[i]), float(w[i + 1])) for i in np.nonzero(sign[:-1] * sign[1:] < 0)[0]]
     if found or depth == 0:
         return found
     j = int(np.argmin(np.abs(d[1:-1]))) + 1
-    return _subdivide(float(w[j - 1]), float(w[j + 1]), args, depth - 1)
+    return _subdivide(float(w[j - 1]), float(w[j + 1]), args, depth - 1, problem)
 
 
 # ------------------------------------------------------------------ roots
@@ -231,9 +246,11 @@ class DeterminantRoot:
     digits: int
 
 
-def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> float:
+def _refine_double(
+    bracket: tuple[float, float], args: tuple[float, ...], problem: Problem = PAPER
+) -> float:
     """Illinois (modified regula falsi) on the double-precision determinant, ~1e-15 relative."""
-    f = lambda w: float(_scan_values(np.array([w]), args)[0][0])  # noqa: E731
+    f = lambda w: float(_scan_values(np.array([w]), args, problem)[0][0])  # noqa: E731
     x0, x1 = bracket
     f0, f1 = f(x0), f(x1)
     for _ in range(100):
@@ -276,7 +293,11 @@ def _secant(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any)
 
 
 def refine(
-    bracket: tuple[float, float], args: tuple[float, ...], B: Sequence[Any], digits: int
+    bracket: tuple[float, float],
+    args: tuple[float, ...],
+    B: Sequence[Any],
+    digits: int,
+    problem: Problem = PAPER,
 ) -> DeterminantRoot:
     """Refine a sign-change bracket and certify the root to ``digits`` significant digits.
 
@@ -286,8 +307,8 @@ def refine(
     bracket of ``omega 10^-(digits + GUARD_DIGITS / 2)``; certified when
     :func:`normalised_determinant` changes sign across ``omega (1 -+ 10^-(digits + 1))``.
     """
-    f = lambda w: normalised_determinant(w, B)  # noqa: E731
-    w0 = mpmath.mpf(_refine_double(bracket, args))
+    f = lambda w: normalised_determinant(w, B, problem)  # noqa: E731
+    w0 = mpmath.mpf(_refine_double(bracket, args, problem))
     a, b = w0 * (1 - mpmath.mpf("1e-11")), w0 * (1 + mpmath.mpf("1e-11"))
     fa, fb = (f(a), f(b)) if bracket[0] <= a and b <= bracket[1] else (1, 1)
     if fa * fb > 0:
@@ -305,9 +326,11 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
     """Return the ``count`` lowest accepted coupled frequencies from the determinant.
 
     Returns the accepted modes (:class:`ftvib.free.determinant.modes.DeterminantMode`), lowest first,
-    computed at ``digits + GUARD_DIGITS`` decimal digits.
+    computed at ``digits + GUARD_DIGITS`` decimal digits.  A degenerate section (``zM``,
+    ``CM`` or ``Jd`` zero) is solved by its reduced problems
+    (:mod:`ftvib.free.determinant.problems`), each scanned and checked for completeness on
+    its own, and their roots merged; for ``zM = 0`` the lateral and torsional ones.
     """
-    check_beam(beam)
     check_int(digits, "digits", 1, MAX_DIGITS)
     check_int(count, "count", 1, MAX_COUNT)
     args = beam_args(beam)
@@ -317,16 +340,28 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
             f"a dimensionless group of the beam (G/E, J/l^4, CM/l^6, zM/l, ThetaM/(m l^2)) "
             f"is outside [{ENVELOPE_LOW:g}, {ENVELOPE_HIGH:g}]"
         )
+    modes: list[Any] = []
+    for problem in problems_for(beam):
+        modes += _find_roots(problem, beam, args, count, digits)
+    if len(modes) > count:
+        modes.sort(key=lambda mode: mode.omega)
+    return modes[:count]
+
+
+def _find_roots(
+    problem: Problem, beam: Beam, args: tuple[float, ...], count: int, digits: int
+) -> list[Any]:
+    """Return the ``count`` lowest accepted roots of one problem (:func:`find_roots`)."""
     omega_max = 1.0
     # The scan's top: the first power of two where the sine factors have passed count + 1
     # zeros (going down first if 1 rad/s is already far above them).
-    while omega_max > 1e-300 and phase_count(omega_max / 2.0, args) >= count + 1:
+    while omega_max > 1e-300 and phase_count(omega_max / 2.0, args, problem) >= count + 1:
         omega_max /= 2.0
-    while phase_count(omega_max, args) < count + 1:
+    while phase_count(omega_max, args, problem) < count + 1:
         omega_max *= 2.0
         if not np.isfinite(omega_max):
             raise UnresolvedError("no characteristic root oscillates below 1e308 rad/s")
-    s = np.abs(_s_roots_np(np.array([omega_max]), args)[0])
+    s = np.abs(_s_roots_np(np.array([omega_max]), args, problem)[0])
     if not s.min() * MAX_ROOT_RATIO >= s.max():
         raise UnresolvedError(
             f"the roots s of Eq. (11) span {s.max() / s.min():.1e}, more than the "
@@ -335,20 +370,20 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
     with mpmath.workdps(digits + GUARD_DIGITS):
         B = mp_beam(beam)
         for _ in range(MAX_DOUBLINGS + 1):
-            grid, det = scan_grid(omega_max, args)
+            grid, det = scan_grid(omega_max, args, problem)
             modes: list[Any] = []
-            for bracket in candidate_brackets(grid, det, args):
+            for bracket in candidate_brackets(grid, det, args, problem):
                 try:
-                    root = refine(bracket, args, B, digits)
+                    root = refine(bracket, args, B, digits, problem)
                 except RuntimeError:
                     continue  # no certified root in it; completeness is checked below
-                mode = null_mode(root.omega, B)
+                mode = null_mode(root.omega, B, problem=problem)
                 if accept(mode):
                     modes.append(mode)
                 if len(modes) == count:
                     # Completeness: one root per sign-change bracket, so exactly ``count``
                     # zeros of the sine factors lie below the end of this bracket.
-                    expected = phase_count(bracket[1], args)
+                    expected = phase_count(bracket[1], args, problem)
                     if expected != count:
                         raise UnresolvedError(
                             f"the scan up to {bracket[1]:.6g} rad/s accepted {count} "

@@ -1,0 +1,50 @@
+"""Which reduced problems a degenerate section has: the table shared by derivation and solvers.
+
+Plain data (no SymPy), so that the determinant route (:mod:`ftvib.free.determinant.problems`)
+reads the same table as the derivation (:mod:`ftvib.derivation.degenerate`, which derives
+each problem and checks the table: the orders add up to that of the lateral-torsional
+system, and a zero ``Jd`` lowers nothing).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from types import MappingProxyType
+
+#: Reduced problem name -> (parameters set to zero, Beam field names; its unknown).
+#: ``coupled`` problems are in ``thetabar`` with ``vbar`` from Eq. (8); ``lateral`` in
+#: ``vbar`` alone, ``torsion`` in ``thetabar`` alone.
+REDUCED: Mapping[str, tuple[frozenset[str], str]] = MappingProxyType(
+    {
+        "CM0": (frozenset({"CM"}), "coupled"),
+        "zM0_lateral": (frozenset({"zM"}), "lateral"),
+        "zM0_torsion": (frozenset({"zM"}), "torsion"),
+        "zM0_CM0_torsion": (frozenset({"zM", "CM"}), "torsion"),
+    }
+)
+
+#: Admissible zero sets -> the problems that solve them; ``paper`` is the Eq. (9)-(13)
+#: problem.  A zero ``Jd`` lowers no order: its problems are those without it, evaluated at
+#: ``Jd = 0``.
+CASES: Mapping[frozenset[str], tuple[str, ...]] = MappingProxyType(
+    {
+        frozenset(): ("paper",),
+        frozenset({"Jd"}): ("paper",),
+        frozenset({"CM"}): ("CM0",),
+        frozenset({"zM"}): ("zM0_lateral", "zM0_torsion"),
+        frozenset({"zM", "Jd"}): ("zM0_lateral", "zM0_torsion"),
+        frozenset({"zM", "CM"}): ("zM0_lateral", "zM0_CM0_torsion"),
+    }
+)
+
+#: The section parameters that may be zero (Beam field names).
+ZERO_FIELDS = ("CM", "Jd", "zM")
+
+
+def admissible(zero: frozenset[str]) -> bool:
+    """Whether a section with the parameters ``zero`` (Beam field names) set to 0 vibrates.
+
+    ``CM = Jd = 0`` leaves the rotation about the shear centre without stiffness
+    (:mod:`ftvib.derivation.degenerate`): not admissible.
+    """
+    return not {"CM", "Jd"} <= zero
