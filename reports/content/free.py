@@ -18,6 +18,7 @@ import numpy as np
 
 from ftvib.free import frequencies
 from ftvib.free.determinant.modes import energy_branch
+from ftvib.free.determinant.problems import PAPER, problems_for
 from ftvib.free.determinant.roots import find_roots
 from ftvib.free.orthogonality import orthogonality_matrix
 from ftvib.reports.content.base import ReportData, Section, agreeing_digits, sci
@@ -47,7 +48,9 @@ def coupled_results(data: ReportData) -> dict[str, Any]:
         "closed": data.step(f"coupled frequencies, closed form ({DIGITS} digits)", closed),
         "determinant": None,
     }
-    if data.beam.zM != 0.0:
+    # The section's text is about the paper's 8x8 determinant: a degenerate section (zM, CM or
+    # Jd zero, reduced problems of other sizes) shows the closed form only.
+    if problems_for(data.beam) == (PAPER,):
         out["determinant"] = data.step(
             f"coupled frequencies, 8x8 determinant roots ({DIGITS} digits)", determinant
         )

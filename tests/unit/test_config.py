@@ -160,7 +160,9 @@ BAD_DOCUMENTS = [
     ("zero-span", beam_toml(span='"0 m"'), "beam.span", ["positive"]),
     ("negative-span", beam_toml(span='"-50 m"'), "beam.span", ["positive"]),
     ("negative-E", beam_toml(E='"-2.1e10 kp/m^2"'), "beam.E", ["positive"]),
-    ("zero-Jd", beam_toml(Jd='"0 m^4"'), "beam.Jd", ["positive"]),
+    ("negative-Jd", beam_toml(Jd='"-6e-5 m^4"'), "beam.Jd", ["not be negative"]),
+    # Jd = 0 alone is a degenerate section (tests/validation/test_degenerate_sections.py)
+    ("torsionless", beam_toml(Jd='"0 m^4"', CM='"0 m^6"'), "beam.Jd", ["torsional stiffness"]),
     ("zero-mass", beam_toml(m='"0 kg/m"'), "beam.m", ["positive"]),
     ("negative-ThetaM", beam_toml(ThetaM='"-1 kp*s^2"'), "beam.ThetaM", ["positive"]),
     ("long-value", beam_toml(Jy='"' + "1" * 5000 + ' m^4"'), "beam.Jy", ["too long"]),
