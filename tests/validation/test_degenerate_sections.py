@@ -318,3 +318,24 @@ def test_zM_limit_is_second_order() -> None:
             assert 0 < d1 < 1e-6
             assert abs(d2 / d1 - 4) < 1e-3  # O(zM^2): the fourth-order term is d1 smaller
             assert _rel(m.omega, a.omega) < mpmath.mpf("1e-24")
+
+
+@pytest.mark.parametrize("section", ["CM=0", "Jd=0", "zM=CM=0"])
+def test_finite_elements_agree(section: str) -> None:
+    """The independent Hermite-element check (energies only, no Eq. 8) on the same sections."""
+    import numpy as np
+    import scipy.linalg
+
+    from ftvib.checks.beam_fe import fem_matrices
+
+    changes = {name: 0.0 for name in SECTIONS[section]}
+    beam = load_config(None).beam.with_(**changes)
+    K, M, _, _ = fem_matrices(beam, 40)
+    fe = np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
+    exact = sorted(
+        [c.omega for c in coupled_frequencies(beam, 4)]
+        + [float(np.sqrt(beam.E * beam.Jy / beam.m) * (n * np.pi / beam.span) ** 2) for n in (1, 2)]
+    )
+    # Hermite cubics, 40 elements: the discretisation error of these low modes is below 1e-6
+    # (measured); 1e-5 leaves a margin and still fails for a missing or shifted mode.
+    np.testing.assert_allclose(np.sort(fe)[: len(exact)][:4], exact[:4], rtol=1e-5)
