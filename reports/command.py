@@ -137,6 +137,7 @@ def build_report(
     Sections that could not be computed are listed in ``failures`` (if given) and said so
     in the report.
     """
+    from ftvib.audit.freqstudy import check_varied
     from ftvib.input.config import load_config
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, check_out_dir, write_report
@@ -145,6 +146,7 @@ def build_report(
     check_formats(formats)  # fail on a bad --format or --out before the computation
     check_out_dir(out)
     config = load_config(config_path)
+    check_varied(config.beam)  # before the computation: Fig. 3 and the audit vary Jd, CM
     built = build_context(config, say, formats=formats)
     for failure in built.failures:
         say(f"warning: section {failure}")

@@ -22,7 +22,7 @@ from ftvib.audit.context import ClaimContext, PositionModel
 from ftvib.audit.dependencies import INPUTS, Dependencies, dependencies
 from ftvib.audit.explain import ColumnVerdict, column_verdicts
 from ftvib.audit.fits import Fit, fit_columns
-from ftvib.audit.freqstudy import FrequencyStudy
+from ftvib.audit.freqstudy import FrequencyStudy, check_varied
 from ftvib.audit.reconcile import Reconciliation, reconcile
 from ftvib.audit.tablemodel import position_model, response_model
 from ftvib.audit.variants import VariantResult, compute_variants
@@ -247,6 +247,7 @@ def run_audit(
     """
     beam = getattr(config_or_beam, "beam", config_or_beam)
     beam = paper_beam() if beam is None else beam
+    check_varied(beam)
     table = load_table1() if table is None else table
     if model is None:
         model, positions = default_models()

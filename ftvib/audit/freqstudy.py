@@ -27,6 +27,7 @@ import numpy as np
 
 from ftvib.free.parametric import FIG3_PARAMETERS, PAPER_M_RANGE, RANGE_FACTORS, sweep
 from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
 from ftvib.model.units import KP
 
 #: The parameters varied in Sec. 3.1.
@@ -138,6 +139,25 @@ class Variation:
         """+1 if frequency ``i`` increases along the whole range, -1 if it decreases, else 0."""
         d = np.diff(self.omegas[:, i])
         return 1 if np.all(d > 0) else -1 if np.all(d < 0) else 0
+
+
+def check_varied(beam: Beam) -> None:
+    """Refuse a beam whose ``Jd`` or ``CM`` is zero: the study varies them by factors.
+
+    Raises
+    ------
+    InputError
+        Naming the zero field: a degenerate section has no range around its value (the
+        frequency commands accept it; the audit and the report, which vary it, do not).
+    """
+    for name in ("Jd", "CM"):
+        if getattr(beam, name) == 0.0:
+            raise InputError(
+                f"beam.{name}",
+                f"is 0: the audit and the report vary {name} by factors around its value "
+                "(the paper's Fig. 3) and need it positive; the frequency and response "
+                "commands accept this degenerate section",
+            )
 
 
 @dataclass
