@@ -23,6 +23,11 @@ are strictly increasing in ``k``; two positive: each eigenvalue of
 allows at most two positive roots), so rejections should not occur; the test guards
 the numerics and non-physical input.
 
+Degenerate sections.  A section with ``zM``, ``CM`` or ``Jd`` zero is solved by its reduced
+problems (:mod:`ftvib.free.determinant.problems`): the same scan, refinement, acceptance and
+completeness count for each, on its own polynomial in ``s`` and ``2N x 2N`` matrix (fork rows
+of even order only, so the same real normalisation), and the roots of all merged.
+
 Scan.  The double-precision scan (numpy kernels, vectorised over a grid of ``omega``)
 uses a grid on which each ``k_j l / pi`` changes by at most :data:`MAX_PHASE_STEP` between
 neighbours; candidates are the sign changes of :func:`normalised_determinant` and the
