@@ -73,6 +73,14 @@ class DerivedEquations:
     bc_matrix, bc_col_left, bc_col_right : sympy.ImmutableMatrix
         The 8x8 boundary matrix and one column of it in the bases ``exp(rho x)`` and
         ``exp(rho (x - l))``.
+    charpoly_CM0, charpoly_zM0_lateral, charpoly_zM0_torsion, charpoly_zM0_CM0_torsion : tuple of sympy.Expr
+        Degenerate sections (:mod:`~ftvib.derivation.degenerate`): the characteristic
+        polynomial of each reduced problem in ``s = rho^2``, highest power first (``C_M = 0``:
+        a cubic; ``z_M = 0``: lateral and torsional quadratics; ``z_M = C_M = 0``: linear).
+    bc_col_CM0, bc_col_zM0_lateral, bc_col_zM0_torsion, bc_col_zM0_CM0_torsion : sympy.ImmutableMatrix
+        Their boundary-matrix column of one root (fork conditions from the boundary terms)
+        in the bases ``exp(rho x)`` and ``exp(rho (x - l))``, then ``(thetabar, vbar)`` of
+        the solution ``exp(rho x)``.
     omega_k2 : sympy.Expr
         omega_kn^2 of the vertical modes (7), in ``k``.
     K_n, M_n : sympy.ImmutableMatrix
@@ -116,6 +124,14 @@ class DerivedEquations:
     bc_matrix: Matrix
     bc_col_left: Matrix
     bc_col_right: Matrix
+    charpoly_CM0: Exprs
+    bc_col_CM0: Matrix
+    charpoly_zM0_lateral: Exprs
+    bc_col_zM0_lateral: Matrix
+    charpoly_zM0_torsion: Exprs
+    bc_col_zM0_torsion: Matrix
+    charpoly_zM0_CM0_torsion: Exprs
+    bc_col_zM0_CM0_torsion: Matrix
     omega_k2: Expr
     K_n: Matrix
     M_n: Matrix

@@ -30,6 +30,7 @@ from ftvib.derivation import (
     boundary,
     compare_printed,
     damped,
+    degenerate,
     elimination,
     energy,
     forced,
@@ -166,6 +167,24 @@ def _heavy() -> dict[str, object]:
     }
 
 
+def _reduced(problem: str) -> Callable[[], dict[str, object]]:
+    """Build the step of one reduced problem of a degenerate section (fork supports)."""
+
+    def build() -> dict[str, object]:
+        reduced = degenerate.reduced_problem(problem)
+        return {
+            f"charpoly_{problem}": reduced.charpoly,
+            f"bc_col_{problem}": sp.ImmutableMatrix(reduced.columns()),
+        }
+
+    build.__qualname__ = f"_reduced_{problem}"
+    return build
+
+
+#: The reduced problems of the degenerate sections (:mod:`~ftvib.derivation.degenerate`).
+REDUCED = ("CM0", "zM0_lateral", "zM0_torsion", "zM0_CM0_torsion")
+
+
 def latex(obj: object) -> str:
     r"""Return SymPy's LaTeX of a derived object (a tuple: its items joined by ``\\``)."""
     if isinstance(obj, tuple):
@@ -235,6 +254,10 @@ STEPS: tuple[Step, ...] = (
         ("duhamel_heavy", "duhamel_heavy_rate", "duhamel_heavy_free", "duhamel_heavy_free_rate"),
         _heavy,
         ("damped",),
+    ),
+    *(
+        Step(f"reduced_{p}", (f"charpoly_{p}", f"bc_col_{p}"), _reduced(p), ("energy",))
+        for p in REDUCED
     ),
     Step(
         "audit",
