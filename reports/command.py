@@ -138,6 +138,7 @@ def build_report(
     in the report.
     """
     from ftvib.input.config import load_config
+    from ftvib.input.supports import require_paper_supports
     from ftvib.reports.content import build_context
     from ftvib.reports.output import check_formats, check_out_dir, write_report
 
@@ -145,6 +146,7 @@ def build_report(
     check_formats(formats)  # fail on a bad --format or --out before the computation
     check_out_dir(out)
     config = load_config(config_path)
+    require_paper_supports(config.supports, "report")
     built = build_context(config, say, formats=formats)
     for failure in built.failures:
         say(f"warning: section {failure}")

@@ -76,6 +76,8 @@ def _as_text(config: Config) -> str:
         si_text, technical_text = f"{_num(value)} {si}", f"{_num(technical)} {unit}"
         lines.append(f"{key:<7} {si_text:<24} {technical_text:<24} {meaning}{note}")
     lines.append(f"{'CS':<7} {f'{_num(config.beam.CS)} m^6':<24} {'':<24} CM + zM^2 Jz")
+    if config.supports is not None:
+        lines.append(f"supports: {config.supports.describe()}")
     return "\n".join(lines) + "\n"
 
 
@@ -88,7 +90,7 @@ def _num(x: float) -> str:
 
 
 def _as_json(config: Config) -> dict[str, object]:
-    return {
+    out: dict[str, object] = {
         "source": config.source_name,
         "sha256": config.sha256,
         "title": config.title,
@@ -100,3 +102,10 @@ def _as_json(config: Config) -> dict[str, object]:
         },
         "assumed": list(ASSUMED_FIELDS),
     }
+    if config.supports is not None:
+        out["supports"] = {
+            "left": config.supports.left,
+            "right": config.supports.right,
+            "spans_m": list(config.supports.spans),
+        }
+    return out

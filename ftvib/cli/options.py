@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ftvib.input.config import Config, load_config
+from ftvib.input.supports import require_paper_supports
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.validate import check_int
@@ -43,9 +44,13 @@ def load_from_args(args: argparse.Namespace) -> Config:
     Raises
     ------
     ftvib.model.errors.InputError
-        If the file is missing or invalid (the CLI prints one line and exits 2).
+        If the file is missing or invalid (the CLI prints one line and exits 2), or if it has
+        ``[supports]`` other than the paper's, which the commands do not yet solve
+        (:func:`ftvib.input.supports.require_paper_supports`).
     """
-    return load_config(getattr(args, "config", None))
+    config = load_config(getattr(args, "config", None))
+    require_paper_supports(config.supports, str(getattr(args, "command", None) or "this command"))
+    return config
 
 
 def beam_from_args(args: argparse.Namespace) -> Beam:

@@ -17,6 +17,10 @@ An input file has one required table and one optional table::
     [report]
     title = "..."               # optional, at most 200 characters
 
+The optional tables beyond the paper (``[section]``, ``[damping]``, ``[loads]``, ``[vehicle]``,
+``[supports]``) are parsed by their own modules of :mod:`ftvib.input`; with ``spans`` in
+``[supports]`` the span is their total and ``[beam]`` has no ``span`` key.
+
 The unit kind of each key is :data:`ftvib.model.beam.BEAM_FIELDS`; values are converted to SI by
 :func:`ftvib.model.units.parse_quantity` and checked by :class:`ftvib.model.beam.Beam`.  Every problem
 raises :class:`ftvib.model.errors.InputError` naming the field (``beam.Jz``, ``report.title``, or
@@ -30,6 +34,7 @@ import hashlib
 import stat
 import tomllib
 from dataclasses import dataclass
+from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -38,9 +43,11 @@ from ftvib.input.damping import parse_damping
 from ftvib.input.fields import names, quantity, reject_unknown, toml_type
 from ftvib.input.loads import parse_loads
 from ftvib.input.section import parse_section
+from ftvib.input.supports import parse_spans, parse_supports
 from ftvib.input.vehicle import parse_vehicle
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
+from ftvib.model.supports import Supports
 from ftvib.model.units import SI_UNITS, exact_quantity, registry
 
 #: Largest input file accepted, in bytes.
@@ -65,6 +72,7 @@ _TABLES = {
     "damping": "modal damping ratios (optional; default undamped as in the paper)",
     "loads": "axle groups and convoys (optional)",
     "vehicle": "a sprung-mass vehicle (optional)",
+    "supports": "end supports and spans (optional; default one span with fork supports)",
 }
 #: The [beam] keys a [section] table computes (the beam then gives only span, E and G).
 SECTION_FIELDS = ("Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
@@ -85,11 +93,11 @@ class Config:
         The TOML text the beam was read from (for the report's reproducibility appendix).
     source_name : str
         Where the text came from: a file path or :data:`DEFAULT_NAME`.
-    section, damping, loads, vehicle : object or None
+    section, damping, loads, vehicle, supports : object or None
         The optional tables beyond the paper, each parsed by its own module
         (:func:`ftvib.input.section.parse_section`, :func:`ftvib.input.damping.parse_damping`,
         :func:`ftvib.input.loads.parse_loads`, :func:`ftvib.input.vehicle.parse_vehicle`, which returns a
-        :class:`ftvib.vehicle.VehicleInput`).
+        :class:`ftvib.vehicle.VehicleInput`, and :func:`ftvib.input.supports.parse_supports`).
     """
 
     beam: Beam
@@ -104,6 +112,9 @@ class Config:
     loads: Any = None
     #: The ``[vehicle]`` table (:class:`ftvib.vehicle.VehicleInput`), or ``None``.
     vehicle: Any = None
+    #: The ``[supports]`` table (:class:`ftvib.model.supports.Supports`), or ``None`` (the paper's
+    #: single span with fork supports).
+    supports: Supports | None = None
 
     @property
     def sha256(self) -> str:
@@ -207,7 +218,8 @@ def parse_config(text: str, name: str) -> Config:
     computed: dict[str, float] = {}
     if "section" in doc:
         section, computed = parse_section(doc["section"])
-    beam = _parse_beam(doc["beam"], computed)
+    spans = parse_spans(doc["supports"]) if "supports" in doc else None
+    beam = _parse_beam(doc["beam"], computed, spans)
     title = _parse_report(doc.get("report", {}))
     extras: dict[str, Any] = {}
     if "damping" in doc:
@@ -216,16 +228,35 @@ def parse_config(text: str, name: str) -> Config:
         extras["loads"] = parse_loads(doc["loads"])
     if "vehicle" in doc:
         extras["vehicle"] = parse_vehicle(doc["vehicle"])
+    if "supports" in doc:
+        extras["supports"] = parse_supports(doc["supports"], beam.span)
     return Config(
         beam=beam, title=title, source_text=text, source_name=name, section=section, **extras
     )
 
 
-def _parse_beam(table: object, computed: dict[str, float] | None = None) -> Beam:
-    """Parse the ``[beam]`` table; keys in ``computed`` (from ``[section]``) must not be repeated."""
-    computed = computed or {}
+def _parse_beam(
+    table: object,
+    computed: dict[str, float] | None = None,
+    spans: tuple[tuple[float, ...], Fraction] | None = None,
+) -> Beam:
+    """Parse the ``[beam]`` table; keys in ``computed`` (from ``[section]``) must not be repeated.
+
+    With ``spans`` (the lengths and exact total of ``[supports]``'s ``spans``) the span is their
+    total and ``[beam]`` must not give one.
+    """
+    computed = dict(computed or {})
     if not isinstance(table, dict):
         raise InputError("beam", "must be a table: write [beam] followed by key = value lines")
+    exact = {}
+    if spans is not None:
+        if "span" in table:
+            raise InputError(
+                "beam.span",
+                "is given by [supports] spans; remove it from [beam] (or remove spans)",
+            )
+        computed["span"] = float(spans[1])  # correctly rounded total
+        exact["span"] = spans[1]
     twice = [k for k in table if k in computed]
     if twice:
         raise InputError(
@@ -242,7 +273,6 @@ def _parse_beam(table: object, computed: dict[str, float] | None = None) -> Beam
             field, f"missing key{'s' if len(missing) > 1 else ''} {names(missing)}; e.g. {example}"
         )
     values: dict[str, float] = dict(computed)
-    exact = {}
     for key in own:
         values[key] = _parse_value(table[key], key, BEAM_FIELDS[key][0])
         exact[key] = exact_quantity(table[key], BEAM_FIELDS[key][0], f"beam.{key}")
