@@ -91,7 +91,8 @@ class FemResult:
     dt: float
 
 
-def _properties(beam: Beam) -> dict[str, float]:
+def fe_properties(beam: Beam) -> dict[str, float]:
+    """Return the rigidities and inertias as the keywords of ``element_matrices``."""
     return {
         "EJy": beam.E * beam.Jy,
         "EJz": beam.E * beam.Jz,
@@ -144,7 +145,7 @@ def fem_matrices(
         ``v``, ``theta``).
     """
     n = _check_int(n_elements, "n_elements", 2)
-    K, M = assemble(beam.span, n, **_properties(beam))
+    K, M = assemble(beam.span, n, **fe_properties(beam))
     fixed = constrained_dofs(n)
     free = np.setdiff1d(np.arange(K.shape[0]), fixed)
     dof_index = -np.ones(K.shape[0], dtype=int)

@@ -29,10 +29,18 @@ Node ``i`` (at ``x = i * span / n_elements``, ``i = 0 .. n_elements``) owns the 
 dofs ``6*i + c`` with component ``c`` in :data:`COMPONENTS`:
 ``0: w, 1: w', 2: v, 3: v', 4: theta, 5: theta'``.
 
+Other supports (:func:`support_dofs`) fix other dofs of the end nodes: a clamped end also
+``w' = v' = theta' = 0`` (``theta'`` is the warping), a fork with warping restrained
+``theta' = 0``, a free end none; the natural conditions of the variational problem (zero shear
+force, bending moment, torque and bimoment where nothing is fixed) follow by themselves.  A
+continuous beam is a mesh with a node on each intermediate fork (:func:`assemble_elements`).
+
 Nothing here uses a modal or sine-series solution.
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -169,12 +177,30 @@ def assemble(span: float, n_elements: int, **properties: float) -> tuple[np.ndar
         Dense ``6 (n_elements + 1)`` square matrices in the global order of the module
         docstring.
     """
-    h = span / n_elements
-    Ke, Me = element_matrices(h, **properties)
-    n_dof = DOFS_PER_NODE * (n_elements + 1)
+    return assemble_elements((span / n_elements,) * n_elements, **properties)
+
+
+def assemble_elements(
+    lengths: Sequence[float], **properties: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Assemble the full (unconstrained) matrices of a mesh of elements of the given lengths.
+
+    Node ``i`` sits at ``sum(lengths[:i])``; the dof order is that of the module docstring.
+    Element matrices are computed once per distinct length.
+
+    Returns
+    -------
+    (K, M) : tuple of numpy.ndarray
+        Dense ``6 (len(lengths) + 1)`` square matrices.
+    """
+    n_dof = DOFS_PER_NODE * (len(lengths) + 1)
     K = np.zeros((n_dof, n_dof))
     M = np.zeros((n_dof, n_dof))
-    for e in range(n_elements):
+    blocks: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+    for e, h in enumerate(lengths):
+        if h not in blocks:
+            blocks[h] = element_matrices(h, **properties)
+        Ke, Me = blocks[h]
         sl = slice(DOFS_PER_NODE * e, DOFS_PER_NODE * (e + 2))
         K[sl, sl] += Ke
         M[sl, sl] += Me
@@ -192,6 +218,35 @@ def constrained_dofs(n_elements: int) -> np.ndarray:
     return np.array(
         sorted(DOFS_PER_NODE * node + c for node in ends for c in FIELD_OFFSET.values())
     )
+
+
+def support_dofs(
+    n_nodes: int, left: Sequence[str], right: Sequence[str], piers: Sequence[int] = ()
+) -> np.ndarray:
+    """Return the constrained global dofs of a mesh with given end conditions and intermediate forks.
+
+    Parameters
+    ----------
+    n_nodes : int
+        Number of nodes of the mesh.
+    left, right : sequence of str
+        The components of :data:`COMPONENTS` fixed at the first and the last node
+        (:data:`ftvib.model.supports.FIXED` of the support kind: ``("w", "v", "theta")`` for a
+        fork, all six for a clamped end, none for a free end).
+    piers : sequence of int
+        Nodes of intermediate forks: ``w = v = theta = 0`` there, the slopes and the warping
+        ``theta'`` continuous because they are one dof shared by both elements.
+
+    Returns
+    -------
+    numpy.ndarray
+        The constrained dofs, ascending.
+    """
+    index = {c: i for i, c in enumerate(COMPONENTS)}
+    dofs = {index[c] for c in left}
+    dofs |= {DOFS_PER_NODE * (n_nodes - 1) + index[c] for c in right}
+    dofs |= {DOFS_PER_NODE * node + c for node in piers for c in FIELD_OFFSET.values()}
+    return np.array(sorted(dofs), dtype=int)
 
 
 def interpolation_rows(span: float, n_elements: int, x: np.ndarray, field: str) -> np.ndarray:

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from ftvib import MovingLoad, paper_beam
+from ftvib.checks import fe_assembly
 from ftvib.checks.beam_fe import FemResult, fem_extremes, fem_matrices, fem_response, fem_static
 from ftvib.checks.fe_assembly import (
     bending_stiffness,
@@ -157,3 +158,19 @@ def test_static_rejects_positions_outside_span() -> None:
     with pytest.raises(InputError) as info:
         fem_static(paper_beam(), 1.0, 0.0, -1.0, 25.0)
     assert info.value.field == "x_load"
+
+
+def test_uniform_mesh_of_lengths_is_the_uniform_assembly() -> None:
+    """:func:`assemble` is :func:`assemble_elements` with equal lengths, bit for bit."""
+    props = dict(EJy=2.0, EJz=3.0, ECM=5.0, GJd=0.7, zM=0.3, m=11.0, ThetaM=13.0)
+    K, M = fe_assembly.assemble(7.0, 5, **props)
+    K2, M2 = fe_assembly.assemble_elements((7.0 / 5,) * 5, **props)
+    assert np.array_equal(K, K2) and np.array_equal(M, M2)
+
+
+def test_support_dofs_of_each_kind() -> None:
+    """Fork: w, v, theta; clamped: all six; a pier: the three values, slopes kept free."""
+    fork, clamped = ("w", "v", "theta"), fe_assembly.COMPONENTS
+    assert list(fe_assembly.support_dofs(3, fork, fork)) == list(fe_assembly.constrained_dofs(2))
+    assert list(fe_assembly.support_dofs(3, clamped, ())) == [0, 1, 2, 3, 4, 5]
+    assert list(fe_assembly.support_dofs(4, (), ("dtheta",), piers=(1,))) == [6, 8, 10, 23]
