@@ -30,6 +30,10 @@ kernel                  arguments                             returns (paper equ
 ``duhamel_heavy_free_rate`` ``Omega, omega, zeta, t, t_e``    dI_zeta/dt after the load left, any zeta > 0
 ``amp_vertical``        ``omega, P, beam``                    2 P / (m l omega), Eq. (19a)
 ``amp_coupled``         ``omega, r, P, e, beam``              e P / (omega M_n), Eq. (19b)
+``member_state``        ``omega, beam``                       the 144 entries (row-major) of the state matrix A(omega)
+                                                              of a member, y' = A y (derivation.member)
+``member_ends``         ``beam``                              the 72 + 72 entries (row-major) of the end displacements D
+                                                              and conjugate end forces F over the state (boundary terms)
 ======================  ====================================  ====================================
 """
 
@@ -168,6 +172,16 @@ def _amp_coupled(d: DerivedEquations) -> tuple:
     return (omega, r, P, e), [d.amp_coupled]
 
 
+def _member_state(d: DerivedEquations) -> tuple:
+    from ftvib.derivation.symbols import omega
+
+    return (omega,), list(d.member_A)
+
+
+def _member_ends(d: DerivedEquations) -> tuple:
+    return (), [*d.member_D, *d.member_F]
+
+
 SPECS: dict[str, KernelSpec] = {
     s.name: s
     for s in (
@@ -292,6 +306,21 @@ SPECS: dict[str, KernelSpec] = {
             lambda d: d.duhamel_heavy_free_rate,
             damped=True,
             free=True,
+        ),
+        # -- any supports and spans: the member's state-space form and end relations --
+        KernelSpec(
+            "member_state",
+            ("omega", "beam"),
+            "the 144 entries (row-major) of the state matrix A(omega) of y' = A y, "
+            "y = (w, dw, d2w, d3w, v, ..., d3theta) (derivation.member)",
+            _member_state,
+        ),
+        KernelSpec(
+            "member_ends",
+            ("beam",),
+            "the 72 entries of D (end displacements w, w', v, v', theta, theta') then the 72 of F "
+            "(their conjugate end forces) over the state, row-major (boundary terms of the energy)",
+            _member_ends,
         ),
     )
 }

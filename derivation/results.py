@@ -32,6 +32,7 @@ from ftvib.derivation import (
     energy,
     exprjson,
     forced,
+    member,
     modal,
     motion,
     overdamped,
@@ -80,6 +81,9 @@ def _builders() -> dict[str, Callable[[], object]]:
         "duhamel_heavy_rate": lambda: overdamped.heavy_forced()[1],
         "duhamel_heavy_free": lambda: overdamped.heavy_free()[0],
         "duhamel_heavy_free_rate": lambda: overdamped.heavy_free()[1],
+        "member_A": member.state_matrix,
+        "member_D": lambda: member.end_matrices()[0],
+        "member_F": lambda: member.end_matrices()[1],
     }
 
 
@@ -139,6 +143,10 @@ class DerivedEquations:
         Damped free vibration after the load left, and its rate.
     duhamel_heavy, duhamel_heavy_rate, duhamel_heavy_free, duhamel_heavy_free_rate : sympy.Expr
         The same for any ``zeta > 0`` (critical and overdamped included).
+    member_A, member_D, member_F : sympy.ImmutableMatrix
+        A member in harmonic free vibration (:mod:`~ftvib.derivation.member`): the 12 x 12
+        state matrix ``A(omega)`` of ``y' = A y``, and the 6 x 12 end displacements ``D`` and
+        conjugate end forces ``F`` (boundary terms of the energy) over the state.
     """
 
     U: Expr
@@ -181,6 +189,9 @@ class DerivedEquations:
     duhamel_heavy_rate: Expr
     duhamel_heavy_free: Expr
     duhamel_heavy_free_rate: Expr
+    member_A: Matrix
+    member_D: Matrix
+    member_F: Matrix
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of

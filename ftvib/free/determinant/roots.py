@@ -252,7 +252,7 @@ def _refine_double(bracket: tuple[float, float], args: tuple[float, ...]) -> flo
     return x1
 
 
-def _secant(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any) -> Any:
+def illinois(f: Callable[[Any], Any], a: Any, fa: Any, b: Any, fb: Any, tol: Any) -> Any:
     """Run the Illinois iteration on ``[a, b]`` with ``f(a) f(b) < 0`` (mpmath).
 
     Regula falsi with the retained end's value halved, until the bracket is narrower than
@@ -280,7 +280,7 @@ def refine(
 ) -> DeterminantRoot:
     """Refine a sign-change bracket and certify the root to ``digits`` significant digits.
 
-    Illinois in double precision, then Illinois in mpmath (:func:`_secant`, superlinear:
+    Illinois in double precision, then Illinois in mpmath (:func:`illinois`, superlinear:
     three or four steps from 11 to the working precision's digits) on
     ``omega0 (1 -+ 1e-11)`` if the sign changes there, else on the whole bracket, to a
     bracket of ``omega 10^-(digits + GUARD_DIGITS / 2)``; certified when
@@ -294,7 +294,7 @@ def refine(
         a, b = mpmath.mpf(bracket[0]), mpmath.mpf(bracket[1])
         fa, fb = f(a), f(b)
     tol = w0 * mpmath.mpf(10) ** (-(digits + GUARD_DIGITS // 2))
-    root = _secant(f, a, fa, b, fb, tol)
+    root = illinois(f, a, fa, b, fb, tol)
     delta = abs(root) * mpmath.mpf(10) ** (-(digits + 1))
     if not (min(a, b) <= root <= max(a, b)) or f(root - delta) * f(root + delta) > 0:
         raise RuntimeError(f"determinant root near {mpmath.nstr(root, 15)} rad/s not certified")
