@@ -14,7 +14,12 @@ significant digits computed in mpmath.
                   "lateral_per_rotation": <m/rad>}, ...],
      "digits_true": <int>}
 
-with ``count`` entries in each list; ``lateral_per_rotation`` is ``null`` for a pure
+with ``count`` entries in each list.  With ``[supports]`` other than the paper's (no sine
+modes) the frequencies are the exact ones of :mod:`ftvib.free.supports`, certified by the
+Wittrick-Williams count (``--method exact``, the default then); ``n``, ``branch`` and
+``lateral_per_rotation`` are ``null``, each vertical entry also has ``rank`` and
+``omega_digits``, and ``"supports"`` describes the supports.  ``--method closed-form`` or
+``determinant`` with such supports exits 2 (they need sine modes on one fork-supported span); ``lateral_per_rotation`` is ``null`` for a pure
 lateral mode of a beam with ``zM = 0`` (no rotation).  ``digits_true`` says how many of
 the ``omega_digits`` are true to the input as written: all ``D`` when every beam value
 has its exact decimal input (:attr:`ftvib.model.beam.Beam.exact`; the mpmath routes compute
@@ -31,9 +36,9 @@ from typing import Any
 
 from ftvib.cli import cost
 from ftvib.cli.options import (
-    beam_from_args,
     finish_parser,
     integer,
+    load_from_args,
     print_json,
 )
 from ftvib.model.errors import InputError
@@ -42,6 +47,8 @@ from ftvib.model.errors import InputError
 DEFAULT_COUNT = 10
 DEFAULT_DIGITS = 30
 DEFAULT_METHOD = "closed-form"
+#: The method for any supports (the only one without sine modes).
+EXACT = "exact"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -59,10 +66,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--method",
-        default=DEFAULT_METHOD,
+        default=None,
         metavar="METHOD",
         help="coupled frequencies from 'closed-form' (Eq. 11, sine modes) or 'determinant' "
-        f"(roots of the 8x8 determinant, Eqs. 12-13; needs zM != 0); default {DEFAULT_METHOD}",
+        f"(roots of the 8x8 determinant, Eqs. 12-13; needs zM != 0); default {DEFAULT_METHOD}; "
+        "with [supports] other than forks on one span only 'exact' (the default then: "
+        "certified roots of the exact dynamic stiffness)",
     )
     p.add_argument(
         "--digits",
@@ -89,16 +98,30 @@ def run(args: argparse.Namespace) -> int:
         vertical_frequencies,
     )
 
-    if args.method not in METHODS:
+    if args.method is not None and args.method not in (*METHODS, EXACT):
         raise InputError(
-            "--method", f"unknown method {args.method!r}; choose {' or '.join(METHODS)}"
+            "--method",
+            f"unknown method {args.method!r}; choose {' or '.join((*METHODS, EXACT))}",
         )
+    config = load_from_args(args, any_supports=True)
+    supports = config.supports
+    if supports is not None and not supports.is_paper:
+        if args.method not in (None, EXACT):
+            raise InputError(
+                "--method",
+                f"{args.method} needs sine modes, i.e. fork supports on one span; "
+                f"[supports] is {supports.describe()}: use --method exact (the default)",
+            )
+        return _run_exact(args, config)
+    if args.method == EXACT:
+        return _run_exact(args, config)
+    args.method = args.method or DEFAULT_METHOD
     det = args.method == "determinant"
     count = integer(args.count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
     digits = integer(args.digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
     if det:
         cost.check_determinant(count, digits)
-    beam = beam_from_args(args)
+    beam = config.beam
     digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
     vertical = vertical_frequencies(beam, count)
     coupled = coupled_frequencies(beam, count, digits, args.method)
@@ -123,6 +146,79 @@ def run(args: argparse.Namespace) -> int:
         )
     else:
         sys.stdout.write(_as_text(vertical, coupled, args.method, digits, digits_true))
+    return 0
+
+
+def _run_exact(args: argparse.Namespace, config: Any) -> int:
+    """Print the certified exact frequencies of any supports (:mod:`ftvib.free.supports`)."""
+    from ftvib.free.supports.roots import MAX_COUNT, MAX_DIGITS, certified_frequencies
+    from ftvib.model.supports import Supports
+
+    count = integer(args.count, "--count", 1, MAX_COUNT)
+    digits = integer(args.digits, "--digits", 1, MAX_DIGITS)
+    beam = config.beam
+    supports = config.supports or Supports(spans=(beam.span,))
+    exact_spans = len(supports.spans) == 1  # several spans: mpmath takes their doubles
+    digits_true = digits if beam.all_exact and exact_spans else min(digits, DOUBLE_DIGITS)
+    tables = {
+        block: certified_frequencies(beam, supports, block, count, digits)
+        for block in ("vertical", "coupled")
+    }
+    if args.json:
+        print_json(
+            {
+                "supports": {
+                    "left": supports.left,
+                    "right": supports.right,
+                    "spans_m": list(supports.spans),
+                },
+                **{
+                    block: [
+                        {
+                            "rank": f.rank,
+                            "n": None,
+                            **({"branch": None} if block == "coupled" else {}),
+                            "omega": f.omega,
+                            "omega_digits": f.omega_digits,
+                            **({"lateral_per_rotation": None} if block == "coupled" else {}),
+                        }
+                        for f in table
+                    ]
+                    for block, table in tables.items()
+                },
+                "digits_true": digits_true,
+                "certified": "Wittrick-Williams count of the exact dynamic stiffness",
+            },
+            "beam",
+        )
+        return 0
+    two_pi = 2.0 * math.pi
+    width = max(
+        len("omega [rad/s]"), *(len(f.omega_digits or "") for t in tables.values() for f in t)
+    )
+    lines = [
+        f"Supports: {supports.describe()}",
+        "Exact frequencies of the dynamic stiffness (derived state-space form, boundary terms "
+        "of the energy); each rank certified by the Wittrick-Williams count",
+        f"omega to {digits} significant digits, "
+        + (
+            "all true to the input as written"
+            if digits_true == digits
+            else f"about {digits_true} of them true to the input (double-precision values)"
+        ),
+    ]
+    for block, title in (
+        ("vertical", "Vertical bending"),
+        ("coupled", "Coupled lateral-torsional"),
+    ):
+        lines += [
+            "",
+            f"{title} frequencies",
+            f"{'rank':>4}  {'omega [rad/s]':>{width}}  {'f [Hz]':>12}",
+        ]
+        for f in tables[block]:
+            lines.append(f"{f.rank:>4}  {f.omega_digits:>{width}}  {f.omega / two_pi:>12.6g}")
+    sys.stdout.write("\n".join(lines) + "\n")
     return 0
 
 

@@ -38,18 +38,24 @@ def add_config_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def load_from_args(args: argparse.Namespace) -> Config:
+def load_from_args(args: argparse.Namespace, any_supports: bool = False) -> Config:
     """Load the input named by ``--config`` (the embedded default if it was not given).
+
+    ``any_supports`` says that the command solves any ``[supports]``; the others refuse
+    supports other than the paper's.
 
     Raises
     ------
     ftvib.model.errors.InputError
         If the file is missing or invalid (the CLI prints one line and exits 2), or if it has
-        ``[supports]`` other than the paper's, which the commands do not yet solve
+        ``[supports]`` other than the paper's, which the command does not yet solve
         (:func:`ftvib.input.supports.require_paper_supports`).
     """
     config = load_config(getattr(args, "config", None))
-    require_paper_supports(config.supports, str(getattr(args, "command", None) or "this command"))
+    if not any_supports:
+        require_paper_supports(
+            config.supports, str(getattr(args, "command", None) or "this command")
+        )
     return config
 
 

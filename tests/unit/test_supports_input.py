@@ -11,6 +11,7 @@ one line, and accept ``[supports]`` that are the paper's.
 
 from __future__ import annotations
 
+import json
 from fractions import Fraction
 from pathlib import Path
 
@@ -142,7 +143,6 @@ def test_config_check_shows_the_supports(
 @pytest.mark.parametrize(
     "argv",
     [
-        ("frequencies",),
         ("sweep", "--parameter", "Jz", "--steps", "2"),
         ("response", "--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"),
         ("table1",),
@@ -172,3 +172,30 @@ def test_papers_supports_are_accepted(tmp_path: Path, capsys: pytest.CaptureFixt
     path = _write(tmp_path, 'left = "fork"\nright = "fork"')
     code2, out2, _ = run(capsys, "frequencies", "--count", "3", "--config", path)
     assert code == code2 == 0 and out2 == out
+
+
+def test_frequencies_of_other_supports(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``frequencies`` solves any supports: the same JSON shape, ``n`` null, certified ranks."""
+    path = _write(tmp_path, 'left = "clamped"\nright = "free"')
+    code, out, err = run(
+        capsys, "frequencies", "--count", "2", "--digits", "12", "--config", path, "--json"
+    )
+    assert code == 0, err
+    data = json.loads(out)
+    assert [f["rank"] for f in data["vertical"]] == [1, 2]
+    assert all(f["n"] is None for f in data["vertical"] + data["coupled"])
+    assert data["supports"] == {"left": "clamped", "right": "free", "spans_m": [50.0]}
+    beam = parse_config(CONFIG, "x").beam
+    beta_l = 50.0 * (data["vertical"][0]["omega"] ** 2 * beam.m / (beam.E * beam.Jy)) ** 0.25
+    assert beta_l == pytest.approx(1.87510407, abs=1e-8)  # Blevins 1979, Table 8-1
+    assert len(data["vertical"][0]["omega_digits"]) == 13  # 12 digits and the point
+
+
+@pytest.mark.parametrize("method", ["closed-form", "determinant"])
+def test_sine_methods_refuse_other_supports(
+    method: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = _write(tmp_path, 'spans = ["20 m", "30 m"]', NO_SPAN)
+    code, out, err = run(capsys, "frequencies", "--method", method, "--config", path)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith(f"ftvib: error: --method: {method} needs sine")

@@ -35,6 +35,10 @@ from ftvib.free.supports.member import member_model
 from ftvib.model.beam import Beam
 from ftvib.model.supports import Supports
 
+#: Most frequencies of one block, and most significant digits, of one call.
+MAX_COUNT = 60
+MAX_DIGITS = 60
+
 #: Relative width below which bisection stops parting two roots.
 MIN_WIDTH = 4e-15
 
