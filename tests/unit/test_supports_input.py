@@ -199,3 +199,13 @@ def test_sine_methods_refuse_other_supports(
     code, out, err = run(capsys, "frequencies", "--method", method, "--config", path)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith(f"ftvib: error: --method: {method} needs sine")
+
+
+def test_kinds_are_the_derivations() -> None:
+    """The model's table of fixed quantities is the derivation's support data, name for name."""
+    from ftvib.derivation.boundary_terms import SUPPORT_KINDS as DERIVED
+
+    rename = {"w": "w", "w'": "dw", "v": "v", "v'": "dv", "theta": "theta", "theta'": "dtheta"}
+    assert set(DERIVED) == set(SUPPORT_KINDS)
+    for kind, fixed in DERIVED.items():
+        assert {rename[d] for d in fixed} == set(FIXED[kind])
