@@ -108,6 +108,10 @@ class DerivedEquations:
         Damped free vibration after the load left, and its rate.
     duhamel_heavy, duhamel_heavy_rate, duhamel_heavy_free, duhamel_heavy_free_rate : sympy.Expr
         The same for any ``zeta > 0`` (critical and overdamped included).
+    member_A, member_D, member_F : sympy.ImmutableMatrix
+        A member in harmonic free vibration (:mod:`~ftvib.derivation.member`): the 12 x 12
+        state matrix ``A(omega)`` of ``y' = A y``, and the 6 x 12 end displacements ``D`` and
+        conjugate end forces ``F`` (boundary terms of the energy) over the state.
     """
 
     U: Expr
@@ -158,6 +162,9 @@ class DerivedEquations:
     duhamel_heavy_rate: Expr
     duhamel_heavy_free: Expr
     duhamel_heavy_free_rate: Expr
+    member_A: Matrix
+    member_D: Matrix
+    member_F: Matrix
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of

@@ -34,6 +34,7 @@ from ftvib.derivation import (
     elimination,
     energy,
     forced,
+    member,
     modal,
     motion,
     overdamped,
@@ -167,6 +168,11 @@ def _heavy() -> dict[str, object]:
     }
 
 
+def _member() -> dict[str, object]:
+    displacements, forces = member.end_matrices()
+    return {"member_A": member.state_matrix(), "member_D": displacements, "member_F": forces}
+
+
 def _reduced(problem: str) -> Callable[[], dict[str, object]]:
     """Build the step of one reduced problem of a degenerate section (fork supports)."""
 
@@ -255,6 +261,7 @@ STEPS: tuple[Step, ...] = (
         _heavy,
         ("damped",),
     ),
+    Step("member", ("member_A", "member_D", "member_F"), _member, ("motion",)),
     *(
         Step(f"reduced_{p}", (f"charpoly_{p}", f"bc_col_{p}"), _reduced(p), ("energy",))
         for p in REDUCED

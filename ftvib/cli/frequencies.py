@@ -32,9 +32,9 @@ from typing import Any
 
 from ftvib.cli import cost
 from ftvib.cli.options import (
-    beam_from_args,
     finish_parser,
     integer,
+    load_from_args,
     print_json,
 )
 from ftvib.model.beam import Beam
@@ -44,6 +44,8 @@ from ftvib.model.errors import InputError
 DEFAULT_COUNT = 10
 DEFAULT_DIGITS = 30
 DEFAULT_METHOD = "closed-form"
+#: The method for any supports (the only one without sine modes).
+EXACT = "exact"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -61,11 +63,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--method",
-        default=DEFAULT_METHOD,
+        default=None,
         metavar="METHOD",
         help="coupled frequencies from 'closed-form' (Eq. 11, sine modes) or 'determinant' "
         f"(roots of the 8x8 determinant, Eqs. 12-13, or of the reduced problems of a section with "
-        f"zM, CM or Jd zero); default {DEFAULT_METHOD}",
+        f"zM, CM or Jd zero); default {DEFAULT_METHOD}; "
+        "with [supports] other than forks on one span only 'exact' (the default then: "
+        "certified roots of the exact dynamic stiffness)",
     )
     p.add_argument(
         "--digits",
@@ -83,18 +87,33 @@ DOUBLE_DIGITS = 15
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
     from ftvib.free.determinant.problems import describe
+    from ftvib.free.frequencies import METHODS
 
-    count, digits = check_options(args.count, args.digits, args.method)
-    beam = beam_from_args(args)
-    vertical, coupled, digits_true = table(beam, count, digits, args.method)
+    if args.method is not None and args.method not in (*METHODS, EXACT):
+        raise InputError(
+            "--method",
+            f"unknown method {args.method!r}; choose {' or '.join((*METHODS, EXACT))}",
+        )
+    config = load_from_args(args, any_supports=True)
+    supports = config.supports
+    if supports is not None and not supports.is_paper:
+        if args.method not in (None, EXACT):
+            raise InputError(
+                "--method",
+                f"{args.method} needs sine modes, i.e. fork supports on one span; "
+                f"[supports] is {supports.describe()}: use --method exact (the default)",
+            )
+        return _run_exact(args, config)
+    if args.method == EXACT:
+        return _run_exact(args, config)
+    method = args.method or DEFAULT_METHOD
+    count, digits = check_options(args.count, args.digits, method)
+    beam = config.beam
+    vertical, coupled, digits_true = table(beam, count, digits, method)
     if args.json:
         print_json(as_json(vertical, coupled, digits_true), "beam")
     else:
-        route = (
-            "closed form, Eq. (11) with sin(n pi x/l)"
-            if args.method == "closed-form"
-            else describe(beam)
-        )
+        route = "closed form, Eq. (11) with sin(n pi x/l)" if method == "closed-form" else describe(beam)
         sys.stdout.write(_as_text(vertical, coupled, route, digits, digits_true))
     return 0
 
@@ -173,6 +192,79 @@ def as_json(vertical: list[Any], coupled: list[Any], digits_true: int) -> dict[s
         ],
         "digits_true": digits_true,
     }
+
+
+def _run_exact(args: argparse.Namespace, config: Any) -> int:
+    """Print the certified exact frequencies of any supports (:mod:`ftvib.free.supports`)."""
+    from ftvib.free.supports.roots import MAX_COUNT, MAX_DIGITS, certified_frequencies
+    from ftvib.model.supports import Supports
+
+    count = integer(args.count, "--count", 1, MAX_COUNT)
+    digits = integer(args.digits, "--digits", 1, MAX_DIGITS)
+    beam = config.beam
+    supports = config.supports or Supports(spans=(beam.span,))
+    exact_spans = len(supports.spans) == 1  # several spans: mpmath takes their doubles
+    digits_true = digits if beam.all_exact and exact_spans else min(digits, DOUBLE_DIGITS)
+    tables = {
+        block: certified_frequencies(beam, supports, block, count, digits)
+        for block in ("vertical", "coupled")
+    }
+    if args.json:
+        print_json(
+            {
+                "supports": {
+                    "left": supports.left,
+                    "right": supports.right,
+                    "spans_m": list(supports.spans),
+                },
+                **{
+                    block: [
+                        {
+                            "rank": f.rank,
+                            "n": None,
+                            **({"branch": None} if block == "coupled" else {}),
+                            "omega": f.omega,
+                            "omega_digits": f.omega_digits,
+                            **({"lateral_per_rotation": None} if block == "coupled" else {}),
+                        }
+                        for f in table
+                    ]
+                    for block, table in tables.items()
+                },
+                "digits_true": digits_true,
+                "certified": "Wittrick-Williams count of the exact dynamic stiffness",
+            },
+            "beam",
+        )
+        return 0
+    two_pi = 2.0 * math.pi
+    width = max(
+        len("omega [rad/s]"), *(len(f.omega_digits or "") for t in tables.values() for f in t)
+    )
+    lines = [
+        f"Supports: {supports.describe()}",
+        "Exact frequencies of the dynamic stiffness (derived state-space form, boundary terms "
+        "of the energy); each rank certified by the Wittrick-Williams count",
+        f"omega to {digits} significant digits, "
+        + (
+            "all true to the input as written"
+            if digits_true == digits
+            else f"about {digits_true} of them true to the input (double-precision values)"
+        ),
+    ]
+    for block, title in (
+        ("vertical", "Vertical bending"),
+        ("coupled", "Coupled lateral-torsional"),
+    ):
+        lines += [
+            "",
+            f"{title} frequencies",
+            f"{'rank':>4}  {'omega [rad/s]':>{width}}  {'f [Hz]':>12}",
+        ]
+        for f in tables[block]:
+            lines.append(f"{f.rank:>4}  {f.omega_digits:>{width}}  {f.omega / two_pi:>12.6g}")
+    sys.stdout.write("\n".join(lines) + "\n")
+    return 0
 
 
 def _finite_or_none(x: float) -> float | None:
