@@ -113,7 +113,11 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print_json(as_json(vertical, coupled, digits_true), "beam")
     else:
-        route = "closed form, Eq. (11) with sin(n pi x/l)" if method == "closed-form" else describe(beam)
+        route = (
+            "closed form, Eq. (11) with sin(n pi x/l)"
+            if method == "closed-form"
+            else describe(beam)
+        )
         sys.stdout.write(_as_text(vertical, coupled, route, digits, digits_true))
     return 0
 
