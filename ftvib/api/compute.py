@@ -27,6 +27,7 @@ from ftvib.cli import frequencies as frequencies_cmd
 from ftvib.cli import response as response_cmd
 from ftvib.cli import speed_sweep as speed_sweep_cmd
 from ftvib.input.config import Config
+from ftvib.input.supports import require_paper_supports
 from ftvib.model.beam import Beam
 
 #: What a beam argument may be: a beam, a configuration, or ``None`` (the paper's bridge).
@@ -65,6 +66,7 @@ def frequencies(
         Naming ``--count``, ``--digits`` or ``--method`` for a bad option.
     """
     config = as_config(beam)
+    require_paper_supports(config.supports, "the notebook API")
     n, d = frequencies_cmd.check_options(count, digits, method)
     vertical, coupled, digits_true = frequencies_cmd.table(config.beam, n, d, method)
     return FrequencyResult(
@@ -148,6 +150,7 @@ def response(
     """
     args = _options(load, eccentricity, at, after_exit, modes, damping, speed=speed)
     config = as_config(beam)
+    require_paper_supports(config.supports, "the notebook API")
     return ResponseResult(config.source_name, response_cmd.compute(args, config))
 
 
@@ -202,6 +205,7 @@ def speed_sweep(
         steps=steps,
     )
     config = as_config(beam)
+    require_paper_supports(config.supports, "the notebook API")
     sweep = speed_sweep_cmd.compute(args, config)
     for text in sweep.warnings:
         warnings.warn(text, UserWarning, stacklevel=2)

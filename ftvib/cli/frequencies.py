@@ -87,13 +87,9 @@ DOUBLE_DIGITS = 15
 def run(args: argparse.Namespace) -> int:
     """Compute and print the tables; return 0."""
     from ftvib.free.determinant.problems import describe
-    from ftvib.free.frequencies import METHODS
 
-    if args.method is not None and args.method not in (*METHODS, EXACT):
-        raise InputError(
-            "--method",
-            f"unknown method {args.method!r}; choose {' or '.join((*METHODS, EXACT))}",
-        )
+    if args.method is not None:
+        check_method(args.method)
     config = load_from_args(args, any_supports=True)
     supports = config.supports
     if supports is not None and not supports.is_paper:
@@ -122,6 +118,22 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def check_method(method: str) -> None:
+    """Refuse a ``--method`` that is none of closed-form, determinant and exact.
+
+    Raises
+    ------
+    InputError
+        Naming ``--method``.
+    """
+    from ftvib.free.frequencies import METHODS
+
+    if method not in (*METHODS, EXACT):
+        raise InputError(
+            "--method", f"unknown method {method!r}; choose {' or '.join((*METHODS, EXACT))}"
+        )
+
+
 def check_options(count: object, digits: object, method: str) -> tuple[int, int]:
     """Check ``--method``, ``--count`` and ``--digits`` (in this order) and the cost guard.
 
@@ -145,10 +157,13 @@ def check_options(count: object, digits: object, method: str) -> tuple[int, int]
     """
     from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
     from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
-    from ftvib.free.frequencies import MAX_COUNT, MAX_DIGITS, METHODS
+    from ftvib.free.frequencies import MAX_COUNT, MAX_DIGITS
 
-    if method not in METHODS:
-        raise InputError("--method", f"unknown method {method!r}; choose {' or '.join(METHODS)}")
+    check_method(method)
+    if method == EXACT:
+        raise InputError(
+            "--method", "'exact' (certified roots for any supports) is computed by the command only"
+        )
     det = method == "determinant"
     n = integer(count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
     d = integer(digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
