@@ -29,7 +29,7 @@ import time
 from typing import Any
 
 import numpy as np
-from _results import show, write_result
+from _results import row, show, write_result
 
 #: Parameter sets, ranked frequencies per set, rows per baseline chunk.
 SETS, COUNT, CHUNK = 1_000_000, 10, 1 << 14
@@ -124,6 +124,25 @@ def measure(method: str, repeat: int = REPEAT) -> dict[str, Any]:
     }
 
 
+def rows(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """The README row of a result (ftvib against plain chunked numpy, medians of the repeats)."""
+    ours, base = result["ftvib"], result["plain_numpy"]
+    return [
+        row(
+            "bulk",
+            cpu_s=ours["cpu_seconds"],
+            wall_s=ours["wall_seconds"],
+            baseline="plain chunked numpy of the same closed form",
+            baseline_cpu_s=base["cpu_seconds"],
+            baseline_wall_s=base["wall_seconds"],
+            repeats=result["repeat"],
+            statistic="median",
+            peak_mib=ours["peak_rss_mib"],
+            baseline_peak_mib=base["peak_rss_mib"],
+        )
+    ]
+
+
 def main() -> dict:
     """Check the baseline against ftvib on a slice, time both, write ``results/bulk.json``."""
     small = tuple(a[:20_000] if np.ndim(a) else a for a in parameter_sets())
@@ -140,7 +159,7 @@ def main() -> dict:
         "repeat": REPEAT,
     }
     result["ratio_cpu"] = result["ftvib"]["cpu_seconds"] / result["plain_numpy"]["cpu_seconds"]
-    return write_result("bulk", result, TIMING)
+    return write_result("bulk", result, TIMING, rows=rows(result))
 
 
 if __name__ == "__main__":

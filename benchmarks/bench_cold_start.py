@@ -34,7 +34,7 @@ import time
 from pathlib import Path
 from subprocess import DEVNULL
 
-from _results import write_result
+from _results import row, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 REPEATS = 3
@@ -155,6 +155,34 @@ def _step_table(before: Path | None) -> dict[str, dict[str, float]]:
     return table
 
 
+def rows(result: dict) -> list[dict]:
+    """The README rows of a result.
+
+    Each cold command against the same command on the ``--before`` tree where that was
+    measured in the run, else against the whole derivation run cold (``derive_all``).
+    """
+    out = []
+    for name in ("frequencies", "table1", "derive", "report"):
+        ours = result["commands_cold"][name]
+        before = result["commands_cold_before"].get(name)
+        base = before or result["baseline_derive_all_cold"]
+        out.append(
+            row(
+                f"cold-{name}",
+                cpu_s=ours["cpu_median_s"],
+                wall_s=ours["wall_median_s"],
+                baseline=f"the same, on {result['before_revision']} (before)"
+                if before
+                else "the whole derivation, cold (derive_all)",
+                baseline_cpu_s=base["cpu_median_s"],
+                baseline_wall_s=base["wall_median_s"],
+                repeats=len(ours["cpu_all_s"]),
+                statistic="median",
+            )
+        )
+    return out
+
+
 def main() -> dict:
     """Run the benchmark and write the results file."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -186,6 +214,7 @@ def main() -> dict:
         timing=f"CPU user+sys of the child (os.wait4) and wall (perf_counter), median of "
         f"{args.repeats} fresh processes, each with an empty FTVIB_CACHE_DIR; steps: "
         "time.process_time in one process",
+        rows=rows(result),
     )
     print(json.dumps(result, indent=2))
     return result

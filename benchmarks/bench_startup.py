@@ -23,7 +23,7 @@ import sys
 import time
 from typing import Any
 
-from _results import show, write_result
+from _results import row, show, write_result
 
 #: Runs per command.
 REPEAT = 10
@@ -67,6 +67,24 @@ def measure(argv: list[str], repeat: int = REPEAT) -> dict[str, Any]:
     }
 
 
+def rows(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """The README rows of a result: each light command against ``import numpy, mpmath``."""
+    base = result["commands"]["baseline: import numpy, mpmath"]
+    return [
+        row(
+            f"startup-{name}",
+            cpu_s=result["commands"][f"ftvib {name}"]["cpu_seconds"],
+            wall_s=result["commands"][f"ftvib {name}"]["wall_seconds"],
+            baseline="python -c 'import numpy, mpmath'",
+            baseline_cpu_s=base["cpu_seconds"],
+            baseline_wall_s=base["wall_seconds"],
+            repeats=result["repeat"],
+            statistic="median",
+        )
+        for name in ("frequencies", "response")
+    ]
+
+
 def main() -> dict:
     """Time every command and write ``benchmarks/results/startup.json``."""
     result: dict[str, Any] = {
@@ -75,7 +93,7 @@ def main() -> dict:
         "commands": {name: measure(argv) for name, argv in COMMANDS.items()},
         "repeat": REPEAT,
     }
-    return write_result("startup", result, TIMING)
+    return write_result("startup", result, TIMING, rows=rows(result))
 
 
 if __name__ == "__main__":
