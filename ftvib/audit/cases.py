@@ -62,10 +62,30 @@ def cases_of(table: PrintedTable) -> LoadCases:
     return LoadCases(P=table.P_kp * KP, e=table.e.copy(), speed=table.speed.copy())
 
 
+class _AtCases:
+    """``beam -> model(beam, cases)``, and ``many(beams)`` if the model evaluates batches."""
+
+    def __init__(self, model: TableModel, cases: LoadCases) -> None:
+        self.model, self.cases = model, cases
+
+    def __call__(self, beam: Beam) -> dict[str, np.ndarray]:
+        return self.model(beam, self.cases)
+
+    def many(self, beams: list[Beam]) -> list[dict[str, np.ndarray]]:
+        batch = getattr(self.model, "many", None)
+        if batch is None:
+            return [self.model(beam, self.cases) for beam in beams]
+        return list(batch(beams, self.cases))
+
+
 def at_cases(model: TableModel, cases: LoadCases) -> BeamModel:
     """Fix the load cases of a table model: ``beam -> model(beam, cases)``."""
+    return _AtCases(model, cases)
 
-    def beam_model(beam: Beam) -> dict[str, np.ndarray]:
-        return model(beam, cases)
 
-    return beam_model
+def evaluate_many(model: BeamModel, beams: list[Beam]) -> list[dict[str, np.ndarray]]:
+    """``[model(b) for b in beams]``, in one batch when the model has a ``many`` method."""
+    batch = getattr(model, "many", None)
+    if batch is None:
+        return [model(beam) for beam in beams]
+    return list(batch(beams))

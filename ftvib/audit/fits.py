@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ftvib.audit.cases import BeamModel
+from ftvib.audit.cases import BeamModel, evaluate_many
 from ftvib.audit.minimise import scan_then_refine
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
@@ -143,6 +143,32 @@ class _Evaluator:
             self.cache[log_ratio] = out
         return self.cache[log_ratio]
 
+    def beam_at(self, log_ratio: float) -> Beam | None:
+        """Return the beam at ``ln(p / p0) = log_ratio`` (None if it is not a valid beam)."""
+        try:
+            return self.beam.with_(**{self.parameter: self.p0 * math.exp(log_ratio)})
+        except InputError:
+            return None
+
+
+def prefetch(evaluators: list[_Evaluator], log_ratios: np.ndarray) -> None:
+    """Evaluate every evaluator at every ``log_ratios`` in one batch of the model.
+
+    The values are those of the evaluators' own calls (the batch evaluates each beam with the
+    same arithmetic); if the batch fails, each evaluator evaluates its beams itself.
+    """
+    todo = [(ev, float(s)) for ev in evaluators for s in log_ratios if float(s) not in ev.cache]
+    beams = [(ev, s, ev.beam_at(s)) for ev, s in todo]
+    valid = [(ev, s, b) for ev, s, b in beams if b is not None]
+    if not valid:
+        return
+    try:
+        outs = evaluate_many(evaluators[0].model, [b for _, _, b in valid])
+    except (InputError, FloatingPointError, ZeroDivisionError):
+        return  # evaluated one by one when needed
+    for (ev, s, _), out in zip(valid, outs, strict=True):
+        ev.cache[s] = {k: np.asarray(v, dtype=float) for k, v in out.items()}
+
 
 def fit_parameter(
     model: BeamModel,
@@ -150,6 +176,7 @@ def fit_parameter(
     table: PrintedTable,
     parameter: str,
     columns: tuple[str, ...] = COLUMNS,
+    evaluator: _Evaluator | None = None,
 ) -> list[Fit]:
     """Fit one beam input to each of ``columns`` (one evaluation grid shared by all).
 
@@ -165,13 +192,15 @@ def fit_parameter(
         Beam field to vary.
     columns : tuple of str
         Columns to fit.
+    evaluator : optional
+        The memoised evaluations of ``model`` for ``parameter`` (e.g. prefetched).
 
     Returns
     -------
     list of Fit
     """
-    ev = _Evaluator(model, beam, parameter)
-    grid = np.linspace(-math.log(FIT_FACTOR), math.log(FIT_FACTOR), GRID)
+    ev = _Evaluator(model, beam, parameter) if evaluator is None else evaluator
+    grid = log_grid()
     factor = paper_unit_factor(parameter)
     fits = []
     for column in columns:
@@ -210,6 +239,11 @@ def fit_parameter(
     return fits
 
 
+def log_grid() -> np.ndarray:
+    """Return the scanned values of ``ln(p / p0)``."""
+    return np.linspace(-math.log(FIT_FACTOR), math.log(FIT_FACTOR), GRID)
+
+
 def _uncertainty(ev: _Evaluator, s: float, column: str, table: PrintedTable) -> float:
     """Worst-case ``|d ln p|`` from +-half a unit in every printed entry (linearised)."""
     up, down = ev(s + JACOBIAN_STEP), ev(s - JACOBIAN_STEP)
@@ -246,10 +280,12 @@ def fit_columns(
         for p in BEAM_FIELDS
         if any(p in dependencies[c] for c in COLUMNS) and getattr(beam, p) != 0.0
     ]
+    evaluators = [_Evaluator(model, beam, p) for p in parameters]
+    prefetch(evaluators, np.append(log_grid(), 0.0))  # every grid scan in one batch
     fits: list[Fit] = []
-    for parameter in parameters:
+    for parameter, ev in zip(parameters, evaluators, strict=True):
         cols = tuple(c for c in COLUMNS if parameter in dependencies[c])
-        fits.extend(fit_parameter(model, beam, table, parameter, cols))
+        fits.extend(fit_parameter(model, beam, table, parameter, cols, ev))
     return rank(fits)
 
 

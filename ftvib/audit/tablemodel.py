@@ -16,7 +16,7 @@ import numpy as np
 
 from ftvib.audit.cases import LoadCases, TableModel
 from ftvib.audit.context import PositionModel
-from ftvib.forced.response import auto_times, batch_extremes, time_grid
+from ftvib.forced.response import auto_times, batch_extremes_many, time_grid
 from ftvib.forced.series import DEFAULT_MODES, ModalSeries, check_modes, modal_series
 from ftvib.model.beam import Beam
 from ftvib.paper.table1 import COLUMNS
@@ -54,30 +54,67 @@ def table_extremes(
         ``{"w"|"v"|"theta": {"value": (S,), "x_load": (S,)}}``: the extreme Table 1 prints
         and the load position (m) at which it occurs.
     """
+    return table_extremes_many(
+        [beam], cases, modes=modes, select=select, t_after_exit=t_after_exit
+    )[0]
+
+
+def table_extremes_many(
+    beams: list[Beam],
+    cases: LoadCases,
+    *,
+    modes: int | None = None,
+    select: Selection | None = None,
+    t_after_exit: float = 0.0,
+) -> list[dict[str, dict[str, np.ndarray]]]:
+    """:func:`table_extremes` of several beams, refined in one batch (the same numbers)."""
     N = DEFAULT_MODES if modes is None else check_modes(modes)
-    series = modal_series(beam, N, 0.5 * beam.span)
-    if select is not None:
-        series = select(series)
     c = np.asarray(cases.speed, dtype=float)
-    n_pass = auto_times(series, float(beam.span / c.min()))
-    t = time_grid(beam.span, c, n_pass, t_after_exit)
-    ext = batch_extremes(series, cases.P, cases.e, c, t, [N])[N]
-    return {
-        q: {"value": np.asarray(ext[q].values().of(kind)), "x_load": c * ext[q].time(kind)}
-        for q, kind in COLUMNS.items()
-    }
+    series, grids = [], []
+    for beam in beams:
+        s = modal_series(beam, N, 0.5 * beam.span)
+        s = select(s) if select is not None else s
+        n_pass = auto_times(s, float(beam.span / c.min()))
+        series.append(s)
+        grids.append(time_grid(beam.span, c, n_pass, t_after_exit))
+    n = len(beams)
+    exts = batch_extremes_many(series, [cases.P] * n, [cases.e] * n, [c] * n, grids, N)
+    return [
+        {
+            q: {"value": np.asarray(ext[q].values().of(kind)), "x_load": c * ext[q].time(kind)}
+            for q, kind in COLUMNS.items()
+        }
+        for ext in exts
+    ]
+
+
+class ResponseModel:
+    """The :data:`~ftvib.audit.cases.TableModel` of :func:`table_extremes`.
+
+    ``model(beam, cases)`` evaluates one beam, ``model.many(beams, cases)`` several in one batch
+    (the same numbers).
+    """
+
+    def __init__(
+        self, modes: int | None = None, select: Selection | None = None, t_after_exit: float = 0.0
+    ) -> None:
+        self.options = {"modes": modes, "select": select, "t_after_exit": t_after_exit}
+
+    def __call__(self, beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
+        """Return the extremes of ``beam`` at ``cases``."""
+        return self.many([beam], cases)[0]
+
+    def many(self, beams: list[Beam], cases: LoadCases) -> list[dict[str, np.ndarray]]:
+        """Return the extremes of each of ``beams`` at ``cases``."""
+        exts = table_extremes_many(beams, cases, **self.options)  # type: ignore[arg-type]
+        return [{q: d["value"] for q, d in ext.items()} for ext in exts]
 
 
 def response_model(
     modes: int | None = None, select: Selection | None = None, t_after_exit: float = 0.0
 ) -> TableModel:
     """Return a :data:`~ftvib.audit.cases.TableModel` from :func:`table_extremes`."""
-
-    def model(beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
-        ext = table_extremes(beam, cases, modes=modes, select=select, t_after_exit=t_after_exit)
-        return {q: d["value"] for q, d in ext.items()}
-
-    return model
+    return ResponseModel(modes, select, t_after_exit)
 
 
 def position_model(modes: int | None = None) -> PositionModel:

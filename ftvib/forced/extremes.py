@@ -175,6 +175,64 @@ def _illinois(a, b, ga, gb, g: Fn, tol: np.ndarray) -> np.ndarray:
     return root
 
 
+@dataclass(frozen=True)
+class Candidates:
+    """The candidates of :func:`refine` of ``S`` rows, flattened (``2 K`` per row).
+
+    Attributes
+    ----------
+    rows : ndarray of int
+        Row of each candidate (``K`` for the maximum, then ``K`` for the minimum, per row).
+    sign : ndarray
+        ``+1`` (a maximum) or ``-1`` (a minimum).
+    t_i, h, t_lo, t_hi : ndarray
+        Grid time of the candidate, half the span of its neighbours, ends of its row's window.
+    ok : ndarray of bool
+        The candidate is a grid local extreme (or an end point).
+    n_rows, per_row : int
+        ``S`` and ``2 K``.
+    """
+
+    rows: np.ndarray
+    sign: np.ndarray
+    t_i: np.ndarray
+    h: np.ndarray
+    t_lo: np.ndarray
+    t_hi: np.ndarray
+    ok: np.ndarray
+    n_rows: int
+    per_row: int
+
+
+def candidates(t: np.ndarray, f: np.ndarray, n_candidates: int = N_CANDIDATES) -> Candidates:
+    """Return the :class:`Candidates` of :func:`refine` (``t``, ``f`` of shape (S, T))."""
+    S, T = t.shape
+    i_max, ok_max = _candidates(f, n_candidates)  # f only locates the candidates
+    i_min, ok_min = _candidates(-f, n_candidates)
+    K = i_max.shape[1]
+    idx = np.concatenate([i_max, i_min], axis=1).ravel()
+    ok = np.concatenate([ok_max, ok_min], axis=1).ravel()
+    rows = np.repeat(np.arange(S), 2 * K)
+    sign = np.tile(np.concatenate([np.ones(K), -np.ones(K)]), S)
+    h = 0.5 * (t[rows, np.minimum(idx + 1, T - 1)] - t[rows, np.maximum(idx - 1, 0)])
+    return Candidates(rows, sign, t[rows, idx], h, t[rows, 0], t[rows, -1], ok, S, 2 * K)
+
+
+def join_candidates(parts: list[Candidates]) -> Candidates:
+    """Join the candidates of the rows of ``parts``, one after another (same ``per_row``)."""
+    offsets = np.cumsum([0] + [p.n_rows for p in parts[:-1]])
+    joined = {
+        f: np.concatenate([getattr(p, f) for p in parts])
+        for f in ("sign", "t_i", "h", "t_lo", "t_hi", "ok")
+    }
+    return Candidates(
+        rows=np.concatenate([p.rows + o for p, o in zip(parts, offsets, strict=True)]),
+        n_rows=sum(p.n_rows for p in parts),
+        per_row=parts[0].per_row,
+        **joined,
+    )
+
+
 def refine(
     t: np.ndarray,
     f: np.ndarray,
@@ -203,19 +261,21 @@ def refine(
     Extrema
         ``max``, ``t_max``, ``min``, ``t_min``: arrays of shape (S,).
     """
-    S, T = t.shape
-    i_max, ok_max = _candidates(f, n_candidates)  # f only locates the candidates
-    i_min, ok_min = _candidates(-f, n_candidates)
-    K = i_max.shape[1]
-    idx = np.concatenate([i_max, i_min], axis=1).ravel()
-    ok = np.concatenate([ok_max, ok_min], axis=1).ravel()
-    rows = np.repeat(np.arange(S), 2 * K)
-    sign = np.tile(np.concatenate([np.ones(K), -np.ones(K)]), S)
-    t_i = t[rows, idx]
+    return refine_candidates(candidates(t, f, n_candidates), value, rate)
+
+
+def refine_candidates(cand: Candidates, value: Fn, rate: Fn) -> Extrema:
+    """:func:`refine` from its :class:`Candidates` (of one or several joined batches).
+
+    Every candidate is refined independently of the others (elementwise), so the extremes
+    of joined batches are those of each batch refined alone.
+    """
+    rows, sign, t_i, ok = cand.rows, cand.sign, cand.t_i, cand.ok
+    S, K2 = cand.n_rows, cand.per_row
+    K = K2 // 2
+    t_lo, t_hi, h = cand.t_lo, cand.t_hi, cand.h.copy()
     f_i = value(rows, t_i)
     g_i = sign * rate(rows, t_i)
-    t_lo, t_hi = t[rows, 0], t[rows, -1]
-    h = 0.5 * (t[rows, np.minimum(idx + 1, T - 1)] - t[rows, np.maximum(idx - 1, 0)])
     # Bracket the zero of g = sign * f' uphill of the candidate: probe t_i + d h 2^j
     # (d the uphill direction) until g changes sign; a probe clipped to the window's end
     # without a sign change means the extreme is on the boundary.
@@ -223,7 +283,7 @@ def refine(
     a, ga = t_i.copy(), g_i.copy()  # last point with the sign of g_i
     b, gb = t_i.copy(), g_i.copy()
     x = t_i.copy()
-    found = np.zeros(idx.size, dtype=bool)
+    found = np.zeros(rows.size, dtype=bool)
     pending = np.flatnonzero(ok & (d != 0))
     for _ in range(_MAX_EXPAND):
         if pending.size == 0:
@@ -254,9 +314,9 @@ def refine(
         x[sel] = _illinois(lo, hi, glo, ghi, g, tol)
     fx = value(rows, x)
     better = sign * fx >= sign * f_i
-    x = np.where(better, x, t_i).reshape(S, 2 * K)
-    fx = np.where(better, fx, f_i).reshape(S, 2 * K)
-    score = np.where(ok.reshape(S, 2 * K), sign.reshape(S, 2 * K) * fx, -np.inf)
+    x = np.where(better, x, t_i).reshape(S, K2)
+    fx = np.where(better, fx, f_i).reshape(S, K2)
+    score = np.where(ok.reshape(S, K2), sign.reshape(S, K2) * fx, -np.inf)
     # The best candidate; among equal values (e.g. a response that is zero throughout) the
     # earliest.
     best = []

@@ -32,16 +32,28 @@ from numpy.typing import ArrayLike
 
 from ftvib.forced.damping import Damping
 from ftvib.forced.error_bound import check_rounding
-from ftvib.forced.extremes import KINDS, Extrema, Fn, Pair, refine
+from ftvib.forced.extremes import (
+    KINDS,
+    Extrema,
+    Fn,
+    Pair,
+    candidates,
+    join_candidates,
+    refine,
+    refine_candidates,
+)
 from ftvib.forced.series import (
     DEFAULT_MODES,
     Family,
     ModalSeries,
+    Stacked,
     check_modes,
     check_section,
     evaluate,
     family_sum,
     modal_series,
+    rows_sum,
+    stacked_modes,
 )
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
@@ -322,6 +334,74 @@ def batch_extremes(
             value, rate = _track(series, fam, a, s, c)
             out[n][q] = refine(t, s[:, None] * grid[i, j], value, rate)
     return out
+
+
+def batch_extremes_many(
+    series: list[ModalSeries],
+    P: list[np.ndarray],
+    e: list[np.ndarray],
+    c: list[np.ndarray],
+    t: list[np.ndarray],
+    N: int,
+) -> list[dict[str, Extrema]]:
+    """:func:`batch_extremes` of several batches (beams) at one truncation, refined together.
+
+    Batch ``b`` (``series[b]`` with loads ``P[b], e[b], c[b]`` on grid ``t[b]``) gives
+    exactly ``batch_extremes(series[b], P[b], e[b], c[b], t[b], [N])[N]``: its candidates are
+    located on its own grid, and the refinement of every candidate is elementwise, so joining
+    the candidates of all batches into one refinement (one kernel call per step for all
+    beams, :func:`ftvib.forced.series.rows_sum`) changes no number.  Damped series, or series
+    with different numbers of modes, are refined one batch after another.
+
+    Returns
+    -------
+    list of dict
+        ``out[b][q]``: the :class:`~ftvib.forced.extremes.Extrema` of batch ``b``.
+    """
+    loads = [tuple(np.asarray(x, dtype=float) for x in xs) for xs in zip(P, e, c, strict=True)]
+    weights = [dict(zip(QUANTITIES, s.weights(N), strict=True)) for s in series]
+    try:
+        stacks = {
+            q: stacked_modes(series, QUANTITIES[q][0], [w[q] for w in weights]) for q in QUANTITIES
+        }
+    except ValueError:
+        return [
+            batch_extremes(s, ld[0], ld[1], ld[2], tt, [N])[N]
+            for s, ld, tt in zip(series, loads, t, strict=True)
+        ]
+    grids = [
+        evaluate(s, ld[2], tt, [min(N, GRID_MODES)])
+        for s, ld, tt in zip(series, loads, t, strict=True)
+    ]
+    sizes = [tt.shape[0] for tt in t]
+    of = np.repeat(np.arange(len(series)), sizes)
+    c_all = np.concatenate([ld[2] for ld in loads])
+    out: list[dict[str, Extrema]] = [{} for _ in series]
+    for j, q in enumerate(QUANTITIES):
+        scales = [ld[0] if q == "w" else ld[1] * ld[0] for ld in loads]
+        parts = [
+            candidates(tt, s[:, None] * g[0, j]) for tt, s, g in zip(t, scales, grids, strict=True)
+        ]
+        value, rate = _track_rows(stacks[q], np.concatenate(scales), of, c_all)
+        ext = refine_candidates(join_candidates(parts), value, rate)
+        start = 0
+        for b, n in enumerate(sizes):
+            sl = slice(start, start + n)
+            out[b][q] = Extrema(ext.max[sl], ext.t_max[sl], ext.min[sl], ext.t_min[sl])
+            start += n
+    return out
+
+
+def _track_rows(stacked: Stacked, s: np.ndarray, of: np.ndarray, c: np.ndarray) -> tuple[Fn, Fn]:
+    """``value(rows, tq)`` and ``rate(rows, tq)`` of rows of several series (:func:`rows_sum`)."""
+
+    def value(rows: np.ndarray, tq: np.ndarray) -> np.ndarray:
+        return s[rows] * rows_sum(stacked, of[rows], c[rows], tq)
+
+    def rate(rows: np.ndarray, tq: np.ndarray) -> np.ndarray:
+        return s[rows] * rows_sum(stacked, of[rows], c[rows], tq, rate=True)
+
+    return value, rate
 
 
 def _track(

@@ -258,9 +258,12 @@ def _kernel_values(
     """Passage kernel up to ``t_e``, free-vibration kernel after, undamped or damped.
 
     ``family`` names the damped kernels: ``"damped"`` (``0 < zeta < 1/2``) or ``"heavy"``.
+    ``k`` and ``omega`` are shared by the rows, shape (M,), or one set per row, (S, M).
     """
-    Omega = k[None, :, None] * c[:, None, None]
-    om = omega[None, :, None]
+    if k.ndim == 2:
+        Omega, om = k[:, :, None] * c[:, None, None], omega[:, :, None]
+    else:
+        Omega, om = k[None, :, None] * c[:, None, None], omega[None, :, None]
     tt = t[:, None, :]
     te = t_e[:, None, None]
     on = tt <= te
@@ -328,6 +331,88 @@ def family_sum(
             tl = slice(t0, t0 + t_step)
             modal = _modal_functions(k, omega, c[sl], t[sl, tl], t_e[sl], rate, zeta)
             out[:, sl, tl] = np.einsum("qm,smt->qst", a, modal)
+    return out
+
+
+@dataclass(frozen=True)
+class Stacked:
+    """The modes of one family used by several undamped series, one row per series.
+
+    Attributes
+    ----------
+    k, omega, a : ndarray, shape (B, M)
+        Wave numbers (1/m), frequencies (rad/s) and weights of the modes with nonzero weight.
+    span : ndarray, shape (B,)
+        Span of each series' beam (m).
+    """
+
+    k: np.ndarray
+    omega: np.ndarray
+    a: np.ndarray
+    span: np.ndarray
+
+
+def stacked_modes(series: list[ModalSeries], family: Family, a: list[np.ndarray]) -> Stacked:
+    """Stack the modes of ``family`` that each series uses (weights ``a``, shape (M,) each).
+
+    Raises
+    ------
+    ValueError
+        If a series is damped or the series use different numbers of modes.
+    """
+    ks, oms, ws = [], [], []
+    for s, aa in zip(series, a, strict=True):
+        if s.zeta_w is not None or s.zeta_c is not None:
+            raise ValueError("damped series are not stacked")
+        k, omega = s.modes(family)
+        used = aa != 0  # as family_sum: modes of zero weight are not evaluated
+        ks.append(k[used])
+        oms.append(omega[used])
+        ws.append(aa[used])
+    if len({x.size for x in ks}) > 1:
+        raise ValueError("series with different numbers of modes are not stacked")
+    span = np.array([s.beam.span for s in series])
+    return Stacked(np.array(ks), np.array(oms), np.array(ws), span)
+
+
+def rows_sum(
+    stacked: Stacked, of: np.ndarray, c: np.ndarray, t: np.ndarray, *, rate: bool = False
+) -> np.ndarray:
+    """:func:`family_sum` of rows of several undamped series, at one time per row.
+
+    Row ``r`` equals ``family_sum(series, family, a[None], c[r:r+1], t[r:r+1, None])`` of
+    series ``of[r]`` with the same arithmetic (elementwise kernels, the same reduction over
+    the modes), so a batch of beams costs one kernel call instead of one per beam.
+
+    Parameters
+    ----------
+    stacked : Stacked
+        :func:`stacked_modes` of the series.
+    of : ndarray of int, shape (R,)
+        Series of each row.
+    c, t : ndarray, shape (R,)
+        Speed (m/s) and time (s) of each row.
+    rate : bool
+        Return ``d/dt`` of the sums.
+
+    Returns
+    -------
+    ndarray, shape (R,)
+    """
+    c = np.asarray(c, dtype=float)
+    t = np.asarray(t, dtype=float)[:, None]
+    out = np.zeros(c.size)
+    M = stacked.k.shape[1]
+    if M == 0:
+        return out
+    step = max(1, _CHUNK // M)
+    for r0 in range(0, c.size, step):
+        sl = slice(r0, r0 + step)
+        rows = of[sl]
+        te = stacked.span[rows] / c[sl]
+        k, omega = stacked.k[rows], stacked.omega[rows]
+        modal = _kernel_values(k, omega, None, c[sl], t[sl], te, rate)
+        out[sl] = np.einsum("sm,smt->st", stacked.a[rows], modal)[:, 0]
     return out
 
 
