@@ -1,58 +1,129 @@
-"""Timing of the whole reproducibility audit (:func:`ftvib.audit.run_audit`) for the paper's bridge.
+"""Timing of ``ftvib audit`` with a warm cache (the whole reproducibility audit, as a user runs it).
 
-Target: under 60 s on this machine (2 cores).  The baseline is one
-:func:`ftvib.paper.table1.compute_table1` call (the 18 cases of Table 1 for one beam); the audit
-costs a few hundred such evaluations (the single-input fits dominate), so the ratio says
-how many Table 1 evaluations the audit is worth.  The kernels and the derivation are
-generated beforehand (a warm cache), as for a user's second run.
+Two rows in the same run, each several whole-process repeats (CPU user + sys of the child from
+:func:`resource.getrusage` of the children, and wall time; medians and minima):
 
-Writes ``benchmarks/results/audit.json``: best-of-``repeat`` wall times, their ratio, the
-time of each audit step and the number of findings.  Run with
-``python benchmarks/bench_audit.py``.
+* ``ftvib audit --json`` of this checkout;
+* the baseline: the same command of another checkout (``--baseline PATH``, put first on
+  ``PYTHONPATH``, e.g. a worktree of the commit before the fits were batched), and its output
+  compared byte for byte with this checkout's.
+
+and, in this process, the fit grid of the audit (33 values of each of the 10 fitted inputs,
+330 beams at Table 1's 18 load cases) evaluated in one batch
+(:func:`ftvib.audit.cases.evaluate_many`) and one beam at a time (the scalar path), CPU time.
+
+The kernels and the derivation are generated beforehand (a warm cache), as for a user's
+second run.  Writes ``benchmarks/results/audit.json``.  Run with
+``python benchmarks/bench_audit.py [--baseline PATH] [--repeat N]``.
 """
 
 from __future__ import annotations
 
-from _results import best_of, show, write_result
+import argparse
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from typing import Any
 
-from ftvib import paper_beam
-from ftvib.audit import run_audit
-from ftvib.paper.table1 import compute_table1
+import numpy as np
+from _results import show, write_result
 
-REPEAT_BASELINE = 20
-REPEAT_AUDIT = 2
+from ftvib.audit.cases import at_cases, cases_of, evaluate_many
+from ftvib.audit.fits import log_grid
+from ftvib.audit.tablemodel import response_model
+from ftvib.model.beam import paper_beam
+from ftvib.paper.printed_table1 import load_table1
+
+REPEAT = 3
+
+#: The inputs the audit fits (every field whose default is nonzero and that a column depends on).
+FITTED = ("m", "E", "G", "Jy", "Jz", "Jd", "CM", "ThetaM", "zM", "span")
+
+TIMING = (
+    "whole-process runs: CPU user + sys of the child (resource.getrusage(RUSAGE_CHILDREN)) and "
+    "wall clock, median and minimum of the repeats after one untimed warm-up run; in-process "
+    "rows: time.process_time, one run each"
+)
 
 
-def time_baseline(repeat: int = REPEAT_BASELINE) -> float:
-    """Best wall time of one Table 1 evaluation for a beam not seen before (no cache hit)."""
-    beam = paper_beam()
-    fresh = (beam.with_(E=beam.E * (1.0 + 1e-6 * (i + 1))) for i in range(repeat))
-    return best_of(lambda: compute_table1(next(fresh)), repeat)[0]
+def child(argv: list[str], pythonpath: str | None = None) -> tuple[float, float, bytes]:
+    """CPU (user + sys) and wall seconds of one child process, and its stdout."""
+    env = dict(os.environ)
+    if pythonpath:
+        env["PYTHONPATH"] = pythonpath + os.pathsep + env.get("PYTHONPATH", "")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    run = subprocess.run(argv, capture_output=True, env=env, check=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return cpu, wall, run.stdout
 
 
-def time_audit(repeat: int = REPEAT_AUDIT) -> tuple[float, object]:
-    """Best wall time of the whole audit, and the last report."""
-    return best_of(lambda: run_audit(paper_beam()), repeat)
-
-
-def main() -> dict:
-    """Run the benchmark and write ``benchmarks/results/audit.json``."""
-    compute_table1()  # warm the kernel cache
-    baseline = time_baseline()
-    seconds, report = time_audit()
-    doc = report.to_json()
-    result = {
-        "case": "run_audit(paper_beam()): consistency, dependencies, fits, claims, variants",
-        "audit_seconds": seconds,
-        "baseline": "one compute_table1 call (18 cases) for a new beam",
-        "baseline_seconds": baseline,
-        "ratio": seconds / baseline,
-        "target_seconds": 60.0,
-        "step_seconds": report.seconds,
-        "counts": {k: len(v) for k, v in doc.items()},
-        "repeat": {"audit": REPEAT_AUDIT, "baseline": REPEAT_BASELINE},
+def time_command(repeat: int, pythonpath: str | None = None) -> tuple[dict[str, Any], bytes]:
+    """Row of ``ftvib audit --json`` (``repeat`` runs after a warm-up) and its output."""
+    argv = [sys.executable, "-m", "ftvib", "audit", "--json"]
+    _, _, out = child(argv, pythonpath)  # warm-up: the kernel cache
+    runs = [child(argv, pythonpath) for _ in range(repeat)]
+    cpu, wall = [r[0] for r in runs], [r[1] for r in runs]
+    row = {
+        "cpu_seconds_median": statistics.median(cpu),
+        "cpu_seconds_min": min(cpu),
+        "wall_seconds_median": statistics.median(wall),
+        "wall_seconds_min": min(wall),
+        "cpu_seconds": cpu,
+        "wall_seconds": wall,
     }
-    return write_result("audit", result)
+    return row, out
+
+
+def time_fit_grid() -> dict[str, float]:
+    """CPU seconds of the audit's fit grid: one batch against one beam at a time."""
+    cases = cases_of(load_table1())
+    model = at_cases(response_model(), cases)
+    beam = paper_beam()
+    beams = [
+        beam.with_(**{p: getattr(beam, p) * float(np.exp(s))}) for p in FITTED for s in log_grid()
+    ]
+    model(beam)  # warm-up
+    t0 = time.process_time()
+    batched = evaluate_many(model, beams)
+    t_batch = time.process_time() - t0
+    t0 = time.process_time()
+    scalar = [model(b) for b in beams]
+    t_scalar = time.process_time() - t0
+    same = all(np.array_equal(a[q], b[q]) for a, b in zip(batched, scalar, strict=True) for q in a)
+    return {
+        "beams": len(beams),
+        "batched_cpu_seconds": t_batch,
+        "one_at_a_time_cpu_seconds": t_scalar,
+        "identical": same,
+    }
+
+
+def main(argv: list[str] | None = None) -> dict:
+    """Run the benchmark and write ``benchmarks/results/audit.json``."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", help="checkout of the baseline (first on PYTHONPATH)")
+    parser.add_argument("--repeat", type=int, default=REPEAT)
+    args = parser.parse_args(argv)
+    row, out = time_command(args.repeat)
+    result: dict[str, Any] = {
+        "case": "ftvib audit --json (paper's bridge), warm cache",
+        "goal_cpu_seconds": 2.0,
+        "ftvib": row,
+    }
+    if args.baseline:
+        base, base_out = time_command(args.repeat, args.baseline)
+        result["baseline"] = {"checkout": args.baseline, **base}
+        result["output_identical_to_baseline"] = out == base_out
+        result["cpu_ratio"] = row["cpu_seconds_median"] / base["cpu_seconds_median"]
+    result["fit_grid"] = time_fit_grid()
+    result["load_average"] = os.getloadavg()
+    return write_result("audit", result, timing=TIMING)
 
 
 if __name__ == "__main__":

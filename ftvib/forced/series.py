@@ -59,8 +59,11 @@ _NODE_TOL = 1e-12
 #: ``duhamel_damped*`` kernels, whose divided-difference form loses digits as ``zeta -> 1``.
 HEAVY_RATIO = 0.5
 
-#: Largest number of (load x mode x time) elements evaluated in one array operation.
-_CHUNK = 2_000_000
+#: Largest number of (load x mode x time) elements evaluated in one array operation: the
+#: temporaries of a kernel (256 KiB each) stay in the L2 cache.  The chunks do not change a
+#: number (every element is computed alone); ``ftvib audit`` costs about a third less CPU
+#: than with 2 000 000 (``python benchmarks/bench_audit.py``).
+_CHUNK = 32_768
 
 
 class Family(enum.Enum):
