@@ -61,8 +61,9 @@ HEAVY_RATIO = 0.5
 
 #: Largest number of (load x mode x time) elements evaluated in one array operation: the
 #: temporaries of a kernel (256 KiB each) stay in the L2 cache.  The chunks do not change a
-#: number (every element is computed alone); ``ftvib audit`` costs about a third less CPU
-#: than with 2 000 000 (``python benchmarks/bench_audit.py``).
+#: number (every element is computed alone).  Measured in one process on the audit's
+#: evaluations: Table 1 of 25 beams 0.81-0.83 s CPU against 1.28 s with 2 000 000, the whole
+#: :func:`ftvib.audit.run_audit` 7.8-9.8 s against 9.9-10.6 s.
 _CHUNK = 32_768
 
 
