@@ -28,8 +28,7 @@ def _beams() -> list:
     return [
         beam,
         beam.with_(span=beam.span * 0.6),
-        beam.with_(m=beam.m * 3.1),
-        beam.with_(Jz=beam.Jz * 0.2, Jd=beam.Jd * 5.0),
+        beam.with_(m=beam.m * 3.1, Jz=beam.Jz * 0.2, Jd=beam.Jd * 5.0),
         beam.with_(zM=beam.zM * 2.0, ThetaM=beam.ThetaM * 0.4),
     ]
 
