@@ -29,6 +29,7 @@ import time
 from typing import Any
 
 import numpy as np
+from _results import row as table_row
 from _results import show, write_result
 
 from ftvib.audit.cases import at_cases, cases_of, evaluate_many
@@ -104,6 +105,23 @@ def time_fit_grid() -> dict[str, float]:
     }
 
 
+def rows(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """The README row of a result: ``ftvib audit`` warm against the baseline checkout."""
+    ours, base = result["ftvib"], result.get("baseline")
+    return [
+        table_row(
+            "audit",
+            cpu_s=ours["cpu_seconds_median"],
+            wall_s=ours["wall_seconds_median"],
+            baseline="the same command before the fits were batched" if base else "—",
+            baseline_cpu_s=base["cpu_seconds_median"] if base else None,
+            baseline_wall_s=base["wall_seconds_median"] if base else None,
+            repeats=len(ours["cpu_seconds"]),
+            statistic="median",
+        )
+    ]
+
+
 def main(argv: list[str] | None = None) -> dict:
     """Run the benchmark and write ``benchmarks/results/audit.json``."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -123,7 +141,7 @@ def main(argv: list[str] | None = None) -> dict:
         result["cpu_ratio"] = row["cpu_seconds_median"] / base["cpu_seconds_median"]
     result["fit_grid"] = time_fit_grid()
     result["load_average"] = os.getloadavg()
-    return write_result("audit", result, timing=TIMING)
+    return write_result("audit", result, timing=TIMING, rows=rows(result))
 
 
 if __name__ == "__main__":
