@@ -37,7 +37,13 @@ from typing import Any, TypeAlias
 
 import sympy as sp
 
-from ftvib.cache import entry_path, read_entry, write_entry
+from ftvib.cache import (
+    cache_folder,
+    entry_path,
+    read_entry,
+    remove_stale_temporaries,
+    write_entry,
+)
 from ftvib.derivation import exprjson
 from ftvib.derivation.steps import BY_NAME, PRODUCER, STEPS, Step, latex
 
@@ -440,9 +446,16 @@ class Derived:
         return _LazyEquations(self.expr)  # type: ignore[arg-type]
 
     def complete(self) -> Derived:
-        """Load (or derive and store) every step; return self."""
+        """Load (or derive and store) every step; return self.
+
+        Temporary files that killed writers left in the derivation's folder are removed
+        too (a complete cache may have nothing left to write, which would remove them).
+        """
         for step in STEPS:
             load_step(step.name, self._progress)
+        folder = cache_folder("derivation", create=False)
+        if folder is not None:
+            remove_stale_temporaries(folder)
         return self
 
 

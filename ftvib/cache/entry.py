@@ -46,7 +46,9 @@ def _folder_parts(path: Path) -> tuple[str, ...]:
         raise ValueError(f"{path} is not in the cache folder {cache_root()}") from None
 
 
-def read_entry(path: Path, what: str, parse: Callable[[bytes], T | None]) -> T | None:
+def read_entry(
+    path: Path, what: str, parse: Callable[[bytes], T | None], notice: bool = True
+) -> T | None:
     """Return the cached entry at ``path``, parsed, or None if it must be built.
 
     Parameters
@@ -58,6 +60,9 @@ def read_entry(path: Path, what: str, parse: Callable[[bytes], T | None]) -> T |
     parse
         Turns the verified bytes into the value; returns None (or raises any exception,
         even ``SystemExit``) for content that is not a valid entry.
+    notice
+        Whether an entry that is there but not valid is reported on stderr (False for
+        caches that only save time, read while another process may be writing them).
 
     Raises
     ------
@@ -85,7 +90,8 @@ def read_entry(path: Path, what: str, parse: Callable[[bytes], T | None]) -> T |
             if value is not None:
                 return value
             problem = "foreign or failed to load"
-    sys.stderr.write(f"ftvib: cached {what} {path.name} was {problem}; regenerating it\n")
+    if notice:
+        sys.stderr.write(f"ftvib: cached {what} {path.name} was {problem}; regenerating it\n")
     return None
 
 

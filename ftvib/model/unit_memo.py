@@ -29,6 +29,7 @@ from ftvib.cache import CacheError, entry_path, read_entry, write_entry
 _HERE = Path(__file__).resolve().parent
 
 
+@cache
 def _key() -> str:
     digest = hashlib.sha256()
     for path in (_HERE / "units.py", _HERE.parent / "data" / "units.txt"):
@@ -42,8 +43,7 @@ def _key() -> str:
     return digest.hexdigest()[:24]
 
 
-@cache
-def _folder() -> Path:
+def _folder() -> Path:  # not cached: the cache root may change (FTVIB_CACHE_DIR)
     return entry_path("units", f"quantities_{_key()}")
 
 
@@ -73,7 +73,7 @@ def lookup(kind: str, text: str, exact: bool = False) -> str | None:
     """
     name = _name(kind, text, exact)
     try:
-        return read_entry(_path(name), "unit memo", _parser(name))
+        return read_entry(_path(name), "unit memo", _parser(name), notice=False)
     except (CacheError, OSError, ValueError):
         return None
 
