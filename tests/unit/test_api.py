@@ -21,6 +21,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import tomllib
 import warnings
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -33,19 +34,8 @@ from ftvib.input.config import default_config_text
 from ftvib.model.errors import InputError
 from tests.cli_tools import run
 
-#: The paper's [beam] keys as written in the default input file (Sec. 3.1).
-PAPER_KEYS = {
-    "span": "50 m",
-    "E": "2.1e10 kp/m^2",
-    "G": "8.1e9 kp/m^2",
-    "Jy": "0.277 m^4",
-    "Jz": "1.654 m^4",
-    "Jd": "6e-5 m^4",
-    "CM": "0.88 m^6",
-    "zM": "1.376 m",
-    "m": "2512 kp*s^2/m^2",
-    "ThetaM": "1476.6 kp*s^2",
-}
+#: The paper's [beam] keys as written in the default input file (Sec. 3.1), read from it.
+PAPER_KEYS: dict[str, str] = tomllib.loads(default_config_text())["beam"]
 
 #: A file name a notebook user might hand over, with every character HTML must escape.
 HOSTILE_NAME = "bridge <b>&\"'.toml"
