@@ -161,7 +161,7 @@ def speed_sweep(
     eccentricity: str,
     from_speed: str,
     to_speed: str,
-    steps: int = 200,
+    steps: int = speed_sweep_cmd.DEFAULT_STEPS,
     at: str | None = None,
     after_exit: str | None = None,
     modes: int | None = None,

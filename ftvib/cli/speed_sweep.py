@@ -35,6 +35,10 @@ MAX_STEPS = 100_000
 FIELD = "load"
 
 
+#: Number of speeds when ``--steps`` is not given.
+DEFAULT_STEPS = 200
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the ``speed-sweep`` parser."""
     p = sub.add_parser(
@@ -51,7 +55,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--from", dest="c_from", required=True, metavar="SPEED", help='e.g. "5 m/s"')
     p.add_argument("--to", dest="c_to", required=True, metavar="SPEED", help='e.g. "100 m/s"')
-    p.add_argument("--steps", default="200", metavar="N", help="number of speeds (default 200)")
+    p.add_argument(
+        "--steps",
+        default=str(DEFAULT_STEPS),
+        metavar="N",
+        help=f"number of speeds (default {DEFAULT_STEPS})",
+    )
     add_moving_options(
         p,
         ("at", "after_exit", "modes", "damping"),
