@@ -50,11 +50,10 @@ from types import MappingProxyType
 
 import sympy as sp
 
+from ftvib.derivation.cases import END_DISPLACEMENTS as END_DISPLACEMENTS  # re-exported
+from ftvib.derivation.cases import SUPPORT_KINDS
 from ftvib.derivation.energy import lagrangian_density
 from ftvib.derivation.symbols import theta, v, w, x
-
-#: The end displacements in the order of the conjugate pairs: ``(field, derivative order)``.
-END_DISPLACEMENTS: tuple[str, ...] = ("w", "w'", "v", "v'", "theta", "theta'")
 
 #: Name of the generalised end force conjugate to each end displacement (see module doc).
 FORCE_NAMES: Mapping[str, str] = MappingProxyType(
@@ -65,20 +64,6 @@ FORCE_NAMES: Mapping[str, str] = MappingProxyType(
         "v'": "lateral bending moment -M_z",
         "theta": "torque about S, M_x + z_M Q_y (Saint-Venant and warping)",
         "theta'": "bimoment about S, -(B + z_M M_z)",
-    }
-)
-
-#: Support kind -> its kinematic end displacements; every other pair is natural.
-SUPPORT_KINDS: Mapping[str, frozenset[str]] = MappingProxyType(
-    {
-        # the paper's support: no displacement, no rotation; bending and warping free
-        "fork": frozenset({"w", "v", "theta"}),
-        # displacements, slopes, rotation and warping (theta') fixed
-        "clamped": frozenset(END_DISPLACEMENTS),
-        # no kinematic condition
-        "free": frozenset(),
-        # a fork with warping restrained (theta' = 0)
-        "fork-warping-fixed": frozenset({"w", "v", "theta", "theta'"}),
     }
 )
 

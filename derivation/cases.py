@@ -1,9 +1,10 @@
-"""Which reduced problems a degenerate section has: the table shared by derivation and solvers.
+"""The tables shared by derivation and solvers: reduced problems and support kinds.
 
 Plain data (no SymPy), so that the determinant route (:mod:`ftvib.free.determinant.problems`)
 reads the same table as the derivation (:mod:`ftvib.derivation.degenerate`, which derives
 each problem and checks the table: the orders add up to that of the lateral-torsional
-system, and a zero ``Jd`` lowers nothing).
+system, and a zero ``Jd`` lowers nothing); the support kinds likewise
+(:mod:`ftvib.model.supports` and :mod:`ftvib.derivation.boundary_terms`).
 """
 
 from __future__ import annotations
@@ -48,3 +49,24 @@ def admissible(zero: frozenset[str]) -> bool:
     (:mod:`ftvib.derivation.degenerate`): not admissible.
     """
     return not {"CM", "Jd"} <= zero
+
+
+#: The end displacements, in the order of the boundary terms
+#: (the conjugate pairs of :mod:`ftvib.derivation.boundary_terms`).
+END_DISPLACEMENTS: tuple[str, ...] = ("w", "w'", "v", "v'", "theta", "theta'")
+
+#: Support kind -> its kinematic end displacements; every other pair is natural.  Read by
+#: the derivation (:mod:`~ftvib.derivation.boundary_terms`) and by the input and solvers
+#: (:mod:`ftvib.model.supports`).
+SUPPORT_KINDS: Mapping[str, frozenset[str]] = MappingProxyType(
+    {
+        # the paper's support: no displacement, no rotation; bending and warping free
+        "fork": frozenset({"w", "v", "theta"}),
+        # displacements, slopes, rotation and warping (theta') fixed
+        "clamped": frozenset(END_DISPLACEMENTS),
+        # no kinematic condition
+        "free": frozenset(),
+        # a fork with warping restrained (theta' = 0)
+        "fork-warping-fixed": frozenset({"w", "v", "theta", "theta'"}),
+    }
+)

@@ -24,18 +24,22 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ftvib.derivation import cases
 from ftvib.model.errors import InputError
 
-#: The support kinds of an end, in the order messages list them.
-SUPPORT_KINDS: tuple[str, ...] = ("fork", "clamped", "free", "fork-warping-fixed")
+#: The support kinds of an end, in the order messages list them
+#: (:data:`ftvib.derivation.cases.SUPPORT_KINDS`, the table the derivation reads).
+SUPPORT_KINDS: tuple[str, ...] = tuple(cases.SUPPORT_KINDS)
 
 #: The end quantities each kind fixes, named as the dof components of the finite-element check
 #: (``w``, ``dw`` = w', ``v``, ``dv`` = v', ``theta``, ``dtheta`` = theta', the warping).
 FIXED: dict[str, tuple[str, ...]] = {
-    "fork": ("w", "v", "theta"),
-    "clamped": ("w", "dw", "v", "dv", "theta", "dtheta"),
-    "free": (),
-    "fork-warping-fixed": ("w", "v", "theta", "dtheta"),
+    kind: tuple(
+        f"d{name[:-1]}" if name.endswith("'") else name
+        for name in cases.END_DISPLACEMENTS
+        if name in kinematic
+    )
+    for kind, kinematic in cases.SUPPORT_KINDS.items()
 }
 
 #: Most spans of a continuous beam accepted.

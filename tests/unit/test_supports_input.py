@@ -202,7 +202,7 @@ def test_sine_methods_refuse_other_supports(
 
 
 def test_kinds_are_the_derivations() -> None:
-    """The model's table of fixed quantities is the derivation's support data, name for name."""
+    """The model's table of fixed quantities (finite-element names) renames the derivation's kinds."""
     from ftvib.derivation.boundary_terms import SUPPORT_KINDS as DERIVED
 
     rename = {"w": "w", "w'": "dw", "v": "v", "v'": "dv", "theta": "theta", "theta'": "dtheta"}
