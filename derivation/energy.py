@@ -23,21 +23,32 @@ and the moving load ``P`` at ``x = c t`` with eccentricity ``e`` does the work d
 
     \mathcal{W} = P\,\delta(x - ct)\,w + e P\,\delta(x - ct)\,\vartheta .
 
-Not covered: shear deformation, rotary inertia of bending, second-order (prebuckling)
-effects of the load, damping.
+Not covered in the paper's model: shear deformation, rotary inertia of bending, second-order
+(prebuckling) effects, damping.  The optional terms of :mod:`~ftvib.derivation.terms` (a mass
+centre off S, a constant axial force with Wagner's term, rotary and warping inertia) enter
+each density through its ``terms`` argument; with none, the densities are the paper's.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import sympy as sp
 
+from ftvib.derivation import terms as optional
 from ftvib.derivation.symbols import CM, E, G, Jd, Jy, Jz, P, ThetaM, c, e, m, t, theta, v, w, x, zM
 
 
-def strain_energy_density() -> sp.Expr:
-    """Vlasov strain energy per unit length, U (bending about both axes, warping, torsion)."""
+def strain_energy_density(terms: Iterable[str] = ()) -> sp.Expr:
+    """Vlasov strain energy per unit length, U (bending about both axes, warping, torsion).
+
+    Parameters
+    ----------
+    terms
+        Names of optional strain terms (:data:`ftvib.derivation.terms.TERMS`) to add.
+    """
     d2 = lambda f: sp.Derivative(f, (x, 2))  # noqa: E731
-    return sp.Rational(1, 2) * (
+    return optional.strain_density(terms) + sp.Rational(1, 2) * (
         E * Jy * d2(w) ** 2
         + E * Jz * (d2(v) + zM * d2(theta)) ** 2
         + E * CM * d2(theta) ** 2
@@ -45,10 +56,18 @@ def strain_energy_density() -> sp.Expr:
     )
 
 
-def kinetic_energy_density() -> sp.Expr:
-    """Kinetic energy per unit length, T (translation of S and rotary inertia ThetaM)."""
+def kinetic_energy_density(terms: Iterable[str] = ()) -> sp.Expr:
+    """Kinetic energy per unit length, T (translation of S and rotary inertia ThetaM).
+
+    Parameters
+    ----------
+    terms
+        Names of optional kinetic terms (:data:`ftvib.derivation.terms.TERMS`) to add.
+    """
     dt = lambda f: sp.Derivative(f, t)  # noqa: E731
-    return sp.Rational(1, 2) * (m * dt(w) ** 2 + m * dt(v) ** 2 + ThetaM * dt(theta) ** 2)
+    return optional.kinetic_density(terms) + sp.Rational(1, 2) * (
+        m * dt(w) ** 2 + m * dt(v) ** 2 + ThetaM * dt(theta) ** 2
+    )
 
 
 def load_work_density() -> sp.Expr:
@@ -57,6 +76,7 @@ def load_work_density() -> sp.Expr:
     return P * delta * w + e * P * delta * theta
 
 
-def lagrangian_density() -> sp.Expr:
-    """Hamilton's principle integrand, T - U + W."""
-    return kinetic_energy_density() - strain_energy_density() + load_work_density()
+def lagrangian_density(terms: Iterable[str] = ()) -> sp.Expr:
+    """Hamilton's principle integrand, T - U + W, with the optional ``terms`` in T and U."""
+    chosen = tuple(terms)
+    return kinetic_energy_density(chosen) - strain_energy_density(chosen) + load_work_density()

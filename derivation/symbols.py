@@ -56,3 +56,12 @@ ks = sp.symbols("k_1:9")
 BEAM_SYMBOLS = (l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM)
 #: Their names in :class:`ftvib.model.beam.Beam` (``span`` for ``l``).
 BEAM_NAMES = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
+
+#: Data of the optional energy terms of :mod:`ftvib.derivation.terms` (``[model]`` input):
+#: ``zG`` the height of the mass centre G above S (along the axis of ``zM``), ``N`` a
+#: constant axial force through S (tension positive), ``A`` the area of the section,
+#: ``varrho`` the density of its material (not ``rho``, the characteristic root).
+zG = sp.Symbol("z_G", real=True)
+N = sp.Symbol("N", real=True)
+A = sp.Symbol("A", positive=True)
+varrho = sp.Symbol("varrho", positive=True)
