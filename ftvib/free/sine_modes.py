@@ -14,6 +14,7 @@ or infinity).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
 import mpmath
@@ -40,22 +41,29 @@ def beam_args(beam: Beam) -> tuple[float, ...]:
     )
 
 
+def exact_beam(beam: Beam) -> tuple[Fraction | float, ...]:
+    """Return the packed beam tuple with each field's exact input value where it has one.
+
+    A field with an exact input value (:attr:`ftvib.model.beam.Beam.exact`: the decimal
+    number as written times the exact unit factor) is that :class:`~fractions.Fraction`;
+    any other field is its double.
+    """
+    names = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
+    return tuple(
+        beam.exact.get(name, value) for name, value in zip(names, beam_args(beam), strict=True)
+    )
+
+
 def mp_beam(beam: Beam) -> tuple[Any, ...]:
     """Return the packed beam tuple as mpmath numbers at the working precision.
 
-    A field with an exact input value (:attr:`ftvib.model.beam.Beam.exact`: the decimal
-    number as written times the exact unit factor) is that value rounded to the working
-    precision; any other field is its double's exact binary value.
+    A field with an exact input value (:func:`exact_beam`) is that value rounded to the
+    working precision; any other field is its double's exact binary value.
     """
-    names = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
-    out = []
-    for name, value in zip(names, beam_args(beam), strict=True):
-        exact = beam.exact.get(name)
-        if exact is None:
-            out.append(mpmath.mpf(value))
-        else:
-            out.append(mpmath.mpf(exact.numerator) / exact.denominator)
-    return tuple(out)
+    return tuple(
+        mpmath.mpf(v) if isinstance(v, float) else mpmath.mpf(v.numerator) / v.denominator
+        for v in exact_beam(beam)
+    )
 
 
 @dataclass(frozen=True)

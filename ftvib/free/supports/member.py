@@ -13,7 +13,11 @@ nodal displacements ``(D y(0), D y(h))`` give the dynamic stiffness
 
 symmetric, with ``K(0)`` the static stiffness (Wittrick & Williams, *Q. J. Mech. Appl. Math.*
 24 (1971) 263-284).  ``A``, ``D`` and ``F`` come from the generated kernels ``member_state`` and
-``member_ends``; ``expm`` is scipy's (double) or mpmath's (any precision).  The vertical block
+``member_ends``; ``expm`` is scipy's (double) or mpmath's (any precision).  The backend
+``arb`` gives ``A``, ``D`` and ``F`` as ball matrices of python-flint (Arb: every entry an
+interval that contains the exact value), evaluated by the mpmath kernels, which are rational
+in their arguments and so take Arb balls as they take mpmath numbers;
+:mod:`ftvib.free.supports.transfer` builds the frequency determinant from them.  The vertical block
 ``(w, w')`` and the lateral-torsional block ``(v, v', theta, theta')`` are uncoupled and
 computed apart (:data:`BLOCKS`).  ``K`` has poles at the member's clamped-clamped frequencies
 (where the lower matrix is singular); :mod:`ftvib.free.supports.count` keeps every member
@@ -28,6 +32,7 @@ from typing import Any
 import mpmath
 import numpy as np
 import scipy.linalg
+from flint import arb_mat
 
 from ftvib.codegen import kernel
 
@@ -54,10 +59,10 @@ class MemberModel:
         ``"vertical"`` or ``"coupled"``.
     beam : tuple
         The packed beam arguments of the kernels.
-    D, F : numpy.ndarray or mpmath.matrix
+    D, F : numpy.ndarray, mpmath.matrix or flint.arb_mat
         End displacements and end forces over the block's state.
     backend : str
-        ``"numpy"`` or ``"mpmath"``.
+        ``"numpy"``, ``"mpmath"`` or ``"arb"`` (the mpmath kernels on Arb balls).
     """
 
     block: str
@@ -69,10 +74,11 @@ class MemberModel:
     def state_matrix(self, omega: Any) -> Any:
         """Return the block of ``A(omega)`` (kernel ``member_state``)."""
         states = BLOCKS[self.block][0]
-        flat = kernel("member_state", self.backend)(omega, self.beam)
+        backend = "numpy" if self.backend == "numpy" else "mpmath"
+        flat = kernel("member_state", backend)(omega, self.beam)
         if self.backend == "numpy":
             return np.asarray(flat, dtype=float).reshape(12, 12)[np.ix_(states, states)]
-        return mpmath.matrix([[flat[12 * i + j] for j in states] for i in states])
+        return _matrix(self.backend, _entries(flat, 0, states, states))
 
     def stiffness(self, omega: Any, h: Any) -> Any:
         """Return the member's dynamic stiffness at ``omega`` for length ``h`` (module docstring).
@@ -93,6 +99,18 @@ class MemberModel:
         return (K + K.T) / 2
 
 
+def _entries(
+    flat: Any, offset: int, rows: tuple[int, ...], cols: tuple[int, ...]
+) -> list[list[Any]]:
+    """Return the ``rows x cols`` entries of the row-major 12-column matrix at ``flat[offset:]``."""
+    return [[flat[offset + 12 * i + j] for j in cols] for i in rows]
+
+
+def _matrix(backend: str, rows: list[list[Any]]) -> Any:
+    """Return an mpmath matrix, or an Arb ball matrix for ``backend == "arb"``."""
+    return arb_mat(rows) if backend == "arb" else mpmath.matrix(rows)
+
+
 def _stack(a: Any, b: Any) -> Any:
     rows = [[a[i, j] for j in range(a.cols)] for i in range(a.rows)]
     rows += [[b[i, j] for j in range(b.cols)] for i in range(b.rows)]
@@ -100,14 +118,18 @@ def _stack(a: Any, b: Any) -> Any:
 
 
 def member_model(block: str, beam: tuple[Any, ...], backend: str = "numpy") -> MemberModel:
-    """Return the :class:`MemberModel` of ``block`` (``vertical``/``coupled``) for packed ``beam``."""
+    """Return the :class:`MemberModel` of ``block`` (``vertical``/``coupled``) for packed ``beam``.
+
+    ``backend`` is ``"numpy"``, ``"mpmath"`` or ``"arb"`` (``beam`` of Arb balls, at the
+    working precision of python-flint's ``ctx``).
+    """
     states, dofs = BLOCKS[block]
-    flat = kernel("member_ends", backend)(beam)
+    flat = kernel("member_ends", "numpy" if backend == "numpy" else "mpmath")(beam)
     if backend == "numpy":
         arr = np.asarray(flat, dtype=float)
         D = arr[:72].reshape(6, 12)[np.ix_(dofs, states)]
         F = arr[72:].reshape(6, 12)[np.ix_(dofs, states)]
     else:
-        D = mpmath.matrix([[flat[12 * i + j] for j in states] for i in dofs])
-        F = mpmath.matrix([[flat[72 + 12 * i + j] for j in states] for i in dofs])
+        D = _matrix(backend, _entries(flat, 0, dofs, states))
+        F = _matrix(backend, _entries(flat, 72, dofs, states))
     return MemberModel(block, beam, D, F, backend)

@@ -8,11 +8,16 @@ twice), the roots are found in three steps:
 2. bisection on ``J`` until each interval ``(lo, hi]`` holds one root (``J(hi) - J(lo) = 1``):
    the k-th root lies in the interval where ``J`` steps from ``k - 1`` to ``k``, however close
    its neighbours are;
-3. refinement inside that interval by Brent's method (``scipy.optimize.brentq``) on the
-   ``k``-th smallest eigenvalue of the dynamic stiffness, which is positive at ``lo`` and
-   negative at ``hi`` and has no pole between; with ``digits``, by the Illinois method
-   (:func:`ftvib.free.determinant.roots.illinois`) on the determinant of the dynamic stiffness in mpmath, which changes
-   sign once in the interval.
+3. refinement inside that interval: in double precision by Brent's method
+   (``scipy.optimize.brentq``) on the ``k``-th smallest eigenvalue of the dynamic stiffness,
+   which is positive at ``lo`` and negative at ``hi`` and has no pole between; with
+   ``digits``, by the Illinois method on the sign of the frequency determinant of the span
+   transfer matrices in ball arithmetic (:func:`ftvib.free.supports.transfer.certified_root`:
+   every printed digit certified), started from the count's interval itself.  Should its
+   signs not be certain (a root on the interval's end), the root is refined by the Illinois
+   method (:func:`ftvib.free.determinant.roots.illinois`) on the determinant of the
+   assembled dynamic stiffness in mpmath (:func:`refine_stiffness_mp`), which changes sign
+   once in the interval, from the double-precision root.
 
 Two roots that bisection cannot part in double precision (closer than about ``1e-15``
 relative) are reported as a double root, both with the same value.
@@ -29,9 +34,10 @@ import scipy.optimize
 
 from ftvib.free.determinant.roots import illinois
 from ftvib.free.frequencies import GUARD_DIGITS, format_digits
-from ftvib.free.sine_modes import beam_args, mp_beam
+from ftvib.free.sine_modes import beam_args, exact_beam, mp_beam
 from ftvib.free.supports.count import Mesh, assembled, clamped_lower_bound, count_below, make_mesh
 from ftvib.free.supports.member import member_model
+from ftvib.free.supports.transfer import UncertifiedRootError, certified_root, determinant
 from ftvib.model.beam import Beam
 from ftvib.model.supports import Supports
 
@@ -120,15 +126,23 @@ def certified_frequencies(
     def J(omega: float) -> int:
         return count_below(model, mesh, omega)
 
+    delta = determinant(exact_beam(beam), supports, block)
     out = []
     for rank, lo, hi, multiplicity in _isolate(J, 0.0, 0, omega_max, j_max, count):
         # the fewest pieces valid up to hi: short pieces scale K badly
         local = make_mesh(beam, supports, block, hi)
-        omega = _refine(model, local, rank, lo, hi) if multiplicity == 1 else 0.5 * (lo + hi)
-        text = None
-        if digits is not None:
-            value = _refine_mp(beam, local, block, omega, lo, hi, digits, multiplicity)
-            text = format_digits(value, digits)
+        text, value = None, None
+        if digits is not None and multiplicity == 1:
+            try:
+                value, text = certified_root(delta, lo, hi, digits)
+            except UncertifiedRootError:
+                value = None
+        if value is None:
+            omega = _refine(model, local, rank, lo, hi) if multiplicity == 1 else 0.5 * (lo + hi)
+            if digits is not None:
+                value = refine_stiffness_mp(beam, local, block, omega, lo, hi, digits, multiplicity)
+                text = format_digits(value, digits)
+        if value is not None and digits is not None:
             with mpmath.workdps(digits + GUARD_DIGITS):
                 omega = float(value)
         for i in range(multiplicity):
@@ -158,7 +172,7 @@ def _refine(model: Any, mesh: Mesh, rank: int, lo: float, hi: float) -> float:
     return float(scipy.optimize.brentq(f, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps))
 
 
-def _refine_mp(
+def refine_stiffness_mp(
     beam: Beam,
     mesh: Mesh,
     block: str,
