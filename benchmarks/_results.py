@@ -83,6 +83,13 @@ ROWS: tuple[Row, ...] = (
         goal_ratio=2.0,
         goal_peak_mib=300.0,
     ),
+    Row(
+        "supports-frequencies",
+        "first 20 coupled frequencies of a three-span beam at 30 digits, warm",
+        "≤ 5 s CPU",
+        "python benchmarks/bench_supports_frequencies.py",
+        5.0,
+    ),
     Row("startup-frequencies", "`ftvib frequencies`, warm", "≤ 0.3 s CPU", _STARTUP, 0.3),
     Row("startup-response", "`ftvib response`, warm", "≤ 0.3 s CPU", _STARTUP, 0.3),
     Row(

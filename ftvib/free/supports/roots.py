@@ -31,6 +31,7 @@ from typing import Any
 import mpmath
 import numpy as np
 import scipy.optimize
+from threadpoolctl import threadpool_limits
 
 from ftvib.free.determinant.roots import illinois
 from ftvib.free.frequencies import GUARD_DIGITS, format_digits
@@ -113,7 +114,20 @@ def certified_frequencies(
         How many frequencies.
     digits : int, optional
         Significant digits of ``omega_digits`` (mpmath); None for double precision only.
+
+    Notes
+    -----
+    The double-precision matrices are small (``expm`` of 4 x 4 or 8 x 8, a dynamic stiffness
+    of a few hundred dofs at most), so BLAS runs on one thread here: more threads only add
+    their start and idle spinning (measured by ``benchmarks/bench_supports_frequencies.py``).
     """
+    with threadpool_limits(1, user_api="blas"):
+        return _certified(beam, supports, block, count, digits)
+
+
+def _certified(
+    beam: Beam, supports: Supports, block: str, count: int, digits: int | None
+) -> list[SupportedFrequency]:
     model = member_model(block, beam_args(beam))
     omega_max = _first_scale(beam, supports, block)
     while True:
