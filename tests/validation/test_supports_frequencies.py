@@ -138,6 +138,8 @@ def test_three_spans_to_the_30th_root_against_the_fe_bounds() -> None:
         (Supports("clamped", "free", spans=(50.0,)), "coupled"),
         (Supports("clamped", "free", spans=(50.0,)), "vertical"),
         (Supports("fork", "fork", spans=(20.0, 30.0)), "coupled"),
+        (Supports("clamped", "fork", spans=(20.0, 30.0)), "vertical"),
+        (Supports("fork", "fork", spans=(20.0, 30.0, 20.0)), "coupled"),
         (Supports("fork-warping-fixed", "clamped", spans=(15.0, 20.0, 15.0)), "coupled"),
         (Supports("free", "fork", spans=(10.0, 25.0, 15.0)), "vertical"),
     ],
