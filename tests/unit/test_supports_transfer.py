@@ -5,7 +5,8 @@ Coverage: :func:`certified_root` returns the correctly rounded digits of a known
 change and a root exactly on a rounding tie (where no bracket can certify the rounding);
 the determinant's balls at two precisions overlap (each contains the exact value), it is
 nonzero at ``omega = 0`` for every admissible support pair (no rigid-body mode) and changes
-sign across every certified frequency of a beam with intermediate supports.
+sign across every certified frequency of a beam with intermediate supports; a root it cannot
+certify falls back to the mpmath stiffness determinant, with the same digits.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from flint import arb, ctx
 from ftvib import paper_beam
 from ftvib.free.frequencies import format_digits
 from ftvib.free.sine_modes import exact_beam
+from ftvib.free.supports import roots
 from ftvib.free.supports.roots import certified_frequencies
 from ftvib.free.supports.transfer import UncertifiedRootError, certified_root, determinant
 from ftvib.model.supports import Supports
@@ -76,3 +78,18 @@ def test_sign_changes_across_each_frequency_of_three_spans() -> None:
         with ctx.workprec(300):
             below, above = (delta(arb(e)) for e in ends)
         assert (below > 0 and above < 0) or (below < 0 and above > 0), f
+
+
+def test_an_uncertified_root_falls_back_to_the_stiffness_determinant(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    beam = paper_beam()
+    supports = Supports("clamped", "fork", (50.0,))
+    certified = certified_frequencies(beam, supports, "coupled", 2, digits=25)
+
+    def refuse(*args: object) -> None:
+        raise UncertifiedRootError("refused by the test")
+
+    monkeypatch.setattr(roots, "certified_root", refuse)
+    fallback = certified_frequencies(beam, supports, "coupled", 2, digits=25)
+    assert [f.omega_digits for f in fallback] == [f.omega_digits for f in certified]

@@ -143,8 +143,6 @@ def _certified(
     delta = determinant(exact_beam(beam), supports, block)
     out = []
     for rank, lo, hi, multiplicity in _isolate(J, 0.0, 0, omega_max, j_max, count):
-        # the fewest pieces valid up to hi: short pieces scale K badly
-        local = make_mesh(beam, supports, block, hi)
         text, value = None, None
         if digits is not None and multiplicity == 1:
             try:
@@ -152,6 +150,8 @@ def _certified(
             except UncertifiedRootError:
                 value = None
         if value is None:
+            # the fewest pieces valid up to hi: short pieces scale K badly
+            local = make_mesh(beam, supports, block, hi)
             omega = _refine(model, local, rank, lo, hi) if multiplicity == 1 else 0.5 * (lo + hi)
             if digits is not None:
                 value = refine_stiffness_mp(beam, local, block, omega, lo, hi, digits, multiplicity)
