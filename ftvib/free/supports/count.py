@@ -99,7 +99,7 @@ def make_mesh(beam: Beam, supports: Supports, block: str, omega_max: float) -> M
     n_nodes = sum(pieces) + 1
     fixed = {names.index(c) for c in FIXED[supports.left] if c in names}
     fixed |= {per * (n_nodes - 1) + names.index(c) for c in FIXED[supports.right] if c in names}
-    values = [i for i, c in enumerate(names) if c in ("w", "v", "theta")]
+    values = [i for i, c in enumerate(names) if c in FIXED["fork"]]  # intermediate forks
     node = 0
     for n in pieces[:-1]:
         node += n
