@@ -16,10 +16,12 @@ block) satisfy
 
 These are ``n N`` homogeneous equations ``M(omega) c = 0``; the natural frequencies are the
 zeros of ``Delta(omega) = det M(omega)``, an entire real function of ``omega`` (``T_i`` is
-entire in ``omega``; there are no poles, unlike the dynamic stiffness), whose zero at a
-simple frequency is simple and so changes sign (the boundary-value problem is self-adjoint:
-Naimark, *Linear differential operators*, 1967, Sec. 4; the transfer-matrix form is Pilkey,
-*Analysis and design of elastic beams*, 2002, Ch. 4).
+entire in ``omega``; there are no poles, unlike the dynamic stiffness; the transfer-matrix
+form is Pilkey, *Analysis and design of elastic beams*, 2002, Ch. 4).  For a self-adjoint
+problem a simple frequency is a simple zero of the characteristic determinant (Naimark,
+*Linear differential operators*, 1967, Ch. II), so ``Delta`` changes sign there; the
+certificate below does not rest on it: a sign change proves a zero of odd order, i.e. a
+frequency, and without one the caller falls back.
 
 Everything is evaluated in ball arithmetic (Arb, Johansson, *IEEE Trans. Comput.* 66 (2017)
 1281-1292, through python-flint): ``exp`` of the 4 x 4 or 8 x 8 state matrix (``arb_mat.exp``,
