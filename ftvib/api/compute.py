@@ -38,7 +38,7 @@ def frequencies(
     beam: BeamLike = None,
     *,
     count: int = frequencies_cmd.DEFAULT_COUNT,
-    method: str = frequencies_cmd.DEFAULT_METHOD,
+    method: str | None = None,
     digits: int = frequencies_cmd.DEFAULT_DIGITS,
 ) -> FrequencyResult:
     """Compute the natural frequencies of a beam (``ftvib frequencies``).
@@ -46,12 +46,15 @@ def frequencies(
     Parameters
     ----------
     beam : Beam or Config, optional
-        The beam (default: the paper's bridge).
+        The beam (default: the paper's bridge); a :class:`Config` brings its ``[supports]``
+        (:func:`beam` and :func:`load_beam` with ``supports=``).
     count : int
         Number of modes in each table.
-    method : {"closed-form", "determinant"}
-        Coupled frequencies from Eq. (11) with sine modes, or from the roots of the 8x8
-        boundary-condition determinant of Eqs. (12)-(13) (needs ``zM != 0``).
+    method : {"closed-form", "determinant", "exact"}, optional
+        Coupled frequencies from Eq. (11) with sine modes, from the roots of the 8x8
+        boundary-condition determinant of Eqs. (12)-(13), or (any supports) the certified
+        roots of the exact dynamic stiffness.  Default ``"closed-form"`` on the paper's
+        forks, ``"exact"`` (the only one) on other supports.
     digits : int
         Significant digits of ``omega_digits``, computed with mpmath.
 
@@ -66,16 +69,22 @@ def frequencies(
         Naming ``--count``, ``--digits`` or ``--method`` for a bad option.
     """
     config = as_config(beam)
-    require_paper_supports(config.supports, "the notebook API")
-    n, d = frequencies_cmd.check_options(count, digits, method)
-    vertical, coupled, digits_true = frequencies_cmd.table(config.beam, n, d, method)
+    chosen = frequencies_cmd.resolve_method(method, config.supports)
+    if chosen == frequencies_cmd.EXACT:
+        supports, blocks, d, digits_true = frequencies_cmd.exact_table(config, count, digits)
+        vertical, coupled = blocks["vertical"], blocks["coupled"]
+    else:
+        supports = None
+        n, d = frequencies_cmd.check_options(count, digits, chosen)
+        vertical, coupled, digits_true = frequencies_cmd.table(config.beam, n, d, chosen)
     return FrequencyResult(
         source=config.source_name,
-        method=method,
+        method=chosen,
         digits=d,
         digits_true=digits_true,
         vertical=tuple(vertical),
         coupled=tuple(coupled),
+        supports=supports,
     )
 
 

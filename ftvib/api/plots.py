@@ -43,10 +43,26 @@ def frequencies(vertical: Sequence[Any], coupled: Sequence[Any], source: str) ->
                 MARKERS[branch] + "--",
                 label=f"coupled, {branch} branch",
             )
+    return _finish(fig, ax, "half-wave number n", f"({source})")
+
+
+def ranked_frequencies(vertical: Sequence[Any], coupled: Sequence[Any], source: str) -> Figure:
+    """Draw omega against the rank: the certified vertical and coupled frequencies."""
+    fig, ax = _pyplot().subplots(figsize=(6.4, 4.0), layout="constrained")
+    for name, block, marker in (
+        ("vertical w", vertical, MARKERS["vertical"]),
+        ("coupled v, theta", coupled, MARKERS["lateral"]),
+    ):
+        ax.plot([f.rank for f in block], [f.omega for f in block], marker + "-", label=name)
+    return _finish(fig, ax, "rank", f", {source}")
+
+
+def _finish(fig: Figure, ax: Any, xlabel: str, title: str) -> Figure:
+    """Label a frequency plot: integer abscissa ``xlabel``, omega, the title, the legend."""
     ax.xaxis.get_major_locator().set_params(integer=True)
-    ax.set_xlabel("half-wave number n")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel("omega [rad/s]")
-    ax.set_title(f"Natural frequencies ({source})", fontsize="medium")
+    ax.set_title(f"Natural frequencies{title}", fontsize="medium")
     ax.legend()
     return fig
 

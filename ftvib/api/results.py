@@ -19,13 +19,14 @@ from ftvib.cli import frequencies as frequencies_cmd
 from ftvib.cli.moving_options import UNITS
 from ftvib.cli.options import json_data
 from ftvib.forced.damping import describe
-from ftvib.free.frequencies import CoupledFrequency, VerticalFrequency, frequency_hz
+from ftvib.free.frequencies import frequency_hz
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from ftvib.forced.response import Response
     from ftvib.forced.speed_sweep import SpeedSweep
+    from ftvib.model.supports import Supports
 
 #: The field named when a moving-load result is not finite (as the commands name it).
 LOAD_FIELD = "load"
@@ -40,23 +41,29 @@ class FrequencyResult:
     source : str
         Where the beam came from (an input file's path, ``"<python>"``, or the default).
     method : str
-        ``"closed-form"`` (Eq. 11 with sine modes) or ``"determinant"`` (Eqs. 12-13).
+        ``"closed-form"`` (Eq. 11 with sine modes), ``"determinant"`` (Eqs. 12-13) or
+        ``"exact"`` (any supports: the exact dynamic stiffness, :mod:`ftvib.free.supports`).
     digits : int
         Significant digits of ``omega_digits`` (mpmath).
     digits_true : int
         How many of them are true to the input as written.
-    vertical : tuple of VerticalFrequency
-        Vertical bending frequencies ``omega_kn`` (Eq. 7), ``n = 1, 2, ...``.
-    coupled : tuple of CoupledFrequency
-        Coupled lateral-torsional frequencies ranked over all ``n`` and both branches.
+    vertical : tuple of VerticalFrequency or SupportedFrequency
+        Vertical bending frequencies: ``omega_kn`` (Eq. 7), ``n = 1, 2, ...``, or with
+        ``"exact"`` ranked and certified by the Wittrick-Williams count.
+    coupled : tuple of CoupledFrequency or SupportedFrequency
+        Coupled lateral-torsional frequencies ranked over all ``n`` and both branches (with
+        ``"exact"``: ranked and certified, no ``n`` or branch).
+    supports : Supports or None
+        The supports solved by ``"exact"``; ``None`` for the sine-mode methods (forks).
     """
 
     source: str
     method: str
     digits: int
     digits_true: int
-    vertical: tuple[VerticalFrequency, ...]
-    coupled: tuple[CoupledFrequency, ...]
+    vertical: tuple[Any, ...]
+    coupled: tuple[Any, ...]
+    supports: Supports | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """Return the content of ``ftvib frequencies --json``.
@@ -64,13 +71,21 @@ class FrequencyResult:
         Returns
         -------
         dict
-            ``vertical``, ``coupled`` (lists of records) and ``digits_true``.
+            ``vertical``, ``coupled`` (lists of records) and ``digits_true``; with
+            ``"exact"`` also ``supports`` and ``certified``.
         """
+        if self.supports is not None:
+            blocks = {"vertical": list(self.vertical), "coupled": list(self.coupled)}
+            return json_data(
+                frequencies_cmd.exact_json(self.supports, blocks, self.digits_true), "beam"
+            )
         data = frequencies_cmd.as_json(list(self.vertical), list(self.coupled), self.digits_true)
         return json_data(data, "beam")
 
     def _repr_html_(self) -> str:
         """Return the two frequency tables as HTML."""
+        if self.supports is not None:
+            return self._exact_html(self.supports)
         vertical = tables.table(
             f"Vertical bending frequencies omega_kn, Eq. (7) - {self.source}",
             ["n", "omega [rad/s]", "f [Hz]"],
@@ -94,14 +109,32 @@ class FrequencyResult:
         )
         return tables.block(vertical, coupled)
 
+    def _exact_html(self, supports: Supports) -> str:
+        """Return the certified frequencies of any supports as HTML."""
+        parts = [
+            tables.table(
+                f"{title} frequencies on {supports.describe()} (exact dynamic stiffness, "
+                f"Wittrick-Williams count), {self.digits} digits, {self.digits_true} true "
+                f"to the input - {self.source}",
+                ["rank", "omega [rad/s]", "f [Hz]"],
+                [(f.rank, f.omega_digits, frequency_hz(f.omega)) for f in block],
+            )
+            for title, block in (("Vertical bending", self.vertical), ("Coupled", self.coupled))
+        ]
+        return tables.block(*parts)
+
     def plot(self) -> Figure:
-        """Draw omega against the half-wave number ``n``: vertical, lateral and torsional.
+        """Draw omega against the half-wave number ``n`` (with ``"exact"``: against the rank).
 
         Returns
         -------
         matplotlib.figure.Figure
             The figure (one axes).
         """
+        if self.supports is not None:
+            return plots.ranked_frequencies(
+                self.vertical, self.coupled, f"{self.supports.describe()} ({self.source})"
+            )
         return plots.frequencies(self.vertical, self.coupled, self.source)
 
 

@@ -91,18 +91,9 @@ def run(args: argparse.Namespace) -> int:
     if args.method is not None:
         check_method(args.method)
     config = load_from_args(args, any_supports=True)
-    supports = config.supports
-    if supports is not None and not supports.is_paper:
-        if args.method not in (None, EXACT):
-            raise InputError(
-                "--method",
-                f"{args.method} needs sine modes, i.e. fork supports on one span; "
-                f"[supports] is {supports.describe()}: use --method exact (the default)",
-            )
+    method = resolve_method(args.method, config.supports)
+    if method == EXACT:
         return _run_exact(args, config)
-    if args.method == EXACT:
-        return _run_exact(args, config)
-    method = args.method or DEFAULT_METHOD
     count, digits = check_options(args.count, args.digits, method)
     beam = config.beam
     vertical, coupled, digits_true = table(beam, count, digits, method)
@@ -134,6 +125,30 @@ def check_method(method: str) -> None:
         )
 
 
+def resolve_method(method: str | None, supports: Any) -> str:
+    """Return the method for ``--method`` (``None``: the default) and the ``[supports]``.
+
+    Supports other than forks on one span have no sine modes: only ``exact``, the default
+    there; else the default is :data:`DEFAULT_METHOD`.
+
+    Raises
+    ------
+    InputError
+        Naming ``--method``: an unknown method, or one that needs sine modes on such supports.
+    """
+    if method is not None:
+        check_method(method)
+    if supports is None or supports.is_paper:
+        return method or DEFAULT_METHOD
+    if method not in (None, EXACT):
+        raise InputError(
+            "--method",
+            f"{method} needs sine modes, i.e. fork supports on one span; "
+            f"[supports] is {supports.describe()}: use --method exact (the default)",
+        )
+    return EXACT
+
+
 def check_options(count: object, digits: object, method: str) -> tuple[int, int]:
     """Check ``--method``, ``--count`` and ``--digits`` (in this order) and the cost guard.
 
@@ -142,7 +157,8 @@ def check_options(count: object, digits: object, method: str) -> tuple[int, int]
     count, digits : int or str
         ``--count`` and ``--digits`` (read by :func:`~ftvib.cli.options.integer`).
     method : str
-        ``--method``: ``"closed-form"`` or ``"determinant"``.
+        ``--method``: ``"closed-form"``, ``"determinant"`` or ``"exact"`` (its own ranges, no
+        cost guard).
 
     Returns
     -------
@@ -161,9 +177,10 @@ def check_options(count: object, digits: object, method: str) -> tuple[int, int]
 
     check_method(method)
     if method == EXACT:
-        raise InputError(
-            "--method", "'exact' (certified roots for any supports) is computed by the command only"
-        )
+        from ftvib.free.supports import roots
+
+        n = integer(count, "--count", 1, roots.MAX_COUNT)
+        return n, integer(digits, "--digits", 1, roots.MAX_DIGITS)
     det = method == "determinant"
     n = integer(count, "--count", 1, DET_MAX_COUNT if det else MAX_COUNT)
     d = integer(digits, "--digits", 1, DET_MAX_DIGITS if det else MAX_DIGITS)
@@ -213,48 +230,81 @@ def as_json(vertical: list[Any], coupled: list[Any], digits_true: int) -> dict[s
     }
 
 
-def _run_exact(args: argparse.Namespace, config: Any) -> int:
-    """Print the certified exact frequencies of any supports (:mod:`ftvib.free.supports`)."""
-    from ftvib.free.supports.roots import MAX_COUNT, MAX_DIGITS, certified_frequencies
+def exact_table(config: Any, count: object, digits: object) -> tuple[Any, dict[str, Any], int, int]:
+    """Check ``--count`` and ``--digits`` and compute the exact frequencies of any supports.
+
+    Parameters
+    ----------
+    config : Config
+        The beam and its ``[supports]`` (``None``: one span with forks).
+    count, digits : int or str
+        ``--count`` and ``--digits`` (read by :func:`~ftvib.cli.options.integer`).
+
+    Returns
+    -------
+    supports : Supports
+        The supports solved.
+    tables : dict
+        ``"vertical"`` and ``"coupled"``: lists of
+        :class:`~ftvib.free.supports.roots.SupportedFrequency`, each rank certified by the
+        Wittrick-Williams count (:mod:`ftvib.free.supports`).
+    digits : int
+        Significant digits of ``omega_digits`` (``--digits``).
+    digits_true : int
+        How many of them are true to the input as written.
+
+    Raises
+    ------
+    InputError
+        Naming ``--count`` or ``--digits`` when out of range.
+    """
+    from ftvib.free.supports.roots import certified_frequencies
     from ftvib.model.supports import Supports
 
-    count = integer(args.count, "--count", 1, MAX_COUNT)
-    digits = integer(args.digits, "--digits", 1, MAX_DIGITS)
+    n, d = check_options(count, digits, EXACT)
     beam = config.beam
     supports = config.supports or Supports(spans=(beam.span,))
     exact_spans = len(supports.spans) == 1  # several spans: mpmath takes their doubles
-    digits_true = digits if beam.all_exact and exact_spans else min(digits, DOUBLE_DIGITS)
+    digits_true = d if beam.all_exact and exact_spans else min(d, DOUBLE_DIGITS)
     tables = {
-        block: certified_frequencies(beam, supports, block, count, digits)
+        block: certified_frequencies(beam, supports, block, n, d)
         for block in ("vertical", "coupled")
     }
+    return supports, tables, d, digits_true
+
+
+def exact_json(supports: Any, tables: dict[str, Any], digits_true: int) -> dict[str, Any]:
+    """Return the content of ``ftvib frequencies --method exact --json`` (of :func:`exact_table`)."""
+    return {
+        "supports": {
+            "left": supports.left,
+            "right": supports.right,
+            "spans_m": list(supports.spans),
+        },
+        **{
+            block: [
+                {
+                    "rank": f.rank,
+                    "n": None,
+                    **({"branch": None} if block == "coupled" else {}),
+                    "omega": f.omega,
+                    "omega_digits": f.omega_digits,
+                    **({"lateral_per_rotation": None} if block == "coupled" else {}),
+                }
+                for f in table
+            ]
+            for block, table in tables.items()
+        },
+        "digits_true": digits_true,
+        "certified": "Wittrick-Williams count of the exact dynamic stiffness",
+    }
+
+
+def _run_exact(args: argparse.Namespace, config: Any) -> int:
+    """Print the certified exact frequencies of any supports (:mod:`ftvib.free.supports`)."""
+    supports, tables, digits, digits_true = exact_table(config, args.count, args.digits)
     if args.json:
-        print_json(
-            {
-                "supports": {
-                    "left": supports.left,
-                    "right": supports.right,
-                    "spans_m": list(supports.spans),
-                },
-                **{
-                    block: [
-                        {
-                            "rank": f.rank,
-                            "n": None,
-                            **({"branch": None} if block == "coupled" else {}),
-                            "omega": f.omega,
-                            "omega_digits": f.omega_digits,
-                            **({"lateral_per_rotation": None} if block == "coupled" else {}),
-                        }
-                        for f in table
-                    ]
-                    for block, table in tables.items()
-                },
-                "digits_true": digits_true,
-                "certified": "Wittrick-Williams count of the exact dynamic stiffness",
-            },
-            "beam",
-        )
+        print_json(exact_json(supports, tables, digits_true), "beam")
         return 0
     two_pi = 2.0 * math.pi
     width = max(
