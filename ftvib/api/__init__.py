@@ -13,16 +13,25 @@ Beams come from the paper (:func:`~ftvib.model.beam.paper_beam`), an input file
 (:func:`load_config`, :func:`load_beam`) or keyword arguments with unit strings
 (:func:`beam`, :func:`config`), validated by the input file's own parser.  Each result
 (:class:`FrequencyResult`, :class:`ResponseResult`, :class:`SpeedSweepResult`,
-:class:`Equations`) is a frozen record whose ``to_dict()`` is the content of the command's
+:class:`Equations`, :class:`AuditResult`) is a frozen record whose ``to_dict()`` is the content of the command's
 ``--json`` (built by the command's own function), whose ``_repr_html_()`` is an HTML table
 and, where a picture fits, whose ``plot()`` returns a matplotlib figure.  The computations
 are the commands' (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
-:mod:`ftvib.cli.speed_sweep`, :mod:`ftvib.cli.derive`), so a bad value raises the same
+:mod:`ftvib.cli.speed_sweep`, :mod:`ftvib.cli.derive`, :mod:`ftvib.cli.audit`), so a bad value raises the same
 :class:`~ftvib.model.errors.InputError`, naming the command's option (``--speed``).
 """
 
+from ftvib.api.audit_result import AuditResult
 from ftvib.api.beams import beam, config, load_beam, load_config
-from ftvib.api.compute import equations, frequencies, response, speed_sweep
+from ftvib.api.boundary_result import BoundaryTerms, ConjugateForce
+from ftvib.api.compute import (
+    boundary_terms,
+    equations,
+    frequencies,
+    paper_audit,
+    response,
+    speed_sweep,
+)
 from ftvib.api.results import (
     Equation,
     Equations,
@@ -33,18 +42,23 @@ from ftvib.api.results import (
 from ftvib.input.config import Config
 
 __all__ = [
+    "AuditResult",
+    "BoundaryTerms",
     "Config",
+    "ConjugateForce",
     "Equation",
     "Equations",
     "FrequencyResult",
     "ResponseResult",
     "SpeedSweepResult",
     "beam",
+    "boundary_terms",
     "config",
     "equations",
     "frequencies",
     "load_beam",
     "load_config",
+    "paper_audit",
     "response",
     "speed_sweep",
 ]

@@ -13,9 +13,12 @@ from __future__ import annotations
 
 import argparse
 import warnings
+from collections.abc import Iterable
 from typing import Any
 
+from ftvib.api.audit_result import AuditResult
 from ftvib.api.beams import as_config
+from ftvib.api.boundary_result import BoundaryTerms, ConjugateForce
 from ftvib.api.results import (
     Equation,
     Equations,
@@ -23,12 +26,16 @@ from ftvib.api.results import (
     ResponseResult,
     SpeedSweepResult,
 )
+from ftvib.audit import run_audit
+from ftvib.audit.cases import at_cases, cases_of
+from ftvib.audit.tablemodel import response_model
 from ftvib.cli import frequencies as frequencies_cmd
 from ftvib.cli import response as response_cmd
 from ftvib.cli import speed_sweep as speed_sweep_cmd
 from ftvib.input.config import Config
 from ftvib.input.supports import require_paper_supports
 from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
 
 #: What a beam argument may be: a beam, a configuration, or ``None`` (the paper's bridge).
 BeamLike = Beam | Config | None
@@ -237,3 +244,89 @@ def equations() -> Equations:
     keys = ("label", "title", "latex", "expression", "status", "note")
     items: list[Any] = [Equation(**{k: a[k] for k in keys}) for a in derived.audit]
     return Equations(tuple(items), derived=derived.equations)
+
+
+def paper_audit(beam: BeamLike = None) -> AuditResult:
+    """Run the reproducibility audit of the paper (``ftvib audit``; ``ftvib.audit`` is its package).
+
+    Table 1 against itself, the inputs each column depends on, single-input fits and the
+    reconciliation, the paper's statements and Table 1 under other readings
+    (:func:`ftvib.audit.run_audit`).  Takes about 15 s.
+
+    Parameters
+    ----------
+    beam : Beam or Config, optional
+        The beam audited (default: the paper's bridge, with the assumed ``E`` and ``G``).
+
+    Returns
+    -------
+    AuditResult
+        The audit, with this project's Table 1 at the printed and the reconciled inputs.
+
+    Raises
+    ------
+    InputError
+        With field ``supports`` for supports other than the paper's.
+    """
+    config = as_config(beam)
+    require_paper_supports(config.supports, "audit")
+    report = run_audit(config)
+    at_table = at_cases(response_model(), cases_of(report.table))
+    return AuditResult(
+        config.source_name,
+        report,
+        computed=at_table(report.beam),
+        reconciled=at_table(report.reconciliation.beam),
+    )
+
+
+def boundary_terms(zero: Iterable[str] = ()) -> BoundaryTerms:
+    """Return the boundary terms of Vlasov's energy and the support kinds' end conditions.
+
+    The first variation of the action, integrated by parts, leaves at each end one
+    generalised force per end displacement ``w, w', v, v', theta, theta'``
+    (:mod:`ftvib.derivation.boundary_terms`); a support makes each pair kinematic (the
+    displacement vanishes) or natural (the force vanishes).  Derived by SymPy in a fraction
+    of a second, not cached.
+
+    Parameters
+    ----------
+    zero : iterable of str
+        Section parameters set to zero in the energy before the variation (``"CM"``,
+        ``"Jd"``, ``"zM"``): a degenerate section.
+
+    Returns
+    -------
+    BoundaryTerms
+        The Lagrangian density, the six conjugate pairs and the kinematic displacements of
+        each support kind; displayed as LaTeX and as an HTML table.
+
+    Raises
+    ------
+    InputError
+        With field ``zero`` for a name that is not a section parameter, or ``CM`` and ``Jd``
+        both zero (no torsional stiffness).
+    """
+    from ftvib.derivation import boundary_terms as terms
+    from ftvib.derivation import cases, energy, steps, symbols
+
+    names = tuple(dict.fromkeys(zero))
+    for name in names:
+        if name not in cases.ZERO_FIELDS:
+            raise InputError(
+                "zero",
+                f"{name!r} is not one of the section parameters {', '.join(cases.ZERO_FIELDS)}",
+            )
+    if not cases.admissible(frozenset(names)):
+        raise InputError("zero", "CM = Jd = 0 leaves the rotation without stiffness")
+    zeroed = [getattr(symbols, name) for name in names]
+    pairs = tuple(
+        ConjugateForce(p.displacement, p.force_name, p.force, steps.latex(p.force))
+        for p in terms.conjugate_pairs(zeroed)
+    )
+    kinds = {
+        kind: tuple(d for d in cases.END_DISPLACEMENTS if d in fixed)
+        for kind, fixed in cases.SUPPORT_KINDS.items()
+    }
+    lagrangian = energy.lagrangian_density().subs({s: 0 for s in zeroed})
+    return BoundaryTerms(lagrangian, pairs, kinds, names)
