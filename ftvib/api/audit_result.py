@@ -161,10 +161,13 @@ class AuditResult:
             ax.plot(rows, self.computed[c] / printed, "o", ms=4, label="printed inputs")
             if changed:
                 ax.plot(rows, self.reconciled[c] / printed, "x", ms=5, label=changed)
-            for v in r.consistency.violations:
-                if v.column == c and v.decided:
-                    ratio = self.computed[c][v.row] / printed[v.row]
-                    ax.plot([v.row + 1], [ratio], "o", ms=11, mfc="none", color="C3")
+            blamed = [v.row for v in r.consistency.violations if v.column == c and v.decided]
+            if blamed:
+                ratio = self.computed[c][blamed] / printed[blamed]
+                ax.plot(
+                    np.add(blamed, 1), ratio, "o", ms=11, mfc="none", color="C3", label="blamed"
+                )
+                ax.legend(fontsize="small")
             ax.set_title(f"{c} [{COLUMN_UNITS[c]}]", fontsize="medium")
             ax.set_xlabel("row of Table 1")
         axes[0].set_ylabel("computed / printed")
