@@ -3,17 +3,21 @@
 The user guide and theory pages are the Markdown files of ``docs/`` (MyST), the derivation
 page is printed from the SymPy objects by the ``ftvib-derivation`` directive
 (``docs/_ext/ftvib_docs.py``, the report's own section builder), the API reference is
-autodoc with numpydoc (its docstring validation on), and the gallery is sphinx-gallery run
-on ``examples/``.
+autodoc with numpydoc (its docstring validation on), the gallery is sphinx-gallery run
+on ``examples/``, and the teaching notebooks (``notebooks/*.py``, Jupytext) are converted to
+``docs/teaching/*.ipynb`` here and executed by myst-nb (the ``Teaching`` page lists them).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "_ext"))
+
+import jupytext  # noqa: E402
 
 import ftvib  # noqa: E402
 
@@ -23,7 +27,7 @@ copyright = "2026, the ftvib authors"  # noqa: A001
 release = version = ftvib.__version__
 
 extensions = [
-    "myst_parser",
+    "myst_nb",  # MyST Markdown (myst-parser) and notebooks
     "sphinx.ext.autodoc",
     "sphinx.ext.mathjax",
     "numpydoc",
@@ -31,7 +35,7 @@ extensions = [
     "ftvib_docs",
 ]
 
-source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 root_doc = "index"
 exclude_patterns = ["_build", "auto_examples/*.ipynb", "auto_examples/*.py", "**.zip"]
 myst_enable_extensions = ["dollarmath"]
@@ -67,3 +71,20 @@ sphinx_gallery_conf = {
     "within_subsection_order": "FileNameSortKey",
     "show_memory": False,
 }
+
+# -- Teaching notebooks -------------------------------------------------------------------
+# notebooks/*.py (Jupytext percent scripts, the files students open) become
+# docs/teaching/*.ipynb (generated, not in git) and myst-nb executes each from a fresh kernel;
+# an error in a cell fails the build.  The hidden checking cells (tag remove-cell) are
+# executed but not shown.
+TEACHING = HERE / "teaching"
+TEACHING.mkdir(exist_ok=True)
+for _script in sorted((HERE.parent / "notebooks").glob("*.py")):
+    jupytext.write(jupytext.read(_script), TEACHING / f"{_script.stem}.ipynb")
+# The kernels inherit this process's environment: figures inline (as PNG) even when the
+# build runs with MPLBACKEND=agg (sphinx-gallery sets its own backend).
+os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
+nb_execution_mode = "force"
+nb_execution_timeout = 120  # per cell; the notebooks stage of .ci/run checks 60 s
+nb_execution_raise_on_error = True
+nb_execution_show_tb = True

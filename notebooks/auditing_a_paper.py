@@ -101,7 +101,7 @@ audit.to_dict()["dependencies"]
 # 20 % below the printed one everywhere: too uniform to be noise, too large to be rounding.
 
 # %%
-audit.plot()
+figure = audit.plot()  # shown inline once (a figure as the last value would show twice)
 
 # %% [markdown]
 # Fit each column against each input it depends on, one at a time, the others at their

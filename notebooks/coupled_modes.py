@@ -29,7 +29,7 @@ result = ftvib.frequencies(paper, count=6, digits=12)
 result
 
 # %%
-result.plot()
+figure = result.plot()
 # %% [markdown]
 # ## Switching the coupling off
 #
