@@ -5,7 +5,9 @@ compute with the functions of ``ftvib frequencies``, ``ftvib response`` and
 ``ftvib speed-sweep`` (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
 :mod:`ftvib.cli.speed_sweep`), so every bad value raises the command's
 :class:`~ftvib.model.errors.InputError` naming its option (``--speed: must be positive``);
-:func:`equations` reads the derivation as ``ftvib derive`` does.  Quantities are unit
+:func:`equations` reads the derivation as ``ftvib derive`` does, :func:`boundary_terms` the
+boundary terms of its energy (:mod:`ftvib.derivation.boundary_terms`), and :func:`paper_audit`
+runs the audit of ``ftvib audit`` (:func:`ftvib.audit.run_audit`).  Quantities are unit
 strings (``"1500 kp"``, ``"20 m/s"``), as on the command line.  No equation is implemented here.
 """
 
