@@ -29,10 +29,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
 from ftvib.audit.cases import BeamModel, evaluate_many
+from ftvib.audit.lockstep import Lockstep, run_in_lockstep
 from ftvib.audit.minimise import scan_then_refine
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
@@ -132,9 +134,18 @@ class _Evaluator:
         self.model, self.beam, self.parameter = model, beam, parameter
         self.p0 = getattr(beam, parameter)
         self.cache: dict[float, dict[str, np.ndarray] | None] = {}
+        #: Set while the fits run side by side: missing values are asked of it (in batches).
+        self.lockstep: Lockstep | None = None
+
+    def need(self, log_ratios: list[float]) -> None:
+        """Have the values at ``log_ratios`` computed, in a batch with the other fits' if in lockstep."""
+        if self.lockstep is not None:
+            self.lockstep.need([(self, s) for s in log_ratios if s not in self.cache])
 
     def __call__(self, log_ratio: float) -> dict[str, np.ndarray] | None:
         if log_ratio not in self.cache:
+            self.need([log_ratio])
+        if log_ratio not in self.cache:  # not in lockstep, or its batch failed
             try:
                 beam = self.beam.with_(**{self.parameter: self.p0 * math.exp(log_ratio)})
                 out = {k: np.asarray(v, dtype=float) for k, v in self.model(beam).items()}
@@ -157,13 +168,17 @@ def prefetch(evaluators: list[_Evaluator], log_ratios: np.ndarray) -> None:
     The values are those of the evaluators' own calls (the batch evaluates each beam with the
     same arithmetic); if the batch fails, each evaluator evaluates its beams itself.
     """
-    todo = [(ev, float(s)) for ev in evaluators for s in log_ratios if float(s) not in ev.cache]
-    beams = [(ev, s, ev.beam_at(s)) for ev, s in todo]
+    prefetch_pairs([(ev, float(s)) for ev in evaluators for s in log_ratios])
+
+
+def prefetch_pairs(pairs: list[tuple[_Evaluator, float]]) -> None:
+    """:func:`prefetch` of ``(evaluator, log_ratio)`` pairs (evaluators of one model)."""
+    beams = [(ev, s, ev.beam_at(s)) for ev, s in pairs if s not in ev.cache]
     valid = [(ev, s, b) for ev, s, b in beams if b is not None]
     if not valid:
         return
     try:
-        outs = evaluate_many(evaluators[0].model, [b for _, _, b in valid])
+        outs = evaluate_many(valid[0][0].model, [b for _, _, b in valid])
     except (InputError, FloatingPointError, ZeroDivisionError):
         return  # evaluated one by one when needed
     for (ev, s, _), out in zip(valid, outs, strict=True):
@@ -246,6 +261,7 @@ def log_grid() -> np.ndarray:
 
 def _uncertainty(ev: _Evaluator, s: float, column: str, table: PrintedTable) -> float:
     """Worst-case ``|d ln p|`` from +-half a unit in every printed entry (linearised)."""
+    ev.need([s + JACOBIAN_STEP, s - JACOBIAN_STEP])
     up, down = ev(s + JACOBIAN_STEP), ev(s - JACOBIAN_STEP)
     if up is None or down is None:
         return float("nan")
@@ -282,10 +298,22 @@ def fit_columns(
     ]
     evaluators = [_Evaluator(model, beam, p) for p in parameters]
     prefetch(evaluators, np.append(log_grid(), 0.0))  # every grid scan in one batch
-    fits: list[Fit] = []
-    for parameter, ev in zip(parameters, evaluators, strict=True):
-        cols = tuple(c for c in COLUMNS if parameter in dependencies[c])
-        fits.extend(fit_parameter(model, beam, table, parameter, cols, ev))
+    # Each fit's refinement is sequential; the fits run side by side, so that the beams
+    # their refinements ask for at the same step are evaluated in one batch.
+    searches = [
+        partial(fit_parameter, model, beam, table, parameter, (column,), ev)
+        for parameter, ev in zip(parameters, evaluators, strict=True)
+        for column in COLUMNS
+        if parameter in dependencies[column]
+    ]
+    lockstep = Lockstep(prefetch_pairs, len(searches))
+    for ev in evaluators:
+        ev.lockstep = lockstep
+    try:
+        fits = [f for one in run_in_lockstep(searches, lockstep) for f in one]
+    finally:
+        for ev in evaluators:
+            ev.lockstep = None
     return rank(fits)
 
 

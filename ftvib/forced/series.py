@@ -447,10 +447,49 @@ def evaluate(
     -------
     ndarray, shape (len(n_max), 3, S, T)
         ``w`` per unit ``P`` (m/N), ``v`` and ``theta`` per unit ``e P`` (m/(N m), rad/(N m)).
+
+    Notes
+    -----
+    The histories are per unit load, so rows of the same speed and times (Table 1's cases of
+    one speed and several loads) are evaluated once and copied: every element is computed
+    alone, so the numbers are those of evaluating each row.
     """
+    c = np.asarray(c, dtype=float)
+    t = np.asarray(t, dtype=float)
+    first, of = distinct_rows(c, t)
+    if first.size < c.size:
+        return evaluate(series, c[first], t[first], n_max, rate=rate)[:, :, of]
     sets = [series.weights(n) for n in n_max]
     w = family_sum(series, Family.VERTICAL, np.array([s[0] for s in sets]), c, t, rate=rate)
     coupled = np.array([a for s in sets for a in (s[1], s[2])])
     vt = family_sum(series, Family.COUPLED, coupled, c, t, rate=rate)
     Q = len(n_max)
     return np.concatenate([w[:, None], vt.reshape(Q, 2, *vt.shape[1:])], axis=1)
+
+
+def distinct_rows(c: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows ``(c[i], t[i])`` with equal bits grouped: the first row of each group, and each row's group.
+
+    Parameters
+    ----------
+    c : ndarray, shape (S,)
+        Speeds.
+    t : ndarray, shape (S, T)
+        Times per speed.
+
+    Returns
+    -------
+    (first, of)
+        ``first`` (G,): index of the first row of each group, increasing; ``of`` (S,): the
+        group of each row, so that row ``i`` equals row ``first[of[i]]``.
+    """
+    groups: dict[bytes, int] = {}
+    of = np.array(
+        [
+            groups.setdefault(c[i : i + 1].tobytes() + t[i].tobytes(), len(groups))
+            for i in range(c.size)
+        ],
+        dtype=np.intp,
+    )
+    first = np.array([int(np.flatnonzero(of == g)[0]) for g in range(len(groups))], dtype=np.intp)
+    return first, of

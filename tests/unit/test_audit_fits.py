@@ -6,7 +6,11 @@ regression-free: the model is defined here) a table computed with ``m`` changed 
 Table 1 leads the fit of ``w`` to ``m`` and its true value, explained to the rounding level
 and standing out; a uniformly scaled table is explained by no frequency-changing input;
 inputs the synthetic ``w`` contains only as ``E Jy`` are reported as equivalent and told
-apart by the other columns; a one-digit misprint of a printed input is found.
+apart by the other columns; a one-digit misprint of a printed input is found.  The fits run side by side
+(:mod:`ftvib.audit.lockstep`) end exactly where each ends alone (tolerance zero: running the
+searches side by side must not change a number of the audit) in far fewer batches of the
+model than the refinements have evaluations; a search that raises is reported without
+stalling the others, and so is a batch that fails.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ import pytest
 from ftvib.audit.cases import LoadCases, at_cases, cases_of
 from ftvib.audit.explain import column_verdicts, numeral, one_digit_edits
 from ftvib.audit.fits import fit_columns, fit_parameter
+from ftvib.audit.lockstep import Lockstep, run_in_lockstep
 from ftvib.audit.minimise import scan_then_refine
 from ftvib.model.beam import Beam, paper_beam
 from ftvib.model.units import KP
@@ -134,3 +139,69 @@ def test_one_digit_edits() -> None:
     assert "0.227" in edits and "0.727" in edits and "0.772" not in edits
     assert "2.077" not in edits  # swapping across the decimal point is not a digit swap
     assert all(len(e) == 5 for e in edits)
+
+
+class Counting:
+    """The synthetic table model, counting single evaluations and batches."""
+
+    def __init__(self) -> None:
+        self.singles = 0
+        self.batches = 0
+
+    def __call__(self, beam: Beam, cases: LoadCases) -> dict[str, np.ndarray]:
+        self.singles += 1
+        return synthetic(beam, cases)
+
+    def many(self, beams: list[Beam], cases: LoadCases) -> list[dict[str, np.ndarray]]:
+        self.batches += 1
+        return [synthetic(b, cases) for b in beams]
+
+
+DEPENDENCIES = {"w": ["m", "E", "Jy", "span"], "v": ["zM", "Jd", "CM"], "theta": ["Jd", "G"]}
+
+
+def test_fits_side_by_side_equal_the_fits_alone_exactly() -> None:
+    beam = paper_beam()
+    table = rounded_table(beam.with_(m=beam.m * 1.3, Jd=beam.Jd * 0.8))
+    together = Counting()
+    fits = fit_columns(at_cases(together, cases_of(table)), beam, table, DEPENDENCIES)
+    alone = Counting()
+    model = at_cases(alone, cases_of(table))
+    expected = [
+        fit_parameter(model, beam, table, p, (c,))[0] for c in COLUMNS for p in DEPENDENCIES[c]
+    ]
+    key = lambda f: (f.column, f.parameter)  # noqa: E731
+    assert sorted(fits, key=key) == sorted(expected, key=key)
+    # Alone, every evaluation off the grid is one call; side by side, the refinements' are
+    # gathered: one batch for the grid, then far fewer batches than evaluations.
+    assert together.singles == 0
+    assert 1 < together.batches < alone.singles / 4
+
+
+def test_a_failing_search_is_raised_and_does_not_stall_the_others() -> None:
+    done: list[int] = []
+
+    def evaluate(keys: list[int]) -> None:
+        done.extend(keys)
+
+    lockstep = Lockstep(evaluate, 3)
+
+    def search(i: int) -> int:
+        for step in range(3):
+            lockstep.need([10 * i + step])
+            if i == 1 and step == 1:
+                raise ValueError("search 1")
+        return i
+
+    with pytest.raises(ValueError, match="search 1"):
+        run_in_lockstep([lambda i=i: search(i) for i in range(3)], lockstep)
+    assert sorted(done) == [0, 1, 2, 10, 11, 20, 21, 22]
+
+
+def test_a_failing_batch_is_raised() -> None:
+    def evaluate(keys: list[int]) -> None:
+        raise FloatingPointError("batch")
+
+    lockstep = Lockstep(evaluate, 2)
+    with pytest.raises(FloatingPointError, match="batch"):
+        run_in_lockstep([lambda: lockstep.need([1]), lambda: lockstep.need([2])], lockstep)

@@ -18,7 +18,7 @@ import pytest
 from ftvib.audit.cases import at_cases, cases_of, evaluate_many
 from ftvib.audit.tablemodel import response_model
 from ftvib.forced.response import auto_times, batch_extremes, batch_extremes_many, time_grid
-from ftvib.forced.series import modal_series
+from ftvib.forced.series import distinct_rows, evaluate, modal_series
 from ftvib.model.beam import paper_beam
 from ftvib.paper.printed_table1 import load_table1
 
@@ -74,3 +74,22 @@ def test_series_that_cannot_be_stacked_are_refined_one_by_one() -> None:
         alone = batch_extremes(s, cases.P, cases.e, c, t, [8])[8]
         for q in ("w", "theta"):
             np.testing.assert_array_equal(g[q].max, alone[q].max)
+
+
+def test_rows_of_one_speed_are_evaluated_once_with_the_same_numbers() -> None:
+    """Table 1's cases repeat speeds: :func:`ftvib.forced.series.evaluate` computes each
+    distinct row once (:func:`ftvib.forced.series.distinct_rows`) and gives exactly the
+    histories of each row evaluated alone."""
+    cases = cases_of(load_table1())
+    c = np.asarray(cases.speed, dtype=float)
+    s = modal_series(paper_beam(), 32, 25.0)
+    t = time_grid(50.0, c, auto_times(s, 50.0 / c.min()), 0.05)
+    first, of = distinct_rows(c, t)
+    assert first.size == np.unique(c).size < c.size
+    assert np.all(np.diff(first) > 0) and np.array_equal(of[first], np.arange(first.size))
+    np.testing.assert_array_equal(t, t[first][of])
+    got = evaluate(s, c, t, [32, 8])
+    for i in range(c.size):
+        np.testing.assert_array_equal(
+            got[:, :, i], evaluate(s, c[i : i + 1], t[i : i + 1], [32, 8])[:, :, 0]
+        )
