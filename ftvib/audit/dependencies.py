@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ftvib.audit.cases import LoadCases, TableModel
+from ftvib.audit.cases import LoadCases, TableModel, at_cases, evaluate_many
 from ftvib.model.beam import BEAM_FIELDS, Beam
 from ftvib.paper.printed_table1 import COLUMNS
 
@@ -177,15 +177,19 @@ def numeric_dependencies(
         :data:`NUMERIC_THRESHOLD` (relative to the column's largest magnitude), and column
         -> input -> that largest relative change.
     """
-    base = model(beam, cases)
-    change: dict[str, dict[str, float]] = {c: {} for c in COLUMNS}
     factor = 1.0 + PERTURBATION
+    fields = [name for name in INPUTS if name in BEAM_FIELDS]
+    # a zero value (zM = 0) cannot be scaled: shift it by PERTURBATION (SI units)
+    new = {
+        n: getattr(beam, n) * factor if getattr(beam, n) != 0.0 else PERTURBATION for n in fields
+    }
+    beams = [beam.with_(**{n: new[n]}) for n in fields]
+    base, *perturbed = evaluate_many(at_cases(model, cases), [beam, *beams])  # one batch
+    outs = dict(zip(fields, perturbed, strict=True))
+    change: dict[str, dict[str, float]] = {c: {} for c in COLUMNS}
     for name in INPUTS:
         if name in BEAM_FIELDS:
-            value = getattr(beam, name)
-            # a zero value (zM = 0) cannot be scaled: shift it by PERTURBATION (SI units)
-            new = value * factor if value != 0.0 else PERTURBATION
-            out = model(beam.with_(**{name: new}), cases)
+            out = outs[name]
         else:
             out = model(beam, cases.scaled(**{name: factor}))
         for column in COLUMNS:

@@ -49,6 +49,7 @@ from ftvib.forced.series import (
     Stacked,
     check_modes,
     check_section,
+    distinct_rows,
     evaluate,
     family_sum,
     modal_series,
@@ -381,21 +382,32 @@ def batch_extremes_many(
         for s, ld, tt in zip(series, loads, t, strict=True)
     ]
     sizes = [tt.shape[0] for tt in t]
+    starts = np.cumsum([0, *sizes[:-1]])
     of = np.repeat(np.arange(len(series)), sizes)
     c_all = np.concatenate([ld[2] for ld in loads])
     out: list[dict[str, Extrema]] = [{} for _ in series]
     for j, q in enumerate(QUANTITIES):
         scales = [ld[0] if q == "w" else ld[1] * ld[0] for ld in loads]
-        parts = [
-            candidates(tt, s[:, None] * g[0, j]) for tt, s, g in zip(t, scales, grids, strict=True)
+        # Loads of one beam with the same speed and scale (w of Table 1's two eccentricities)
+        # have the same extremes: each is refined once.
+        groups = [
+            distinct_rows(np.column_stack([s, ld[2], tt]))
+            for s, ld, tt in zip(scales, loads, t, strict=True)
         ]
-        value, rate = _track_rows(stacks[q], np.concatenate(scales), of, c_all)
+        parts = [
+            candidates(tt[first], (s[:, None] * g[0, j])[first])
+            for tt, s, g, (first, _) in zip(t, scales, grids, groups, strict=True)
+        ]
+        rows = np.concatenate(
+            [start + first for start, (first, _) in zip(starts, groups, strict=True)]
+        )
+        value, rate = _track_rows(stacks[q], np.concatenate(scales)[rows], of[rows], c_all[rows])
         ext = refine_candidates(join_candidates(parts), value, rate)
         start = 0
-        for b, n in enumerate(sizes):
-            sl = slice(start, start + n)
+        for b, (first, inv) in enumerate(groups):
+            sl = start + inv
             out[b][q] = Extrema(ext.max[sl], ext.t_max[sl], ext.min[sl], ext.t_min[sl])
-            start += n
+            start += first.size
     return out
 
 

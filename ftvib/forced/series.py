@@ -456,7 +456,7 @@ def evaluate(
     """
     c = np.asarray(c, dtype=float)
     t = np.asarray(t, dtype=float)
-    first, of = distinct_rows(c, t)
+    first, of = distinct_rows(np.column_stack([c, t]))
     if first.size < c.size:
         return evaluate(series, c[first], t[first], n_max, rate=rate)[:, :, of]
     sets = [series.weights(n) for n in n_max]
@@ -467,15 +467,13 @@ def evaluate(
     return np.concatenate([w[:, None], vt.reshape(Q, 2, *vt.shape[1:])], axis=1)
 
 
-def distinct_rows(c: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Rows ``(c[i], t[i])`` with equal bits grouped: the first row of each group, and each row's group.
+def distinct_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Group the rows of ``rows`` that have equal bits.
 
     Parameters
     ----------
-    c : ndarray, shape (S,)
-        Speeds.
-    t : ndarray, shape (S, T)
-        Times per speed.
+    rows : ndarray, shape (S, K)
+        E.g. the speed and the times of each row of a batch.
 
     Returns
     -------
@@ -483,13 +481,8 @@ def distinct_rows(c: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]
         ``first`` (G,): index of the first row of each group, increasing; ``of`` (S,): the
         group of each row, so that row ``i`` equals row ``first[of[i]]``.
     """
+    rows = np.ascontiguousarray(rows, dtype=float)
     groups: dict[bytes, int] = {}
-    of = np.array(
-        [
-            groups.setdefault(c[i : i + 1].tobytes() + t[i].tobytes(), len(groups))
-            for i in range(c.size)
-        ],
-        dtype=np.intp,
-    )
-    first = np.array([int(np.flatnonzero(of == g)[0]) for g in range(len(groups))], dtype=np.intp)
+    of = np.array([groups.setdefault(r.tobytes(), len(groups)) for r in rows], dtype=np.intp)
+    first = np.array([int(np.argmax(of == g)) for g in range(len(groups))], dtype=np.intp)
     return first, of

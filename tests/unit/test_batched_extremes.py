@@ -84,7 +84,7 @@ def test_rows_of_one_speed_are_evaluated_once_with_the_same_numbers() -> None:
     c = np.asarray(cases.speed, dtype=float)
     s = modal_series(paper_beam(), 32, 25.0)
     t = time_grid(50.0, c, auto_times(s, 50.0 / c.min()), 0.05)
-    first, of = distinct_rows(c, t)
+    first, of = distinct_rows(np.column_stack([c, t]))
     assert first.size == np.unique(c).size < c.size
     assert np.all(np.diff(first) > 0) and np.array_equal(of[first], np.arange(first.size))
     np.testing.assert_array_equal(t, t[first][of])
