@@ -5,8 +5,9 @@ Two rows in the same run, each several whole-process repeats (CPU user + sys of 
 
 * ``ftvib audit --json`` of this checkout;
 * the baseline: the same command of another checkout (``--baseline PATH``, put first on
-  ``PYTHONPATH``, e.g. a worktree of the commit before the fits were batched), and its output
-  compared byte for byte with this checkout's.
+  ``PYTHONPATH``, e.g. ``git archive`` of the commit before a change, described by
+  ``--label``), its runs taking turns with this checkout's, and its output compared byte for
+  byte with this checkout's.
 
 and, in this process, the fit grid of the audit (33 values of each of the 10 fitted inputs,
 330 beams at Table 1's 18 load cases) evaluated in one batch
@@ -14,7 +15,7 @@ and, in this process, the fit grid of the audit (33 values of each of the 10 fit
 
 The kernels and the derivation are generated beforehand (a warm cache), as for a user's
 second run.  Writes ``benchmarks/results/audit.json``.  Run with
-``python benchmarks/bench_audit.py [--baseline PATH] [--repeat N]``.
+``python benchmarks/bench_audit.py [--baseline PATH --label TEXT] [--repeat N]``.
 """
 
 from __future__ import annotations
@@ -64,21 +65,31 @@ def child(argv: list[str], pythonpath: str | None = None) -> tuple[float, float,
     return cpu, wall, run.stdout
 
 
-def time_command(repeat: int, pythonpath: str | None = None) -> tuple[dict[str, Any], bytes]:
-    """Row of ``ftvib audit --json`` (``repeat`` runs after a warm-up) and its output."""
+def time_commands(repeat: int, pythonpaths: list[str | None]) -> list[tuple[dict[str, Any], bytes]]:
+    """Rows of ``ftvib audit --json`` of each checkout and their outputs.
+
+    ``repeat`` runs of each after one warm-up each (the kernel cache), the checkouts taking
+    turns run by run, so that a change of the machine's load falls on all of them alike.
+    """
     argv = [sys.executable, "-m", "ftvib", "audit", "--json"]
-    _, _, out = child(argv, pythonpath)  # warm-up: the kernel cache
-    runs = [child(argv, pythonpath) for _ in range(repeat)]
-    cpu, wall = [r[0] for r in runs], [r[1] for r in runs]
-    row = {
-        "cpu_seconds_median": statistics.median(cpu),
-        "cpu_seconds_min": min(cpu),
-        "wall_seconds_median": statistics.median(wall),
-        "wall_seconds_min": min(wall),
-        "cpu_seconds": cpu,
-        "wall_seconds": wall,
-    }
-    return row, out
+    outs = [child(argv, path)[2] for path in pythonpaths]  # warm-up: the kernel cache
+    runs: list[list[tuple[float, float, bytes]]] = [[] for _ in pythonpaths]
+    for _ in range(repeat):
+        for i, path in enumerate(pythonpaths):
+            runs[i].append(child(argv, path))
+    result = []
+    for these, out in zip(runs, outs, strict=True):
+        cpu, wall = [r[0] for r in these], [r[1] for r in these]
+        row = {
+            "cpu_seconds_median": statistics.median(cpu),
+            "cpu_seconds_min": min(cpu),
+            "wall_seconds_median": statistics.median(wall),
+            "wall_seconds_min": min(wall),
+            "cpu_seconds": cpu,
+            "wall_seconds": wall,
+        }
+        result.append((row, out))
+    return result
 
 
 def time_fit_grid() -> dict[str, float]:
@@ -113,7 +124,9 @@ def rows(result: dict[str, Any]) -> list[dict[str, Any]]:
             "audit",
             cpu_s=ours["cpu_seconds_median"],
             wall_s=ours["wall_seconds_median"],
-            baseline="the same command before the fits were batched" if base else "—",
+            baseline=base.get("label", "the same command on the baseline checkout")
+            if base
+            else "—",
             baseline_cpu_s=base["cpu_seconds_median"] if base else None,
             baseline_wall_s=base["wall_seconds_median"] if base else None,
             repeats=len(ours["cpu_seconds"]),
@@ -126,17 +139,23 @@ def main(argv: list[str] | None = None) -> dict:
     """Run the benchmark and write ``benchmarks/results/audit.json``."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", help="checkout of the baseline (first on PYTHONPATH)")
+    parser.add_argument(
+        "--label",
+        default="the same command on the baseline checkout",
+        help="what the baseline is, for the README row (e.g. 'the same command on <commit>')",
+    )
     parser.add_argument("--repeat", type=int, default=REPEAT)
     args = parser.parse_args(argv)
-    row, out = time_command(args.repeat)
+    timed = time_commands(args.repeat, [None, *([args.baseline] if args.baseline else [])])
+    row, out = timed[0]
     result: dict[str, Any] = {
         "case": "ftvib audit --json (paper's bridge), warm cache",
         "goal_cpu_seconds": 2.0,
         "ftvib": row,
     }
     if args.baseline:
-        base, base_out = time_command(args.repeat, args.baseline)
-        result["baseline"] = {"checkout": args.baseline, **base}
+        base, base_out = timed[1]
+        result["baseline"] = {"checkout": args.baseline, "label": args.label, **base}
         result["output_identical_to_baseline"] = out == base_out
         result["cpu_ratio"] = row["cpu_seconds_median"] / base["cpu_seconds_median"]
     result["fit_grid"] = time_fit_grid()

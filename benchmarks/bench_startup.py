@@ -9,6 +9,12 @@ Timed, each as a fresh process (warm cache: the kernels and the quantity memo of
   the guarded closed form need: the floor of a light command) and
   ``python -c "import numpy, pint"`` (the floor if pint had to be imported).
 
+The untimed first run of each command may write Python's bytecode cache (``__pycache__``),
+as ``pip install`` does for an installed package, even where ``PYTHONDONTWRITEBYTECODE`` is
+set (it is in the development sessions, which would otherwise compile every ftvib module
+from source in every timed run, about 0.05 s that no installed copy pays); the result
+records whether ftvib's bytecode was cached.
+
 CPU time is user + sys of the child (:func:`resource.getrusage` of the children, before and
 after each run), wall time by :func:`time.perf_counter`; medians of :data:`REPEAT` runs.
 Writes ``benchmarks/results/startup.json``.  Run with ``python benchmarks/bench_startup.py``.
@@ -16,6 +22,8 @@ Writes ``benchmarks/results/startup.json``.  Run with ``python benchmarks/bench_
 
 from __future__ import annotations
 
+import importlib.util
+import os
 import resource
 import statistics
 import subprocess
@@ -41,15 +49,24 @@ COMMANDS: dict[str, list[str]] = {
 
 TIMING = (
     "each a fresh process: CPU = user + sys of the child (resource.getrusage(RUSAGE_CHILDREN) "
-    "before and after), wall = time.perf_counter; medians of the repeats after one untimed run"
+    "before and after), wall = time.perf_counter; medians of the repeats after one untimed run "
+    "that may write the bytecode cache (PYTHONDONTWRITEBYTECODE unset for it)"
 )
 
 
-def run_once(argv: list[str]) -> tuple[float, float]:
+def bytecode_cached() -> bool:
+    """Whether the ftvib modules a command imports first have cached bytecode."""
+    import ftvib.cli.main
+
+    source = ftvib.cli.main.__file__
+    return os.path.exists(importlib.util.cache_from_source(source))
+
+
+def run_once(argv: list[str], env: dict[str, str] | None = None) -> tuple[float, float]:
     """CPU and wall seconds of one run of ``argv`` (output discarded, must succeed)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, env=env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -58,7 +75,7 @@ def run_once(argv: list[str]) -> tuple[float, float]:
 
 def measure(argv: list[str], repeat: int = REPEAT) -> dict[str, Any]:
     """Median CPU and wall seconds of ``repeat`` runs after one untimed run."""
-    run_once(argv)
+    run_once(argv, {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"})
     runs = [run_once(argv) for _ in range(repeat)]
     return {
         "cpu_seconds": statistics.median(r[0] for r in runs),
@@ -92,6 +109,7 @@ def main() -> dict:
         "goal": "light command <= 0.3 s CPU",
         "commands": {name: measure(argv) for name, argv in COMMANDS.items()},
         "repeat": REPEAT,
+        "bytecode_cached": bytecode_cached(),
     }
     return write_result("startup", result, TIMING, rows=rows(result))
 
