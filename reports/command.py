@@ -49,6 +49,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--quiet", action="store_true", help="print no progress lines (errors only)")
     p.add_argument(
+        "--animations",
+        action="store_true",
+        help="add animated GIFs to the HTML: the coupled mode pair of n = 1 and the "
+        "section during a passage (the LaTeX and PDF get none)",
+    )
+    p.add_argument(
         "--format",
         metavar="LIST",
         default=None,
@@ -131,11 +137,12 @@ def build_report(
     formats: list[str],
     progress: Callable[[str], None] | None = None,
     failures: list[str] | None = None,
+    animations: bool = False,
 ) -> dict:
     """Build the report of the input ``config_path`` into ``out``; return ``{format: path}``.
 
     Sections that could not be computed are listed in ``failures`` (if given) and said so
-    in the report.
+    in the report.  ``animations`` adds :mod:`ftvib.reports.content.animations` to the HTML.
     """
     from ftvib.audit.freqstudy import check_varied
     from ftvib.input.config import load_config
@@ -154,6 +161,12 @@ def build_report(
         say(f"warning: section {failure}")
     if failures is not None:
         failures.extend(built.failures)
+    if animations:
+        from ftvib.reports.content import animations as anim
+
+        say("animations")
+        built.context["animations"] = anim.build(config)
+        built.context["appendix"]["command"] += f" {anim.OPTION}"
     return write_report(out, built.context, formats, progress=say)
 
 
@@ -168,7 +181,7 @@ def run(args: argparse.Namespace) -> int:
         formats = [f for f in formats if f != "pdf"]
     failures: list[str] = []
     if formats:
-        paths = build_report(args.config, args.out, formats, progress, failures)
+        paths = build_report(args.config, args.out, formats, progress, failures, args.animations)
         progress(f"done: {', '.join(str(p) for p in paths.values())}")
     if lacking and explicit:
         raise InputError(

@@ -9,6 +9,11 @@ No equation of the paper is implemented here.  A *context* is a plain dict::
         "sections": [{"id": str, "title": str, "blocks": [block, ...]}, ...],
         "figures": [Figure, ...] | {name: Figure},
         "figure_start": int,                # optional number of the first figure (default 1)
+        "animations": {                     # optional, HTML only (ftvib report --animations)
+            "title": str, "intro": str,     # plain
+            "items": [{"uri": "data:image/gif;base64,...", "caption": str,  # plain
+                       "width": int, "height": int}],
+        },
         "appendix": {                       # optional reproducibility appendix
             "versions": {name: version},
             "command": str,
@@ -366,4 +371,28 @@ def normalize_context(context: Mapping[str, Any]) -> dict[str, Any]:
         "figure_start": start,
         "figures": {k: v for k, v in figs.items() if k in used},
         "appendix": _appendix(context.get("appendix")),
+        "animations": _animations(context.get("animations")),
+    }
+
+
+def _animations(value: Any) -> dict[str, Any] | None:
+    """Check the optional ``animations`` entry (``ftvib report --animations``, HTML only)."""
+    if value is None:
+        return None
+    if not isinstance(value, Mapping) or not isinstance(value.get("items"), list):
+        raise ContextError("animations: a dict with title, intro and a list of items")
+    items = []
+    for i, it in enumerate(value["items"]):
+        uri = _text(it.get("uri"), f"animations.items[{i}].uri")
+        if not uri.startswith("data:image/gif;base64,"):
+            raise ContextError(f"animations.items[{i}].uri: a data:image/gif;base64 URI")
+        size = (it.get("width"), it.get("height"))
+        if not all(isinstance(n, int) and n > 0 for n in size):
+            raise ContextError(f"animations.items[{i}]: positive integer width and height")
+        caption = _text(it.get("caption"), f"animations.items[{i}].caption")
+        items.append({"uri": uri, "caption": caption, "width": size[0], "height": size[1]})
+    return {
+        "title": _text(value.get("title"), "animations.title"),
+        "intro": _text(value.get("intro"), "animations.intro"),
+        "items": items,
     }

@@ -19,8 +19,11 @@ and, where a picture fits, whose ``plot()`` returns a matplotlib figure.  The co
 are the commands' (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
 :mod:`ftvib.cli.speed_sweep`, :mod:`ftvib.cli.derive`), so a bad value raises the same
 :class:`~ftvib.model.errors.InputError`, naming the command's option (``--speed``).
+:func:`animate_mode` and :func:`animate_passage` draw the cross-section moving with the
+coupled mode pair of ``n = 1`` or as the load crosses, as a looping GIF (:class:`Animation`).
 """
 
+from ftvib.api.animations import animate_mode, animate_passage
 from ftvib.api.beams import beam, config, load_beam, load_config
 from ftvib.api.compute import equations, frequencies, response, speed_sweep
 from ftvib.api.results import (
@@ -31,14 +34,18 @@ from ftvib.api.results import (
     SpeedSweepResult,
 )
 from ftvib.input.config import Config
+from ftvib.reports.gif import Animation
 
 __all__ = [
+    "Animation",
     "Config",
     "Equation",
     "Equations",
     "FrequencyResult",
     "ResponseResult",
     "SpeedSweepResult",
+    "animate_mode",
+    "animate_passage",
     "beam",
     "config",
     "equations",
