@@ -118,6 +118,21 @@ ax.set_xlabel("shear-centre offset zM [m]")
 ax.set_ylabel("omega [rad/s]")
 ax.legend()
 # %% [markdown]
+# ## Watching the pair
+#
+# The two modes of `n = 1` at midspan, animated by `ftvib.animate_mode`: the section moves
+# as a rigid body, its centroid S by `v`, turning by `theta`, so that M moves by
+# `v + zM theta`.  Both modes shift *and* turn at once: that is the coupling.  C marks the
+# point of the symmetry axis that does not move sideways, at height `-Z/Psi` above S.
+# Try `ftvib.animate_mode(ftvib.beam(**{**KEYS, "zM": "0 m"}))`: the torsional mode then
+# turns about S and the lateral one does not turn at all.
+
+# %%
+from IPython.display import Image
+
+Image(data=ftvib.animate_mode(paper).data)
+
+# %% [markdown]
 # ## Exercises
 #
 # 1. Is the lower coupled frequency of the paper's bridge (`zM = 1.376 m`) below the

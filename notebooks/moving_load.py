@@ -46,6 +46,20 @@ worst.plot()
 worst
 
 # %% [markdown]
+# The same passage animated by `ftvib.animate_passage`: the midspan section (its motion
+# magnified by the factor printed above it), the three histories traced beside it, the
+# load's position on the strip below.  After the load has left, the section keeps swinging
+# sideways and twisting in the coupled modes.
+
+# %%
+from IPython.display import Image
+
+passage = ftvib.animate_passage(
+    beam, load="50000 kp", eccentricity="2 m", speed="25 m/s", after_exit="2 s"
+)
+Image(data=passage.data)
+
+# %% [markdown]
 # ## Amplification against speed
 #
 # The speed sweep gives the largest response over the passage divided by the static

@@ -75,7 +75,13 @@ class Animation:
     caption: str
 
     def data_uri(self) -> str:
-        """Return the GIF as a ``data:image/gif;base64,...`` URI (for an ``<img>``)."""
+        """Return the GIF as a data URI, for the ``src`` of an HTML ``<img>``.
+
+        Returns
+        -------
+        str
+            ``data:image/gif;base64,...``.
+        """
         return "data:image/gif;base64," + base64.b64encode(self.data).decode("ascii")
 
     def save(self, path: str | Path) -> Path:

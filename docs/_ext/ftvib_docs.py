@@ -6,7 +6,8 @@ inline mathematics) and every equation printed from the SymPy objects of the der
 with the paper's number and the audit's status, so the page shows exactly what the report
 shows and nothing is typed.  The mathematics is MathML from the report's converter
 (:func:`ftvib.reports.mathml.to_mathml`), so the page needs no JavaScript and no network.  ``.. ftvib-help:: NAME`` prints
-``ftvib NAME --help`` from the command's own parser.
+``ftvib NAME --help`` from the command's own parser.  ``.. ftvib-animation:: mode`` (or
+``passage``) shows an animated GIF of :mod:`ftvib.reports.animation`, inline as a data URI.
 """
 
 from __future__ import annotations
@@ -112,8 +113,50 @@ class CommandsDirective(SphinxDirective):
         return out
 
 
+class AnimationDirective(SphinxDirective):
+    """Show an animation of :mod:`ftvib.reports.animation` as an ``<img>`` with a data URI.
+
+    The argument is ``mode`` (the coupled pair of ``n = 1``) or ``passage`` (the paper's
+    Fig. 11 case, as in ``ftvib report --animations``); ``:config:`` names an input file
+    relative to the repository (default the paper's bridge).  The GIF is drawn when the
+    page is built, so it is the code's, not a stored picture.
+    """
+
+    required_arguments = 1
+    option_spec = {"config": directives.unchanged}
+
+    def run(self) -> list[nodes.Node]:
+        """Draw the animation and return it with its caption."""
+        import html
+        from pathlib import Path
+
+        from ftvib.input.config import load_config
+        from ftvib.reports.content import animations
+
+        path = self.options.get("config")
+        root = Path(self.env.srcdir).parent
+        config = load_config(str(root / path) if path else None)
+        kind = self.arguments[0]
+        if kind == "mode":
+            from ftvib.reports.animation import animate_mode
+
+            anim = animate_mode(config.beam, config.section)
+        elif kind == "passage":
+            anim = animations.passage(config)
+        else:
+            raise self.error(f"ftvib-animation: 'mode' or 'passage', not {kind!r}")
+        caption = html.escape(anim.caption)
+        text = (
+            f'<figure class="ftvib-animation"><img src="{anim.data_uri()}" '
+            f'width="{anim.width}" height="{anim.height}" alt="{caption}">'
+            f"<figcaption>{caption}</figcaption></figure>"
+        )
+        return [nodes.raw("", text, format="html")]
+
+
 def setup(app: Sphinx) -> dict[str, Any]:
     """Register the directives."""
+    app.add_directive("ftvib-animation", AnimationDirective)
     app.add_directive("ftvib-derivation", DerivationDirective)
     app.add_directive("ftvib-help", HelpDirective)
     app.add_directive("ftvib-commands", CommandsDirective)

@@ -41,8 +41,8 @@ def item(anim: Animation) -> dict[str, Any]:
     }
 
 
-def build(config: Config) -> dict[str, Any]:
-    """Return the context's ``animations`` entry: title, introduction and the two GIFs."""
+def passage(config: Config) -> Animation:
+    """Return the passage of :data:`PASSAGE` at midspan, then as long a free phase."""
     beam = config.beam
     P_kp, e, speed = PASSAGE
     resp = moving_load_response(
@@ -51,6 +51,11 @@ def build(config: Config) -> dict[str, Any]:
         t_after_exit=beam.span / speed,
         damping=config.damping,
     )
+    return animate_passage(resp, config.section)
+
+
+def build(config: Config) -> dict[str, Any]:
+    """Return the context's ``animations`` entry: title, introduction and the two GIFs."""
     return {
         "title": TITLE,
         "intro": (
@@ -59,7 +64,7 @@ def build(config: Config) -> dict[str, Any]:
             "v + zM theta. The animations loop; they are in the HTML report only."
         ),
         "items": [
-            item(animate_mode(beam, config.section)),
-            item(animate_passage(resp, config.section)),
+            item(animate_mode(config.beam, config.section)),
+            item(passage(config)),
         ],
     }
