@@ -19,9 +19,12 @@ and, where a picture fits, whose ``plot()`` returns a matplotlib figure.  The co
 are the commands' (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
 :mod:`ftvib.cli.speed_sweep`, :mod:`ftvib.cli.derive`, :mod:`ftvib.cli.audit`), so a bad value raises the same
 :class:`~ftvib.model.errors.InputError`, naming the command's option (``--speed``).
+:func:`animate_mode` and :func:`animate_passage` draw the cross-section moving with the
+coupled mode pair of ``n = 1`` or as the load crosses, as a looping GIF (:class:`Animation`).
 """
 
 from ftvib.api.audit_result import AuditResult
+from ftvib.api.animations import animate_mode, animate_passage
 from ftvib.api.beams import beam, config, load_beam, load_config
 from ftvib.api.boundary_result import BoundaryTerms, ConjugateForce
 from ftvib.api.compute import (
@@ -40,10 +43,12 @@ from ftvib.api.results import (
     SpeedSweepResult,
 )
 from ftvib.input.config import Config
+from ftvib.reports.gif import Animation
 
 __all__ = [
     "AuditResult",
     "BoundaryTerms",
+    "Animation",
     "Config",
     "ConjugateForce",
     "Equation",
@@ -51,6 +56,8 @@ __all__ = [
     "FrequencyResult",
     "ResponseResult",
     "SpeedSweepResult",
+    "animate_mode",
+    "animate_passage",
     "beam",
     "boundary_terms",
     "config",
