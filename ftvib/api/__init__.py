@@ -23,8 +23,8 @@ are the commands' (:mod:`ftvib.cli.frequencies`, :mod:`ftvib.cli.response`,
 coupled mode pair of ``n = 1`` or as the load crosses, as a looping GIF (:class:`Animation`).
 """
 
-from ftvib.api.audit_result import AuditResult
 from ftvib.api.animations import animate_mode, animate_passage
+from ftvib.api.audit_result import AuditResult
 from ftvib.api.beams import beam, config, load_beam, load_config
 from ftvib.api.boundary_result import BoundaryTerms, ConjugateForce
 from ftvib.api.compute import (
