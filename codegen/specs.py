@@ -39,6 +39,8 @@ kernel                  arguments                             returns (paper equ
                                                               of a member, y' = A y (derivation.member)
 ``member_ends``         ``beam``                              the 72 + 72 entries (row-major) of the end displacements D
                                                               and conjugate end forces F over the state (boundary terms)
+``member_energy``       ``beam``                              the 144 + 144 entries (row-major) of the mass and stiffness
+                                                              operators over the state (derivation.member_energy)
 ======================  ====================================  ====================================
 """
 
@@ -222,6 +224,10 @@ def _member_ends(d: DerivedEquations) -> tuple:
     return (), [*d.member_D, *d.member_F]
 
 
+def _member_energy(d: DerivedEquations) -> tuple:
+    return (), [*d.member_mass, *d.member_strain]
+
+
 SPECS: dict[str, KernelSpec] = {
     s.name: s
     for s in (
@@ -369,6 +375,13 @@ SPECS: dict[str, KernelSpec] = {
             "the 72 entries of D (end displacements w, w', v, v', theta, theta') then the 72 of F "
             "(their conjugate end forces) over the state, row-major (boundary terms of the energy)",
             _member_ends,
+        ),
+        KernelSpec(
+            "member_energy",
+            ("beam",),
+            "the 144 entries of the mass operator M_y then the 144 of the stiffness operator K_y "
+            "over the state, row-major (Hessians of the energy densities)",
+            _member_energy,
         ),
     )
 }

@@ -118,6 +118,9 @@ class DerivedEquations:
         A member in harmonic free vibration (:mod:`~ftvib.derivation.member`): the 12 x 12
         state matrix ``A(omega)`` of ``y' = A y``, and the 6 x 12 end displacements ``D`` and
         conjugate end forces ``F`` (boundary terms of the energy) over the state.
+    member_mass, member_strain : sympy.ImmutableMatrix
+        The kinetic and strain energy densities as 12 x 12 quadratic forms over the same state
+        (:mod:`~ftvib.derivation.member_energy`): the mass and stiffness operators of the modes.
     """
 
     U: Expr
@@ -171,6 +174,8 @@ class DerivedEquations:
     member_A: Matrix
     member_D: Matrix
     member_F: Matrix
+    member_mass: Matrix
+    member_strain: Matrix
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of

@@ -35,6 +35,7 @@ from ftvib.derivation import (
     energy,
     forced,
     member,
+    member_energy,
     modal,
     motion,
     overdamped,
@@ -173,6 +174,13 @@ def _member() -> dict[str, object]:
     return {"member_A": member.state_matrix(), "member_D": displacements, "member_F": forces}
 
 
+def _member_energy() -> dict[str, object]:
+    return {
+        "member_mass": member_energy.mass_operator(),
+        "member_strain": member_energy.stiffness_operator(),
+    }
+
+
 def _reduced(problem: str) -> Callable[[], dict[str, object]]:
     """Build the step of one reduced problem of a degenerate section (fork supports)."""
 
@@ -262,6 +270,7 @@ STEPS: tuple[Step, ...] = (
         ("damped",),
     ),
     Step("member", ("member_A", "member_D", "member_F"), _member, ("motion",)),
+    Step("member_energy", ("member_mass", "member_strain"), _member_energy, ("energy",)),
     *(
         Step(f"reduced_{p}", (f"charpoly_{p}", f"bc_col_{p}"), _reduced(p), ("energy",))
         for p in REDUCED

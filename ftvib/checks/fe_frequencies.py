@@ -63,6 +63,26 @@ class FemFrequencies:
     n_per_span: int
 
 
+@dataclass(frozen=True)
+class FemModes:
+    """The lowest finite-element modes of one block, with unit modal mass (``phi^T M phi = 1``).
+
+    Attributes
+    ----------
+    omega : numpy.ndarray
+        Circular frequencies in rad/s, ascending.
+    x : numpy.ndarray
+        The node positions in m.
+    nodal : numpy.ndarray
+        Shape ``(modes, nodes, 6)``: the dof components of :data:`COMPONENTS` at each node
+        (zero where the block has none or a support fixes them).
+    """
+
+    omega: np.ndarray
+    x: np.ndarray
+    nodal: np.ndarray
+
+
 def mesh(supports: Supports, n_per_span: int) -> tuple[tuple[float, ...], tuple[int, ...]]:
     """Element lengths and the nodes of the intermediate forks: ``n_per_span`` equal elements a span."""
     lengths = tuple(length / n_per_span for length in supports.spans for _ in range(n_per_span))
@@ -83,9 +103,19 @@ def supported_blocks(
     """
     lengths, piers = mesh(supports, n_per_span)
     K, M = assemble_elements(lengths, **fe_properties(beam))
+    out = {}
+    for name, rows in _block_rows(supports, lengths, piers).items():
+        out[name] = (K[np.ix_(rows, rows)], M[np.ix_(rows, rows)])
+    return out
+
+
+def _block_rows(
+    supports: Supports, lengths: tuple[float, ...], piers: tuple[int, ...]
+) -> dict[str, list[int]]:
+    """Return the free global dofs of each block of :data:`BLOCKS`."""
     n_nodes = len(lengths) + 1
     fixed = set(support_dofs(n_nodes, FIXED[supports.left], FIXED[supports.right], piers).tolist())
-    out = {}
+    out: dict[str, list[int]] = {}
     for name, components in BLOCKS.items():
         comps = [COMPONENTS.index(c) for c in components]
         rows = [
@@ -94,8 +124,33 @@ def supported_blocks(
             for c in comps
             if DOFS_PER_NODE * node + c not in fixed
         ]
-        out[name] = (K[np.ix_(rows, rows)], M[np.ix_(rows, rows)])
+        out[name] = rows
     return out
+
+
+def fem_modes(
+    beam: Beam, supports: Supports, block: str, *, n_per_span: int = 16, count: int = 10
+) -> FemModes:
+    """Return the ``count`` lowest finite-element modes of ``block`` (eigenvectors of ``K, M``).
+
+    Each mode is scaled to ``phi^T M phi = 1`` (``scipy.linalg.eigh``'s normalisation), the
+    consistent-mass approximation of unit modal mass; its sign is left as ``eigh`` gives it.
+    The arguments are checked by :func:`fem_frequencies`.
+    """
+    fem_frequencies(beam, supports, n_per_span=n_per_span, count=count)
+    lengths, piers = mesh(supports, n_per_span)
+    K, M = supported_blocks(beam, supports, n_per_span)[block]
+    rows = _block_rows(supports, lengths, piers)[block]
+    lam, vec = scipy.linalg.eigh(K, M, subset_by_index=[0, count - 1])
+    n_nodes = len(lengths) + 1
+    full = np.zeros((count, DOFS_PER_NODE * n_nodes))
+    full[:, rows] = vec.T
+    x = np.concatenate([[0.0], np.cumsum(lengths)])
+    return FemModes(
+        omega=np.sqrt(np.maximum(lam, 0.0)),
+        x=x,
+        nodal=full.reshape(count, n_nodes, DOFS_PER_NODE),
+    )
 
 
 def fem_frequencies(
