@@ -1,10 +1,11 @@
-"""The tables shared by derivation and solvers: reduced problems and support kinds.
+"""The tables shared by derivation and solvers: reduced problems, support kinds, model terms.
 
 Plain data (no SymPy), so that the determinant route (:mod:`ftvib.free.determinant.problems`)
 reads the same table as the derivation (:mod:`ftvib.derivation.degenerate`, which derives
 each problem and checks the table: the orders add up to that of the lateral-torsional
 system, and a zero ``Jd`` lowers nothing); the support kinds likewise
-(:mod:`ftvib.model.supports` and :mod:`ftvib.derivation.boundary_terms`).
+(:mod:`ftvib.model.supports` and :mod:`ftvib.derivation.boundary_terms`); the names of the
+optional energy terms likewise (:mod:`ftvib.derivation.terms`, :mod:`ftvib.model.terms`).
 """
 
 from __future__ import annotations
@@ -70,3 +71,8 @@ SUPPORT_KINDS: Mapping[str, frozenset[str]] = MappingProxyType(
         "fork-warping-fixed": frozenset({"w", "v", "theta", "theta'"}),
     }
 )
+
+
+#: The names of the optional energy terms beyond the paper's model, in the order messages
+#: list them (the keys of :data:`ftvib.derivation.terms.TERMS`, which a test checks).
+TERM_NAMES: tuple[str, ...] = ("mass_centre", "axial_force", "rotary_inertia")

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ftvib.input.config import Config, load_config
+from ftvib.input.model import require_paper_model
 from ftvib.input.supports import require_paper_supports
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
@@ -38,24 +39,29 @@ def add_config_argument(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def load_from_args(args: argparse.Namespace, any_supports: bool = False) -> Config:
+def load_from_args(
+    args: argparse.Namespace, any_supports: bool = False, any_model: bool = False
+) -> Config:
     """Load the input named by ``--config`` (the embedded default if it was not given).
 
     ``any_supports`` says that the command solves any ``[supports]``; the others refuse
-    supports other than the paper's.
+    supports other than the paper's.  ``any_model`` says that it uses the energy terms of
+    ``[model]``; the others refuse a ``[model]`` with a term in force.
 
     Raises
     ------
     ftvib.model.errors.InputError
         If the file is missing or invalid (the CLI prints one line and exits 2), or if it has
         ``[supports]`` other than the paper's, which the command does not yet solve
-        (:func:`ftvib.input.supports.require_paper_supports`).
+        (:func:`ftvib.input.supports.require_paper_supports`), or ``[model]`` terms it does
+        not yet use (:func:`ftvib.input.model.require_paper_model`).
     """
     config = load_config(getattr(args, "config", None))
+    command = str(getattr(args, "command", None) or "this command")
     if not any_supports:
-        require_paper_supports(
-            config.supports, str(getattr(args, "command", None) or "this command")
-        )
+        require_paper_supports(config.supports, command)
+    if not any_model:
+        require_paper_model(config.model, command)
     return config
 
 

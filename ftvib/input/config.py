@@ -18,7 +18,7 @@ An input file has one required table and one optional table::
     title = "..."               # optional, at most 200 characters
 
 The optional tables beyond the paper (``[section]``, ``[damping]``, ``[loads]``, ``[vehicle]``,
-``[supports]``) are parsed by their own modules of :mod:`ftvib.input`; with ``spans`` in
+``[supports]``, ``[model]``) are parsed by their own modules of :mod:`ftvib.input`; with ``spans`` in
 ``[supports]`` the span is their total and ``[beam]`` has no ``span`` key.
 
 The unit kind of each key is :data:`ftvib.model.beam.BEAM_FIELDS`; values are converted to SI by
@@ -42,12 +42,14 @@ from typing import Any
 from ftvib.input.damping import parse_damping
 from ftvib.input.fields import names, quantity, reject_unknown, toml_type
 from ftvib.input.loads import parse_loads
+from ftvib.input.model import parse_model
 from ftvib.input.section import parse_section
 from ftvib.input.supports import parse_spans, parse_supports
 from ftvib.input.vehicle import parse_vehicle
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
 from ftvib.model.supports import Supports
+from ftvib.model.terms import ModelTerms
 from ftvib.model.units import SI_UNITS, exact_quantity, registry
 
 #: Largest input file accepted, in bytes.
@@ -73,6 +75,7 @@ _TABLES = {
     "loads": "axle groups and convoys (optional)",
     "vehicle": "a sprung-mass vehicle (optional)",
     "supports": "end supports and spans (optional; default one span with fork supports)",
+    "model": "energy terms beyond the paper's model (optional; default the paper's model)",
 }
 #: The [beam] keys a [section] table computes (the beam then gives only span, E and G).
 SECTION_FIELDS = ("Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
@@ -93,11 +96,12 @@ class Config:
         The TOML text the beam was read from (for the report's reproducibility appendix).
     source_name : str
         Where the text came from: a file path or :data:`DEFAULT_NAME`.
-    section, damping, loads, vehicle, supports : object or None
+    section, damping, loads, vehicle, supports, model : object or None
         The optional tables beyond the paper, each parsed by its own module
         (:func:`ftvib.input.section.parse_section`, :func:`ftvib.input.damping.parse_damping`,
         :func:`ftvib.input.loads.parse_loads`, :func:`ftvib.input.vehicle.parse_vehicle`, which returns a
-        :class:`ftvib.vehicle.VehicleInput`, and :func:`ftvib.input.supports.parse_supports`).
+        :class:`ftvib.vehicle.VehicleInput`, :func:`ftvib.input.supports.parse_supports` and
+        :func:`ftvib.input.model.parse_model`).
     """
 
     beam: Beam
@@ -115,6 +119,9 @@ class Config:
     #: The ``[supports]`` table (:class:`ftvib.model.supports.Supports`), or ``None`` (the paper's
     #: single span with fork supports).
     supports: Supports | None = None
+    #: The ``[model]`` table (:class:`ftvib.model.terms.ModelTerms`), or ``None`` (the paper's
+    #: energy functional).
+    model: ModelTerms | None = None
 
     @property
     def sha256(self) -> str:
@@ -251,6 +258,8 @@ def parse_tables(doc: dict[str, Any], text: str, name: str) -> Config:
         extras["vehicle"] = parse_vehicle(doc["vehicle"])
     if "supports" in doc:
         extras["supports"] = parse_supports(doc["supports"], beam.span)
+    if "model" in doc:
+        extras["model"] = parse_model(doc["model"], section)
     return Config(
         beam=beam, title=title, source_text=text, source_name=name, section=section, **extras
     )

@@ -27,6 +27,7 @@ if TYPE_CHECKING:  # pint is imported when a unit is first parsed (it costs ~0.2
 #: The dimension each model quantity must have (pint dimensionality strings).
 DIMENSIONS: dict[str, str] = {
     "length": "[length]",
+    "area": "[length] ** 2",
     "stress": "[mass] / [length] / [time] ** 2",
     "area_moment": "[length] ** 4",
     "warping": "[length] ** 6",
@@ -44,6 +45,7 @@ DIMENSIONS: dict[str, str] = {
 #: The SI unit each dimension is stored in.
 SI_UNITS: dict[str, str] = {
     "length": "m",
+    "area": "m**2",
     "stress": "Pa",
     "area_moment": "m**4",
     "warping": "m**6",
