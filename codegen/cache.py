@@ -22,7 +22,7 @@ from typing import Any
 
 from ftvib.cache import entry_path, read_entry, source_hash, write_entry
 from ftvib.codegen.source import BACKENDS
-from ftvib.codegen.specs import SPECS
+from ftvib.codegen.specs import spec as kernel_spec
 
 
 @lru_cache(maxsize=1)
@@ -48,7 +48,7 @@ def _base_key() -> str:
 
 def kernel_path(name: str, backend: str = "numpy") -> Path:
     """Where the generated module of kernel ``name`` lives in the cache."""
-    spec = SPECS[name]
+    spec = kernel_spec(name)
     key = hashlib.sha256(
         f"{_base_key()}|{name}|{','.join(spec.args)}|{backend}".encode()
     ).hexdigest()[:24]
@@ -59,7 +59,7 @@ def _source(name: str, backend: str, path: Path) -> bytes:
     from ftvib.codegen.source import kernel_source
     from ftvib.derivation.results import equations
 
-    spec = SPECS[name]
+    spec = kernel_spec(name)
     scalar_args, outputs = spec.build(equations())
     text = kernel_source(name, spec.doc, spec.args, scalar_args, outputs, backend, path.stem)
     return text.encode("utf-8")
@@ -93,8 +93,7 @@ def kernel(name: str, backend: str = "numpy") -> Callable[..., Any]:
     ValueError
         For an unknown backend.
     """
-    if name not in SPECS:
-        raise KeyError(f"unknown kernel {name!r}; known: {', '.join(SPECS)}")
+    kernel_spec(name)  # KeyError for an unknown kernel
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
     path = kernel_path(name, backend)

@@ -40,6 +40,23 @@ kernel                  arguments                             returns (paper equ
 ``member_ends``         ``beam``                              the 72 + 72 entries (row-major) of the end displacements D
                                                               and conjugate end forces F over the state (boundary terms)
 ======================  ====================================  ====================================
+
+The model with optional energy terms (:mod:`ftvib.derivation.terms`) has a family of
+kernels per set of terms, named ``<kernel>@<tag>`` (``tag`` of
+:func:`ftvib.derivation.cases.model_tag`, e.g. ``omega_k2@mass_centre+axial_force``) and made
+on demand by :func:`spec`; they take ``beam_model``, the packed beam followed by the terms'
+data ``(zG, N, A, varrho)`` (:data:`ftvib.derivation.symbols.MODEL_SYMBOLS`):
+
+======================  ====================================  ====================================
+kernel                  arguments                             returns
+======================  ====================================  ====================================
+``omega_k2@<tag>``      ``n, beam_model``                     omega_kn^2 with the terms (Eq. 7)
+``omega2_coupled@<tag>`` ``n, beam_model``                    (lower, upper) roots of det(K_n - omega^2 M_n)
+``modal_KM@<tag>``      ``n, beam_model``                     K11, K12, K22, M11, M12, M22 of mode n
+``charpoly@<tag>``      ``omega, beam_model``                 Eq. (10) with the terms, in s = rho^2
+``bc_column@<tag>``     ``rho, omega, beam_model``            the fork column of root rho (8 + 8 entries) and
+                                                              (thetabar, vbar) of its solution
+======================  ====================================  ====================================
 """
 
 from __future__ import annotations
@@ -372,3 +389,71 @@ SPECS: dict[str, KernelSpec] = {
         ),
     )
 }
+
+
+# -- the model with optional energy terms: kernels made on demand per set of terms ----------
+
+
+def _model_build(base: str, terms: frozenset[str]) -> Callable[[Any], tuple]:
+    """Return the build of kernel ``base@<tag>`` (module docstring) from the model's objects."""
+
+    def build(_paper: Any) -> tuple:
+        from ftvib.derivation.results import model_equations
+        from ftvib.derivation.symbols import n, omega, rho
+
+        d = model_equations(terms)
+        if base == "omega_k2":
+            return (n,), [d.omega_k2]
+        if base == "omega2_coupled":
+            return (n,), [_k_of_n(d.omega2_lower), _k_of_n(d.omega2_upper)]
+        if base == "modal_KM":
+            K, M = d.K_n, d.M_n
+            return (n,), [
+                _k_of_n(e) for e in (K[0, 0], K[0, 1], K[1, 1], M[0, 0], M[0, 1], M[1, 1])
+            ]
+        if base == "charpoly":
+            return (omega,), list(d.charpoly)
+        return (rho, omega), list(d.bc_col)
+
+    return build
+
+
+#: Kernels of the model family: name -> (arguments before ``beam_model``, what it returns).
+MODEL_KERNELS: dict[str, tuple[tuple[str, ...], str]] = {
+    "omega_k2": (("n",), "omega_kn^2 (rad/s)^2 with the optional terms, Eq. (7)"),
+    "omega2_coupled": (
+        ("n",),
+        "(lower, upper) roots omega^2 (rad/s)^2 of det(K_n - omega^2 M_n) with the optional terms",
+    ),
+    "modal_KM": (("n",), "K11, K12, K22, M11, M12, M22 of mode n with the optional terms"),
+    "charpoly": (("omega",), "Eq. (10) with the optional terms: coefficients in s = rho^2"),
+    "bc_column": (
+        ("rho", "omega"),
+        "fork column of root rho with the optional terms: 8 entries in the basis exp(rho x), "
+        "8 in exp(rho (x - l)), then (thetabar, vbar) per exp(rho x)",
+    ),
+}
+
+
+def spec(name: str) -> KernelSpec:
+    """Return the spec of kernel ``name``: one of :data:`SPECS`, or ``<kernel>@<tag>`` of the model.
+
+    Raises
+    ------
+    KeyError
+        For an unknown kernel (or a tag that is not a set of term names in canonical order).
+    """
+    if name in SPECS:
+        return SPECS[name]
+    base, _, tag = name.partition("@")
+    from ftvib.derivation.cases import model_tag  # plain data, no SymPy
+
+    terms = frozenset(tag.split("+"))
+    try:
+        canonical = model_tag(terms)
+    except KeyError:
+        canonical = None
+    if base not in MODEL_KERNELS or canonical != tag:
+        raise KeyError(f"unknown kernel {name!r}; known: {', '.join(SPECS)}, <kernel>@<terms>")
+    args, doc = MODEL_KERNELS[base]
+    return KernelSpec(name, (*args, "beam_model"), doc, _model_build(base, terms))

@@ -6,6 +6,16 @@ conditions on ``thetabar`` alone.  The general solution of Eq. (9) is taken in t
 exponential form ``thetabar = sum_j k_j exp(rho_j x)`` over the eight roots of Eq. (11);
 this is Eq. (13) with the real form of each complex pair left to the numerics (the paper's
 printed Eq. (13) gives each complex pair one coefficient only, see the audit).
+
+With optional energy terms (:mod:`~ftvib.derivation.terms`) Eq. (8) does not exist in
+general, and each root ``rho_j`` of the extended Eq. (11) carries its own amplitudes
+``(vbar, thetabar) = (-L_12, L_11)(rho_j)``, the null vector of the first row of the
+operator matrix ``L`` of :func:`~ftvib.derivation.elimination.operator_matrix`
+(:func:`model_scaled_columns`).  The fork conditions are Eq. (12) still: the terms add no
+second ``x``-derivative to the density (the axial force and rotary inertia hold first
+derivatives only), so the forces conjugate to ``v'`` and ``theta'`` (the lateral moment and
+the bimoment, :mod:`~ftvib.derivation.boundary_terms`) and their natural conditions
+``v'' = theta'' = 0`` are unchanged.
 The conditions give ``M k = 0`` with the 8x8 matrix ``M[i, j] = B_i(rho_j) exp(rho_j x_i)``,
 where ``B_i`` is the boundary operator of row ``i`` applied to ``exp(rho x)`` divided by
 ``exp(rho x)`` and ``x_i`` is 0 for rows 1-4 and ``l`` for rows 5-8.
@@ -17,7 +27,7 @@ from functools import cache
 
 import sympy as sp
 
-from ftvib.derivation.elimination import v_from_theta
+from ftvib.derivation.elimination import operator_matrix, v_from_theta
 from ftvib.derivation.symbols import l, rho, rhos, thb, x
 
 #: The boundary operators in row order, applied at x = 0 (rows 1-4) and x = l (rows 5-8).
@@ -75,3 +85,19 @@ def scaled_columns() -> tuple[sp.Matrix, sp.Matrix]:
     left = sp.Matrix([*ops, *(op * sp.exp(rho * l) for op in ops)])
     right = sp.Matrix([*(op * sp.exp(-rho * l) for op in ops), *ops])
     return left, right
+
+
+@cache
+def model_scaled_columns(terms: frozenset[str]) -> sp.Matrix:
+    """Return the fork column of one root ``rho`` with the optional ``terms``, and its shape.
+
+    The rows ``theta, theta'', v, v''`` of Eq. (12) at ``x = 0`` then at ``x = l`` in the basis
+    ``exp(rho x)``, the same in the basis ``exp(rho (x - l))`` (as :func:`scaled_columns`),
+    then ``(thetabar, vbar)`` of the solution (module docstring), stacked: 18 entries.
+    """
+    L = operator_matrix(frozenset(), terms)
+    vbar, thbar = sp.expand(-L[0, 1]), sp.expand(L[0, 0])
+    ops = [thbar, rho**2 * thbar, vbar, rho**2 * vbar]
+    left = [*ops, *(op * sp.exp(rho * l) for op in ops)]
+    right = [*(op * sp.exp(-rho * l) for op in ops), *ops]
+    return sp.Matrix([*left, *right, thbar, vbar])

@@ -10,7 +10,7 @@ optional energy terms likewise (:mod:`ftvib.derivation.terms`, :mod:`ftvib.model
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from types import MappingProxyType
 
 #: Reduced problem name -> (parameters set to zero, Beam field names; its unknown).
@@ -76,3 +76,19 @@ SUPPORT_KINDS: Mapping[str, frozenset[str]] = MappingProxyType(
 #: The names of the optional energy terms beyond the paper's model, in the order messages
 #: list them (the keys of :data:`ftvib.derivation.terms.TERMS`, which a test checks).
 TERM_NAMES: tuple[str, ...] = ("mass_centre", "axial_force", "rotary_inertia")
+
+
+def model_tag(terms: Iterable[str]) -> str:
+    """Return the name of a non-empty set of term names: joined by ``+`` in :data:`TERM_NAMES` order.
+
+    It names the model's derivation steps and kernels (``omega_k2@mass_centre+axial_force``).
+
+    Raises
+    ------
+    KeyError
+        For an empty set or an unknown name.
+    """
+    chosen = frozenset(terms)
+    if not chosen or not chosen <= set(TERM_NAMES):
+        raise KeyError(f"not a non-empty set of term names: {sorted(chosen)}")
+    return "+".join(name for name in TERM_NAMES if name in chosen)

@@ -236,12 +236,5 @@ def system_order(zero: frozenset[str]) -> int:
     The degree in ``rho`` of the determinant of its operator matrix on ``exp(rho x)`` (for
     ``omega != 0``): 8 for the paper's section, 6 for ``C_M = 0``, 4 + 4 for ``z_M = 0``.
     """
-    eq_b, eq_c = elimination.separated_equations(_symbols(zero))
-    a, b = sp.symbols("a b")
-    ansatz = sp.exp(rho * x)
-    rows = []
-    for eq in (eq_b, eq_c):
-        e = sp.expand(eq.subs({vb: a * ansatz, thb: b * ansatz}).doit() / ansatz)
-        rows.append([e.coeff(a), e.coeff(b)])
-    det = sp.expand(sp.Matrix(rows).det())
+    det = sp.expand(elimination.operator_matrix(_symbols(zero)).det())
     return int(sp.Poly(det, rho).degree()) if det != 0 else 0

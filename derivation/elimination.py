@@ -16,6 +16,13 @@ characteristic polynomial (11).  Requires ``z_M != 0``: for ``z_M = 0`` lateral 
 torsion decouple and Eq. (8) does not exist.  Each function takes ``zero``, the section
 parameters set to zero in the energy (:mod:`~ftvib.derivation.degenerate`): the same steps
 then give the reduced equation, e.g. of order six for ``C_M = 0``.
+
+With optional energy terms (``terms``, :mod:`~ftvib.derivation.terms`) Eq. (8) does not
+exist in general (an axial force or rotary inertia puts ``vbar''`` into Eq. 5b, so
+``(5c) - z_M (5b)`` no longer isolates ``vbar``).  The characteristic polynomial is then
+the determinant of the operator matrix of Eqs. (5b)-(5c) on ``(vbar, thetabar) exp(rho x)``
+(:func:`operator_matrix`), scaled so that with the terms' data zero it is Eq. (11) itself;
+its order stays eight for every term (the fourth derivatives keep their coefficients).
 """
 
 from __future__ import annotations
@@ -32,9 +39,11 @@ COEFFICIENT_NAMES = ("alpha", "beta", "gamma", "delta", "epsilon")
 
 
 @cache
-def separated_equations(zero: frozenset[sp.Symbol] = frozenset()) -> list[sp.Expr]:
+def separated_equations(
+    zero: frozenset[sp.Symbol] = frozenset(), terms: frozenset[str] = frozenset()
+) -> list[sp.Expr]:
     """Eqs. (5b), (5c) for harmonic motion: expressions in ``vbar(x)``, ``thetabar(x)`` (= 0)."""
-    eqs = equations_of_motion(loaded=False, zero=zero)[1:]
+    eqs = equations_of_motion(loaded=False, zero=zero, terms=terms)[1:]
     harmonic = {v: vb * sp.cos(omega * t), theta: thb * sp.cos(omega * t)}
     out = []
     for eq in eqs:
@@ -78,6 +87,44 @@ def coefficients() -> dict[str, sp.Expr]:
         target = sp.Derivative(thb, (x, order)) if order else thb
         out[name] = sp.factor(sp.expand(expr).coeff(target))
     return out
+
+
+@cache
+def operator_matrix(
+    zero: frozenset[sp.Symbol] = frozenset(), terms: frozenset[str] = frozenset()
+) -> sp.Matrix:
+    """Eqs. (5b), (5c) on ``(vbar, thetabar) = (a, b) exp(rho x)``: the 2x2 matrix in ``rho``.
+
+    Row ``i`` holds the coefficients of ``a`` and ``b`` in equation ``i`` divided by
+    ``exp(rho x)``.
+    """
+    a, b = sp.symbols("a b")
+    ansatz = sp.exp(rho * x)
+    rows = []
+    for eq in separated_equations(zero, terms):
+        e = sp.expand(eq.subs({vb: a * ansatz, thb: b * ansatz}).doit() / ansatz)
+        rows.append([e.coeff(a), e.coeff(b)])
+    return sp.Matrix(rows)
+
+
+@cache
+def model_characteristic_polynomial(terms: frozenset[str]) -> sp.Expr:
+    """Eq. (11) with the optional ``terms``: ``-det`` :func:`operator_matrix`, a polynomial in ``rho``.
+
+    ``-det`` has the sign and scale of Eq. (11) (``alpha = -E^2 J_z C_M``); with the
+    terms' data zero it equals :func:`characteristic_polynomial` (checked in the tests).
+    """
+    return sp.collect(sp.expand(-operator_matrix(frozenset(), terms).det()), rho)
+
+
+def model_coefficients(terms: frozenset[str]) -> tuple[sp.Expr, ...]:
+    """Return the coefficients of the extended Eq. (11) in ``s = rho^2``, highest first.
+
+    Eq. (10) with the optional ``terms`` (``alpha, beta, gamma, delta, epsilon``) of
+    :func:`model_characteristic_polynomial`.
+    """
+    poly = sp.Poly(model_characteristic_polynomial(terms), rho)
+    return tuple(sp.factor(poly.coeff_monomial(rho**j)) for j in range(8, -1, -2))
 
 
 @cache

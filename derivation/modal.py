@@ -6,6 +6,14 @@ Eq. (9) (equivalently Eq. 11 at ``rho = i k``) becomes, for each ``n``, a quadra
 ``omega^2`` with two roots: the coupled lateral-torsional frequencies ``omega_sigma``.  The
 lateral mode shape is ``Z_n = r_n Psi_n`` with ``r_n`` from Eq. (5b).  The vertical
 frequencies follow from Eq. (5a) as Eq. (7).
+
+With optional energy terms (``terms``, :mod:`~ftvib.derivation.terms`) the sine modes stay
+exact on forks: every term keeps each field's equation a combination of even
+``x``-derivatives, so ``sin(k x)`` separates.  Per ``n`` the vertical mode gives one
+frequency (Eq. 7 with the axial force and rotary inertia) and ``(v, theta)`` the
+generalised 2x2 eigenproblem ``K(n) - omega^2 M(n)`` of :func:`modal_matrices`, whose mass
+is not diagonal with the mass centre off S or with rotary inertia
+(:func:`model_frequencies_squared`).
 """
 
 from __future__ import annotations
@@ -35,9 +43,12 @@ W2 = sp.Symbol("W2", positive=True)  # omega^2, the unknown of the frequency qua
 
 
 @cache
-def vertical_frequency_squared() -> sp.Expr:
-    """Eq. (7): ``omega_kn^2`` from Eq. (5a) with ``w = sin(n pi x / l) cos(omega t)``."""
-    eq_a = equations_of_motion(loaded=False)[0]
+def vertical_frequency_squared(terms: frozenset[str] = frozenset()) -> sp.Expr:
+    """Eq. (7): ``omega_kn^2`` from Eq. (5a) with ``w = sin(n pi x / l) cos(omega t)``.
+
+    With ``terms``, Eq. (5a) of the extended energy (an axial force, rotary inertia).
+    """
+    eq_a = equations_of_motion(loaded=False, terms=terms)[0]
     expr = (eq_a.lhs - eq_a.rhs).subs(w, sp.sin(n * sp.pi * x / l) * sp.cos(omega * t)).doit()
     sol = sp.solve(sp.simplify(expr / (sp.sin(n * sp.pi * x / l) * sp.cos(omega * t))), omega)
     return sp.simplify(sol[0] ** 2)
@@ -52,13 +63,14 @@ def frequency_quadratic() -> sp.Poly:
 
 
 @cache
-def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
+def modal_matrices(terms: frozenset[str] = frozenset()) -> tuple[sp.Matrix, sp.Matrix]:
     """Stiffness and mass of mode ``n`` in ``(v, theta)``, from the energies of Sec. 2.
 
     ``v = a sin(kx)``, ``theta = b sin(kx)`` in :func:`~ftvib.derivation.energy.strain_energy_density`
     and :func:`~ftvib.derivation.energy.kinetic_energy_density`, integrated over the span:
     ``U = 1/2 q^T K q``, ``T = 1/2 qdot^T M qdot`` with ``q = (a, b)``.  Their
     determinant ``det(K - omega^2 M)`` is Eq. (11) at ``rho = i k`` up to a constant factor.
+    With ``terms``, the energies with the optional terms (``M`` then full).
     """
     from ftvib.derivation.energy import kinetic_energy_density, strain_energy_density
     from ftvib.derivation.symbols import theta, v
@@ -68,12 +80,13 @@ def modal_matrices() -> tuple[sp.Matrix, sp.Matrix]:
     kk = n * sp.pi / l
     # w is uncoupled from (v, theta) (Eq. 5a): its terms have no part in K, M of (a, b).
     field = {v: qa * sp.sin(kk * x), theta: qb * sp.sin(kk * x), w: 0}
-    U = integrate_terms(strain_energy_density().subs(field).doit(), x, 0, l)
-    T = integrate_terms(kinetic_energy_density().subs(field).doit(), x, 0, l)
+    chosen = sorted(terms)
+    U = integrate_terms(strain_energy_density(chosen).subs(field).doit(), x, 0, l)
+    T = integrate_terms(kinetic_energy_density(chosen).subs(field).doit(), x, 0, l)
     U = sp.expand(U.subs({qa: a, qb: b}))
     T = sp.expand(T.subs({sp.Derivative(qa, t): a, sp.Derivative(qb, t): b}))
     K = sp.hessian(U, (a, b)).subs(n, k * l / sp.pi)
-    M = sp.hessian(T, (a, b))
+    M = sp.hessian(T, (a, b)).subs(n, k * l / sp.pi)
     return sp.simplify(K), sp.simplify(M)
 
 
@@ -94,6 +107,24 @@ def coupled_frequencies_squared() -> tuple[sp.Expr, sp.Expr]:
     upper = (p + q) / 2 + sp.sqrt(((p - q) / 2) ** 2 + s2)
     det_over_mass = sp.factor(sp.expand(p * q - s2))
     return det_over_mass / upper, upper
+
+
+@cache
+def model_frequencies_squared(terms: frozenset[str]) -> tuple[sp.Expr, sp.Expr]:
+    """Return the two roots ``omega^2`` of ``det(K - omega^2 M) = 0`` with ``terms`` (lower first).
+
+    For the full symmetric pencil of :func:`modal_matrices`: with ``a = det M``,
+    ``b = K11 M22 + K22 M11 - 2 K12 M12`` and ``c = det K`` the roots of
+    ``a W^2 - b W + c`` are ``upper = (b + sqrt(b^2 - 4 a c)) / (2 a)`` and
+    ``lower = c / (a upper)`` (no cancellation in the lower root).  With the terms' data
+    zero they are :func:`coupled_frequencies_squared` (checked in the tests).
+    """
+    K, M = modal_matrices(terms)
+    a = sp.factor(M.det())
+    b = sp.factor(sp.expand(K[0, 0] * M[1, 1] + K[1, 1] * M[0, 0] - 2 * K[0, 1] * M[0, 1]))
+    c = sp.factor(sp.expand(K.det()))
+    upper = (b + sp.sqrt(sp.factor(sp.expand(b**2 - 4 * a * c)))) / (2 * a)
+    return c / (a * upper), upper
 
 
 @cache

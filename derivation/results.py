@@ -45,7 +45,17 @@ from ftvib.cache import (
     write_entry,
 )
 from ftvib.derivation import exprjson
-from ftvib.derivation.steps import BY_NAME, PRODUCER, STEPS, Step, latex
+from ftvib.derivation.steps import (
+    BY_NAME,
+    MODEL_BY_NAME,
+    MODEL_PRODUCER,
+    MODEL_STEPS,
+    PRODUCER,
+    STEPS,
+    Step,
+    latex,
+    model_tag,
+)
 
 Progress: TypeAlias = Callable[[str], None] | None
 
@@ -242,7 +252,7 @@ def compute_keys(source: Callable[[str], bytes]) -> dict[str, str]:
     versions (SymPy, ftvib, :data:`FORMAT`).
     """
     keys: dict[str, str] = {}
-    for step in STEPS:
+    for step in (*STEPS, *MODEL_STEPS):  # the model steps after the paper's they use
         h = hashlib.sha256()
         h.update(f"{step.name}|{','.join(step.outputs)}|{_versions()}\n".encode())
         h.update(inspect.getsource(step.build).encode())
@@ -313,7 +323,7 @@ def step_from_json(name: str, data: bytes) -> dict[str, object] | None:
     if payload.get("step") != name or payload.get("key") != step_keys()[name]:
         return None
     values = payload["values"]
-    if not isinstance(values, dict) or set(values) != set(BY_NAME[name].outputs):
+    if not isinstance(values, dict) or set(values) != set(_step(name).outputs):
         return None
     out: dict[str, object] = {}
     for key, tree in values.items():
@@ -327,6 +337,11 @@ def step_from_json(name: str, data: bytes) -> dict[str, object] | None:
 
 
 _MEMO: dict[Path, dict[str, object]] = {}
+
+
+def _step(name: str) -> Step:
+    """Return the step ``name``: one of :data:`STEPS` or of the model family (``MODEL_STEPS``)."""
+    return BY_NAME[name] if name in BY_NAME else MODEL_BY_NAME[name]
 
 
 def load_step(name: str, progress: Progress = None) -> dict[str, object]:
@@ -345,7 +360,7 @@ def _read_or_derive(name: str, progress: Progress) -> dict[str, object]:
     path = step_path(name)
     values = read_entry(path, "derivation", lambda data: step_from_json(name, data))
     if values is None:
-        step = BY_NAME[name]
+        step = _step(name)
         for dep in step.after:
             load_step(dep, progress)
         if progress:
@@ -467,3 +482,70 @@ def load(progress: Progress = None) -> Derived:
 def equations(progress: Progress = None) -> DerivedEquations:
     """Return the derived objects as named fields, each read or derived when first used."""
     return load(progress).equations
+
+
+# -- the optional energy terms ---------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ModelEquations:
+    """The derived objects of the model with optional energy terms (the ``model_*`` steps).
+
+    Attributes
+    ----------
+    terms : frozenset of str
+        The names of the terms in force (:data:`ftvib.derivation.terms.TERMS`), not empty.
+    eom5 : tuple of sympy.Equality
+        The free-vibration equations of motion (5a-c) with the terms.
+    omega_k2 : sympy.Expr
+        omega_kn^2 of the vertical sine modes (Eq. 7 with the terms), in ``n``.
+    K_n, M_n : sympy.ImmutableMatrix
+        Modal stiffness and (full) mass matrices of the coupled sine modes, in ``k``.
+    omega2_lower, omega2_upper : sympy.Expr
+        The two roots omega^2 of ``det(K_n - omega^2 M_n) = 0``, in ``k``.
+    charpoly : tuple of sympy.Expr
+        Eq. (10)-(11) with the terms: coefficients in ``s = rho^2``, highest first.
+    bc_col : sympy.ImmutableMatrix
+        The fork boundary column of one root (bases ``exp(rho x)``, ``exp(rho (x - l))``)
+        and ``(thetabar, vbar)`` of its solution.
+    """
+
+    terms: frozenset[str]
+    eom5: Equations
+    omega_k2: Expr
+    K_n: Matrix
+    M_n: Matrix
+    omega2_lower: Expr
+    omega2_upper: Expr
+    charpoly: Exprs
+    bc_col: Matrix
+
+
+class _LazyModel(ModelEquations):
+    """A :class:`ModelEquations` whose fields are loaded (or derived) when first read."""
+
+    def __init__(self, terms: frozenset[str], progress: Progress) -> None:
+        object.__setattr__(self, "terms", terms)
+        object.__setattr__(self, "_tag", model_tag(terms))
+        object.__setattr__(self, "_progress", progress)
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        output = f"{name}@{self._tag}"
+        if output not in MODEL_PRODUCER:
+            raise AttributeError(name)
+        value = load_step(MODEL_PRODUCER[output].name, self._progress)[output]
+        object.__setattr__(self, name, value)
+        return value
+
+
+def model_equations(terms: frozenset[str], progress: Progress = None) -> ModelEquations:
+    """Return the derived objects of the model with ``terms``, each read or derived when used.
+
+    Raises
+    ------
+    KeyError
+        If ``terms`` is empty (the paper's model: :func:`equations`) or names an unknown term.
+    """
+    return _LazyModel(frozenset(terms), progress)

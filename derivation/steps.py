@@ -11,6 +11,13 @@ derives them and the steps whose objects it uses::
     duhamel (19), duhamel_forms (19, stable) -> damped -> heavy
     motion, elimination, charpoly, boundary, modal_equations, duhamel -> audit
 
+The optional energy terms (:mod:`~ftvib.derivation.terms`) make a family of steps derived
+on demand, not by ``ftvib derive``: for each set of term names (:func:`model_tag`)
+``model_motion@<tag>`` (Eq. 5 with the terms) -> ``model_modal@<tag>`` (Eq. 7, the
+modal matrices and their two roots per ``n``) and ``model_charpoly@<tag>`` (Eq. 11 and the
+fork boundary column of its determinant), in :data:`MODEL_STEPS`; their outputs are named
+``<object>@<tag>``.
+
 :mod:`ftvib.derivation.results` caches every step in its own entry, keyed by the source of
 its build function, of the derivation modules that function calls and of the modules
 those import (transitively), the keys
@@ -28,6 +35,7 @@ import sympy as sp
 
 from ftvib.derivation import (
     boundary,
+    cases,
     compare_printed,
     damped,
     degenerate,
@@ -278,3 +286,83 @@ STEPS: tuple[Step, ...] = (
 BY_NAME: dict[str, Step] = {s.name: s for s in STEPS}
 #: Output name -> the step that derives it.
 PRODUCER: dict[str, Step] = {out: s for s in STEPS for out in s.outputs}
+
+
+# -- the optional energy terms: a family of steps per set of term names ----------------------
+
+model_tag = cases.model_tag
+
+
+def _model_motion(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        return {f"eom5@{tag}": tuple(motion.equations_of_motion(loaded=False, terms=terms))}
+
+    build.__qualname__ = f"_model_motion_{tag}"
+    return build
+
+
+def _model_modal(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        K, M = modal.modal_matrices(terms)
+        lower, upper = modal.model_frequencies_squared(terms)
+        return {
+            f"omega_k2@{tag}": modal.vertical_frequency_squared(terms),
+            f"K_n@{tag}": sp.ImmutableMatrix(K),
+            f"M_n@{tag}": sp.ImmutableMatrix(M),
+            f"omega2_lower@{tag}": lower,
+            f"omega2_upper@{tag}": upper,
+        }
+
+    build.__qualname__ = f"_model_modal_{tag}"
+    return build
+
+
+def _model_charpoly(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        return {
+            f"charpoly@{tag}": tuple(elimination.model_coefficients(terms)),
+            f"bc_col@{tag}": sp.ImmutableMatrix(boundary.model_scaled_columns(terms)),
+        }
+
+    build.__qualname__ = f"_model_charpoly_{tag}"
+    return build
+
+
+def _term_sets() -> tuple[frozenset[str], ...]:
+    names = cases.TERM_NAMES
+    return tuple(
+        frozenset(n for i, n in enumerate(names) if mask >> i & 1)
+        for mask in range(1, 1 << len(names))
+    )
+
+
+#: The model steps of every non-empty set of terms, each after the steps it uses.
+MODEL_STEPS: tuple[Step, ...] = tuple(
+    step
+    for terms in _term_sets()
+    for tag in (model_tag(terms),)
+    for step in (
+        Step(f"model_motion@{tag}", (f"eom5@{tag}",), _model_motion(terms), ("energy",)),
+        Step(
+            f"model_modal@{tag}",
+            tuple(f"{o}@{tag}" for o in ("omega_k2", "K_n", "M_n", "omega2_lower", "omega2_upper")),
+            _model_modal(terms),
+            (f"model_motion@{tag}",),
+        ),
+        Step(
+            f"model_charpoly@{tag}",
+            (f"charpoly@{tag}", f"bc_col@{tag}"),
+            _model_charpoly(terms),
+            (f"model_motion@{tag}",),
+        ),
+    )
+)
+#: Model step name -> step; output name -> the model step that derives it.
+MODEL_BY_NAME: dict[str, Step] = {s.name: s for s in MODEL_STEPS}
+MODEL_PRODUCER: dict[str, Step] = {out: s for s in MODEL_STEPS for out in s.outputs}

@@ -65,3 +65,8 @@ zG = sp.Symbol("z_G", real=True)
 N = sp.Symbol("N", real=True)
 A = sp.Symbol("A", positive=True)
 varrho = sp.Symbol("varrho", positive=True)
+#: The data of the optional terms in the order every model kernel takes them after the beam's
+#: (the packed ``beam_model`` argument of :mod:`ftvib.codegen.specs`), and their names in
+#: :meth:`ftvib.model.terms.ModelTerms.args`.
+MODEL_SYMBOLS = (zG, N, A, varrho)
+MODEL_NAMES = ("zG", "N", "A", "varrho")

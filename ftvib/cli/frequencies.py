@@ -90,8 +90,16 @@ def run(args: argparse.Namespace) -> int:
 
     if args.method is not None:
         check_method(args.method)
-    config = load_from_args(args, any_supports=True)
+    config = load_from_args(args, any_supports=True, any_model=True)
     supports = config.supports
+    model = config.model
+    exact = args.method == EXACT or (supports is not None and not supports.is_paper)
+    if exact and model is not None and model.names:
+        raise InputError(
+            "model",
+            "the exact route (any [supports], --method exact) does not yet take [model] terms; "
+            "use forks on one span with --method closed-form or determinant",
+        )
     if supports is not None and not supports.is_paper:
         if args.method not in (None, EXACT):
             raise InputError(
@@ -105,17 +113,31 @@ def run(args: argparse.Namespace) -> int:
     method = args.method or DEFAULT_METHOD
     count, digits = check_options(args.count, args.digits, method)
     beam = config.beam
-    vertical, coupled, digits_true = table(beam, count, digits, method)
+    vertical, coupled, digits_true = table(beam, count, digits, method, model)
     if args.json:
-        print_json(as_json(vertical, coupled, digits_true), "beam")
+        out = as_json(vertical, coupled, digits_true)
+        if model is not None:
+            out["model"] = model.as_dict()
+        print_json(out, "beam")
     else:
+        in_force = model is not None and bool(model.names)
         route = (
             "closed form, Eq. (11) with sin(n pi x/l)"
+            + (" and the model's terms" if in_force else "")
             if method == "closed-form"
-            else describe(beam)
+            else describe(beam, model)
         )
-        sys.stdout.write(_as_text(vertical, coupled, route, digits, digits_true))
+        text = _as_text(vertical, coupled, route, digits, digits_true)
+        sys.stdout.write(text if model is None else _model_lines(model) + text)
     return 0
+
+
+def _model_lines(model: Any) -> str:
+    """Return the text's heading lines on the energy terms of ``[model]`` in force."""
+    names = model.as_dict()["terms"]
+    taken = f"; from [section]: {', '.join(model.from_section)}" if model.from_section else ""
+    terms = ", ".join(names) if names else "none (the paper's model)"
+    return f"Energy terms beyond the paper's model: {terms}{taken}\n\n"
 
 
 def check_method(method: str) -> None:
@@ -172,8 +194,12 @@ def check_options(count: object, digits: object, method: str) -> tuple[int, int]
     return n, d
 
 
-def table(beam: Beam, count: int, digits: int, method: str) -> tuple[list[Any], list[Any], int]:
+def table(
+    beam: Beam, count: int, digits: int, method: str, model: Any = None
+) -> tuple[list[Any], list[Any], int]:
     """Compute both tables of ``ftvib frequencies`` (options checked by :func:`check_options`).
+
+    ``model`` is the :class:`~ftvib.model.terms.ModelTerms` of ``[model]`` (None: the paper's).
 
     Returns
     -------
@@ -186,10 +212,11 @@ def table(beam: Beam, count: int, digits: int, method: str) -> tuple[list[Any], 
     """
     from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
 
-    digits_true = digits if beam.all_exact else min(digits, DOUBLE_DIGITS)
+    exact = beam.all_exact and (model is None or not model.from_section)
+    digits_true = digits if exact else min(digits, DOUBLE_DIGITS)
     return (
-        vertical_frequencies(beam, count),
-        coupled_frequencies(beam, count, digits, method),
+        vertical_frequencies(beam, count, model=model),
+        coupled_frequencies(beam, count, digits, method, model),
         digits_true,
     )
 

@@ -264,7 +264,7 @@ def _coupled_block(
         lower, upper = kernel("omega2_coupled")(n_b, groups)
         w2n = np.stack(np.broadcast_arrays(lower, upper), axis=-1)  # natural units
         Zn, Psi = _null_vector(kernel("modal_KM")(n_b, groups), w2n, np)
-        v_part, theta_part = _normalise(Zn * span[..., None], Psi, np)
+        v_part, theta_part = normalise(Zn * span[..., None], Psi, np)
         omega2 = w2n * rate2[..., None]
     full = np.broadcast_shapes(n_b.shape, *(x.shape for x in a)) + (2,)
     omega2, v_part, theta_part = (
@@ -306,9 +306,13 @@ def _null_vector(KM: tuple[Any, ...], w2: Any, lib: Any, j: Any = None) -> tuple
 
 
 def null_vector(
-    K11: Any, K12: Any, K22: Any, M11: Any, M22: Any, w2: Any
+    K11: Any, K12: Any, K22: Any, M11: Any, M22: Any, w2: Any, M12: Any = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """``(Z, Psi)`` spanning the null space of ``K_n - omega^2 M_n`` (arrays broadcast).
+
+    ``M12`` is the off-diagonal of a full mass matrix (the model's optional terms,
+    :mod:`ftvib.free.model_modes`); ``None`` for the paper's diagonal one.  With it ``K12``
+    below stands for ``K12 - omega^2 M12``.
 
     Row 1 (Eq. 5b) gives ``(-K12, d1)``, row 2 (Eq. 5c) ``(d2, -K12)`` with
     ``d_i = K_ii - omega^2 M_ii``; in exact arithmetic they are parallel.  Each ``d_i`` is
@@ -320,6 +324,8 @@ def null_vector(
     ``d1 d2 = K12^2`` at a root, the other one is then small and the chosen row is
     accurate.  At ``zM = 0`` it gives exactly ``Psi = 0`` (lateral) or ``Z = 0``.
     """
+    if M12 is not None:
+        K12 = K12 - w2 * M12
     wM1, wM2 = w2 * M11, w2 * M22
     d1, d2 = K11 - wM1, K22 - wM2
     e1 = np.abs(K11) + np.abs(wM1)
@@ -328,7 +334,7 @@ def null_vector(
     return np.where(use1, -K12, d2), np.where(use1, d1, -K12)
 
 
-def _normalise(Z: Any, Psi: Any, lib: Any) -> tuple[Any, Any]:
+def normalise(Z: Any, Psi: Any, lib: Any) -> tuple[Any, Any]:
     """Return the unit vector along ``(Z, Psi)`` with ``Psi > 0`` (else ``Z > 0``)."""
     if lib is np:
         norm = np.hypot(Z, Psi)
@@ -367,6 +373,6 @@ def _fallback_coupled(
             for j in range(2):
                 w2 = roots[j]
                 omega2[idx + (j,)] = _to_normal(w2, f"omega_sigma^2 (n = {int(nn)})")
-                v, th = _normalise(*_null_vector(KM, w2, mpmath, j), mpmath)
+                v, th = normalise(*_null_vector(KM, w2, mpmath, j), mpmath)
                 v_part[idx + (j,)], theta_part[idx + (j,)] = float(v), float(th)
     return len(points)

@@ -10,7 +10,10 @@ Two routes for the coupled lateral-torsional frequencies:
     The roots in ``omega`` of the 8x8 boundary-condition determinant of Eqs. (12)-(13)
     (:mod:`ftvib.free.determinant`), which does not assume the mode shape; needs ``zM != 0``.
 
-Both are ranked by ``omega`` over all ``n`` and both branches.  With ``digits`` the
+Both are ranked by ``omega`` over all ``n`` and both branches.  With the optional energy
+terms of ``[model]`` (``model=``, a :class:`~ftvib.model.terms.ModelTerms` with terms in force)
+both routes use the model's own kernels: the sine modes of :mod:`ftvib.free.model_modes` and
+the determinant of the extended Eq. (11) (:func:`ftvib.free.determinant.problems.model_problem`).  With ``digits`` the
 frequencies are also computed with mpmath (kernels' ``mpmath`` backend at
 ``digits + 10`` decimal digits) and given as decimal strings with ``digits`` significant
 digits, and the float ``omega`` is the double nearest to the mpmath value (without
@@ -26,6 +29,7 @@ from typing import Any
 import mpmath
 
 from ftvib.codegen import kernel
+from ftvib.free import model_modes
 from ftvib.free.determinant.modes import energy_branch
 from ftvib.free.determinant.roots import DEFAULT_DIGITS, find_roots
 from ftvib.free.determinant.roots import MAX_COUNT as DET_MAX_COUNT
@@ -33,6 +37,7 @@ from ftvib.free.determinant.roots import MAX_DIGITS as DET_MAX_DIGITS
 from ftvib.free.sine_modes import coupled_modes, mp_beam, vertical_omegas
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 from ftvib.model.validate import check_int
 
 #: The two routes to the coupled frequencies.
@@ -115,8 +120,13 @@ def format_digits(value: object, digits: int) -> str:
     )
 
 
+def _in_force(model: ModelTerms | None) -> ModelTerms | None:
+    """``model`` if it has a term in force, else None (the paper's model, its kernels)."""
+    return model if model is not None and model.names else None
+
+
 def vertical_frequencies(
-    beam: Beam, count: int, digits: int | None = None
+    beam: Beam, count: int, digits: int | None = None, model: ModelTerms | None = None
 ) -> list[VerticalFrequency]:
     """Return the first ``count`` vertical frequencies ``omega_kn``, Eq. (7).
 
@@ -128,16 +138,27 @@ def vertical_frequencies(
         Number of modes (``n = 1..count``).
     digits
         If given, also compute each with mpmath to this many significant digits.
+    model
+        The optional energy terms (None: the paper's model).
     """
     check_count(count)
-    omegas = vertical_omegas(beam, count)
+    model = _in_force(model)
+    omegas = (
+        vertical_omegas(beam, count)
+        if model is None
+        else model_modes.vertical_omegas(beam, model, count)
+    )
     strings: list[str | None] = [None] * count
     if digits is not None:
         check_digits(digits)
         k = kernel("omega_k2", "mpmath")
         with mpmath.workdps(digits + GUARD_DIGITS):
-            B = mp_beam(beam)
-            strings = [format_digits(mpmath.sqrt(k(n, B)), digits) for n in range(1, count + 1)]
+            if model is None:
+                B = mp_beam(beam)
+                exact = [mpmath.sqrt(k(n, B)) for n in range(1, count + 1)]
+            else:
+                exact = [model_modes.vertical_omega_mp(beam, model, n) for n in range(1, count + 1)]
+            strings = [format_digits(w, digits) for w in exact]
     return [
         VerticalFrequency(n=n, omega=float(w), omega_digits=s)
         for n, w, s in zip(range(1, count + 1), omegas, strings, strict=True)
@@ -145,7 +166,11 @@ def vertical_frequencies(
 
 
 def coupled_frequencies(
-    beam: Beam, count: int, digits: int | None = None, method: str = "closed-form"
+    beam: Beam,
+    count: int,
+    digits: int | None = None,
+    method: str = "closed-form",
+    model: ModelTerms | None = None,
 ) -> list[CoupledFrequency]:
     """Return the ``count`` lowest coupled frequencies ``omega_sigma``.
 
@@ -162,23 +187,31 @@ def coupled_frequencies(
         determinant always works in mpmath, default 30).
     method
         ``"closed-form"`` or ``"determinant"``.
+    model
+        The optional energy terms (None: the paper's model).
 
     Raises
     ------
     InputError
         For a bad ``count``, ``digits`` or ``method``, or ``zM = 0`` with the determinant.
     """
+    model = _in_force(model)
     if method == "closed-form":
-        return _closed_form(beam, check_count(count), digits)
+        return _closed_form(beam, check_count(count), digits, model)
     if method == "determinant":
-        return _determinant(beam, count, digits)
+        return _determinant(beam, count, digits, model)
     raise InputError("method", f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
 
 
-def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFrequency]:
+def _closed_form(
+    beam: Beam, count: int, digits: int | None, model: ModelTerms | None = None
+) -> list[CoupledFrequency]:
     # The count lowest modes have n <= count (the lower branch increases with n and
     # lies below the upper one), so n = 1..count + 2 holds them with a margin for ties.
-    modes = coupled_modes(beam, count + 2)
+    if model is None:
+        modes = coupled_modes(beam, count + 2)
+    else:
+        modes = model_modes.coupled_modes(beam, model, count + 2)
     cand = sorted((float(modes.omega[i, j]), i, j) for i in range(len(modes.n)) for j in range(2))[
         : count + 2
     ]
@@ -189,7 +222,14 @@ def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFreq
         k = kernel("omega2_coupled", "mpmath")
         with mpmath.workdps(digits + GUARD_DIGITS):
             B = mp_beam(beam)
-            exact = {(i, j): mpmath.sqrt(k(int(modes.n[i]), B)[j]) for _, i, j in cand}
+            if model is None:
+                roots = {i: k(int(modes.n[i]), B) for _, i, _ in cand}
+            else:
+                roots = {
+                    i: model_modes.coupled_omega2_mp(beam, model, int(modes.n[i]))
+                    for _, i, _ in cand
+                }
+            exact = {(i, j): mpmath.sqrt(roots[i][j]) for _, i, j in cand}
             cand.sort(key=lambda c: exact[(c[1], c[2])])
             strings = {key: format_digits(v, digits) for key, v in exact.items()}
     out = []
@@ -207,10 +247,12 @@ def _closed_form(beam: Beam, count: int, digits: int | None) -> list[CoupledFreq
     return out
 
 
-def _determinant(beam: Beam, count: int, digits: int | None) -> list[CoupledFrequency]:
+def _determinant(
+    beam: Beam, count: int, digits: int | None, model: ModelTerms | None = None
+) -> list[CoupledFrequency]:
     check_count(count, limit=DET_MAX_COUNT)
     digits = DEFAULT_DIGITS if digits is None else check_digits(digits, limit=DET_MAX_DIGITS)
-    modes = find_roots(beam, count, digits)
+    modes = find_roots(beam, count, digits, model)
     out = []
     for rank, mode in enumerate(modes, start=1):
         branch, ratio = energy_branch(mode, beam)

@@ -42,7 +42,7 @@ from typing import Any
 from ftvib.input.damping import parse_damping
 from ftvib.input.fields import names, quantity, reject_unknown, toml_type
 from ftvib.input.loads import parse_loads
-from ftvib.input.model import parse_model
+from ftvib.input.model import check_model, parse_model
 from ftvib.input.section import parse_section
 from ftvib.input.supports import parse_spans, parse_supports
 from ftvib.input.vehicle import parse_vehicle
@@ -260,6 +260,7 @@ def parse_tables(doc: dict[str, Any], text: str, name: str) -> Config:
         extras["supports"] = parse_supports(doc["supports"], beam.span)
     if "model" in doc:
         extras["model"] = parse_model(doc["model"], section)
+        check_model(beam, extras["model"])
     return Config(
         beam=beam, title=title, source_text=text, source_name=name, section=section, **extras
     )

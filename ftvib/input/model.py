@@ -18,7 +18,12 @@ from __future__ import annotations
 from fractions import Fraction
 from typing import Any
 
+import numpy as np
+
+from ftvib.codegen import kernel
+from ftvib.derivation.cases import model_tag
 from ftvib.input.fields import quantity, reject_unknown
+from ftvib.model.beam import BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
 from ftvib.model.terms import FROM_SECTION, MODEL_FIELDS, ModelTerms
 from ftvib.model.units import SI_UNITS, exact_quantity
@@ -91,4 +96,79 @@ def require_paper_model(model: ModelTerms | None, command: str) -> None:
         "model",
         f"`ftvib {command}` uses only the paper's energy functional; it cannot yet use the "
         f"[model] terms {terms}",
+    )
+
+
+#: Half-wave numbers searched for the lowest buckling load of the sine modes.
+BUCKLING_MODES = 8
+
+
+def _stable(beam: Beam, model: ModelTerms, axial_force: float) -> bool:
+    """Whether every sine mode on forks has ``omega^2 > 0`` under ``axial_force``.
+
+    ``omega^2`` of the vertical modes and the lower root of the coupled ones (kernels
+    ``omega_k2@<tag>``, ``omega2_coupled@<tag>``, :mod:`ftvib.codegen.specs`) for
+    ``n = 1..BUCKLING_MODES``: zero at a buckling load, negative beyond it.
+    """
+    tag = model_tag(model.names)
+    zG, _, A, varrho = model.args()
+    args = (*(getattr(beam, name) for name in BEAM_FIELDS), zG, axial_force, A, varrho)
+    n = np.arange(1, BUCKLING_MODES + 1)
+    vertical = np.asarray(kernel(f"omega_k2@{tag}")(n, args))
+    lower = np.asarray(kernel(f"omega2_coupled@{tag}")(n, args)[0])
+    return bool(np.all(vertical > 0) and np.all(lower > 0))
+
+
+def check_model(beam: Beam, model: ModelTerms | None) -> None:
+    """Check the ``[model]`` data against the beam: the mass centre, then buckling.
+
+    ``ThetaM`` is the polar mass moment about S, so the one about the mass centre G,
+    ``ThetaM - m zG^2``, must be positive (else the mass matrix is not positive definite);
+    then :func:`check_buckling`.
+
+    Raises
+    ------
+    InputError
+        Naming ``model.mass_centre`` or ``model.axial_force``.
+    """
+    if model is None:
+        return
+    zG = model.mass_centre or 0.0
+    if not beam.ThetaM > beam.m * zG * zG:
+        raise InputError(
+            "model.mass_centre",
+            f"{zG!r} m puts the mass centre so far from S that the polar mass moment about it, "
+            f"ThetaM - m zG^2 = {beam.ThetaM - beam.m * zG * zG:.6g} kg m, is not positive "
+            "(ThetaM is the moment about S)",
+        )
+    check_buckling(beam, model)
+
+
+def check_buckling(beam: Beam, model: ModelTerms | None) -> None:
+    """Refuse an axial compression at or above the lowest buckling load (fork supports).
+
+    The buckling load is where the lowest squared frequency of the sine modes reaches zero
+    (Euler's load for ``w``, the flexural-torsional load for ``(v, theta)``); it is found by
+    bisection on ``N`` with the model's own kernels, so no buckling formula is typed here.
+
+    Raises
+    ------
+    InputError
+        Naming ``model.axial_force``, with the buckling load.
+    """
+    if model is None or "axial_force" not in model.names or model.axial_force is None:
+        return
+    if model.axial_force > 0 or _stable(beam, model, model.axial_force):
+        return
+    low, high = 0.0, model.axial_force  # stable at low, buckled at high (both <= 0)
+    for _ in range(200):
+        mid = (low + high) / 2
+        if mid in (low, high):
+            break
+        low, high = (mid, high) if _stable(beam, model, mid) else (low, mid)
+    raise InputError(
+        "model.axial_force",
+        f"a compression of {-model.axial_force:.6g} N is at or above the lowest buckling load of "
+        f"the beam on forks, {-high:.6g} N (the lowest squared frequency of the sine modes "
+        "reaches zero there)",
     )

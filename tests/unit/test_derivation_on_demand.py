@@ -19,7 +19,7 @@ import pytest
 import sympy as sp
 
 from ftvib.derivation import results, span
-from ftvib.derivation.steps import BY_NAME, PRODUCER, STEPS
+from ftvib.derivation.steps import BY_NAME, MODEL_BY_NAME, MODEL_STEPS, PRODUCER, STEPS
 from ftvib.derivation.symbols import Omega, k, l, omega, t, tau, x
 
 #: Steps the frequency kernels (omega_k2, omega2_coupled, modal_KM) read, with the steps
@@ -62,7 +62,7 @@ def test_every_object_has_one_step_and_dependencies_come_first() -> None:
 
 
 def _closure(step_name: str) -> set[str]:
-    step = BY_NAME[step_name]
+    step = BY_NAME[step_name] if step_name in BY_NAME else MODEL_BY_NAME[step_name]
     out = set(results.source_modules(step))
     for dep in step.after:
         out |= _closure(dep)
@@ -89,8 +89,9 @@ def _keys_with(changed: str) -> dict[str, str]:
 
 
 def _dependants(module: str) -> set[str]:
-    """Steps that hash ``module`` themselves or through a step they use."""
-    return {s.name for s in STEPS if module in _closure(s.name)}
+    """Steps (the paper's and the model family) that hash ``module`` themselves or through a
+    step they use."""
+    return {s.name for s in (*STEPS, *MODEL_STEPS) if module in _closure(s.name)}
 
 
 @pytest.mark.parametrize(
@@ -107,19 +108,21 @@ def test_key_changes_with_its_own_source_and_a_dependency_not_an_unrelated_one(
     module: str, expected: set[str]
 ) -> None:
     """Changing one module's source changes the keys of exactly the steps that depend on it
-    (directly, or through a step they use); every other key stays."""
+    (directly, or through a step they use); every other key stays.  ``expected`` lists the
+    paper's steps; the model family's steps that use the module change too."""
     before = results.step_keys()
     after = _keys_with(module)
     changed = {name for name in before if before[name] != after[name]}
-    assert changed == expected == _dependants(module)
+    assert changed == _dependants(module)
+    assert changed - set(MODEL_BY_NAME) == expected
 
 
 def test_a_changed_dependency_key_changes_the_dependant() -> None:
     """A step's key includes its dependencies' keys: a change to the energy (Sec. 2) reaches
     every step after it, down to the audit."""
     before, after = results.step_keys(), _keys_with("energy")
-    downstream = {s.name for s in STEPS if "energy" in _closure(s.name)}
-    assert {"motion", "coupled", "audit", "heavy"} <= downstream
+    downstream = _dependants("energy")
+    assert {"motion", "coupled", "audit", "heavy", *MODEL_BY_NAME} <= downstream
     assert {n for n in before if before[n] != after[n]} == downstream
 
 

@@ -127,3 +127,25 @@ def test_term_names_are_the_derivation_terms() -> None:
     from ftvib.derivation.terms import TERMS
 
     assert set(TERM_NAMES) == set(TERMS)
+
+
+def test_a_compression_at_or_above_buckling_is_refused() -> None:
+    """The paper's bridge buckles flexural-torsionally near 1.379e8 N (regression value of
+    ``check_buckling``; the validation of the load is ``tests/validation/test_model_terms.py``)."""
+    area = 'area = "0.62 m^2"'
+    assert _model(f'axial_force = "-1.37e8 N"\n{area}').axial_force == -1.37e8
+    assert _model(f'axial_force = "5e9 N"\n{area}').axial_force == 5e9  # tension: never
+    for force in ("-1.38e8 N", "-1e12 N"):
+        with pytest.raises(InputError) as info:
+            _model(f'axial_force = "{force}"\n{area}')
+        assert info.value.field == "model.axial_force"
+        assert "1.3786" in str(info.value)
+
+
+def test_a_mass_centre_beyond_the_polar_radius_is_refused() -> None:
+    """ThetaM (about S) of the paper's bridge is 14480.5 kg m and m = 24634.3 kg/m: the polar
+    moment about G, ThetaM - m zG^2, vanishes at |zG| = 0.7667 m."""
+    assert _model('mass_centre = "-0.76 m"').mass_centre == -0.76
+    with pytest.raises(InputError) as info:
+        _model('mass_centre = "0.77 m"')
+    assert info.value.field == "model.mass_centre"

@@ -11,6 +11,12 @@ two when ``CM = 0`` as well); ``Jd = 0`` the problems without it, at ``Jd = 0``.
 problems; ``CM = Jd = 0`` is refused by :class:`~ftvib.model.beam.Beam` (no torsional
 stiffness).
 
+With the optional energy terms of ``[model]`` the lateral-torsional problem is one problem
+of order eight in ``(vbar, thetabar)``: the extended Eq. (11) and the fork column of each
+root with its own amplitudes (kernels ``charpoly@<tag>``, ``bc_column@<tag>``;
+:func:`ftvib.derivation.boundary.model_scaled_columns`), :func:`model_problem`; it needs
+``zM``, ``CM`` and ``Jd`` non-zero (the degenerate sections keep the paper's model).
+
 A problem of order ``2N`` has ``2N`` characteristic roots ``rho``, ``N`` conditions per end
 and a ``2N x 2N`` boundary matrix; its column kernel returns the ``2N`` rows in the basis
 ``exp(rho x)``, the ``2N`` in ``exp(rho (x - l))`` and (reduced problems only) the shape
@@ -23,8 +29,10 @@ from dataclasses import dataclass
 from functools import cache
 
 from ftvib.codegen import kernel
-from ftvib.derivation.cases import CASES, ZERO_FIELDS
+from ftvib.derivation.cases import CASES, ZERO_FIELDS, model_tag
 from ftvib.model.beam import Beam
+from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 
 
 @dataclass(frozen=True)
@@ -72,13 +80,37 @@ def zero_set(beam: Beam) -> frozenset[str]:
     return frozenset(name for name in ZERO_FIELDS if getattr(beam, name) == 0.0)
 
 
-def problems_for(beam: Beam) -> tuple[Problem, ...]:
-    """Return the problems whose frequencies together are the beam's coupled frequencies."""
+def model_problem(terms: frozenset[str]) -> Problem:
+    """Return the problem of the model with the optional ``terms`` (module docstring)."""
+    tag = model_tag(terms)
+    return Problem(f"model@{tag}", 4, f"charpoly@{tag}", f"bc_column@{tag}", 16, 17)
+
+
+def problems_for(beam: Beam, model: ModelTerms | None = None) -> tuple[Problem, ...]:
+    """Return the problems whose frequencies together are the beam's coupled frequencies.
+
+    Raises
+    ------
+    InputError
+        Naming ``model``: terms in force for a section with ``zM``, ``CM`` or ``Jd`` zero.
+    """
+    if model is not None and model.names:
+        if zero_set(beam):
+            zeros = ", ".join(f"{name} = 0" for name in sorted(zero_set(beam)))
+            raise InputError(
+                "model",
+                f"the determinant with [model] terms needs zM, CM and Jd non-zero (got {zeros}); "
+                "use --method closed-form",
+            )
+        return (model_problem(model.names),)
     return tuple(problem(name) for name in CASES[zero_set(beam)])
 
 
-def describe(beam: Beam) -> str:
+def describe(beam: Beam, model: ModelTerms | None = None) -> str:
     """Return how the determinant route solves ``beam``, for the output's headings."""
+    if model is not None and model.names:
+        problems_for(beam, model)  # refuses a degenerate section
+        return "roots of the 8x8 determinant of the extended Eq. (11), fork conditions (12)"
     problems = problems_for(beam)
     if problems == (PAPER,):
         return "roots of the 8x8 determinant, Eqs. (12)-(13)"

@@ -61,6 +61,7 @@ import mpmath
 import numpy as np
 
 from ftvib.codegen import kernel
+from ftvib.free import model_modes
 from ftvib.free.closed_form import ENVELOPE_HIGH, ENVELOPE_LOW, in_envelope, natural_groups
 from ftvib.free.determinant.matrix import normalised_determinant
 from ftvib.free.determinant.modes import accept, null_mode
@@ -68,6 +69,7 @@ from ftvib.free.determinant.problems import PAPER, Problem, problems_for
 from ftvib.free.sine_modes import beam_args, mp_beam
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 from ftvib.model.validate import check_int
 
 #: Default number of significant digits of the determinant roots.
@@ -327,14 +329,19 @@ def refine(
     return DeterminantRoot(omega=root, digits=digits)
 
 
-def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any]:
+def find_roots(
+    beam: Beam, count: int, digits: int = DEFAULT_DIGITS, model: ModelTerms | None = None
+) -> list[Any]:
     """Return the ``count`` lowest accepted coupled frequencies from the determinant.
 
     Returns the accepted modes (:class:`ftvib.free.determinant.modes.DeterminantMode`), lowest first,
     computed at ``digits + GUARD_DIGITS`` decimal digits.  A degenerate section (``zM``,
     ``CM`` or ``Jd`` zero) is solved by its reduced problems
     (:mod:`ftvib.free.determinant.problems`), each scanned and checked for completeness on
-    its own, and their roots merged; for ``zM = 0`` the lateral and torsional ones.
+    its own, and their roots merged; for ``zM = 0`` the lateral and torsional ones.  With
+    the optional terms of ``model`` in force, the model's problem
+    (:func:`ftvib.free.determinant.problems.model_problem`), its kernels fed the beam and the
+    terms' data.
     """
     check_int(digits, "digits", 1, MAX_DIGITS)
     check_int(count, "count", 1, MAX_COUNT)
@@ -346,7 +353,11 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
             f"is outside [{ENVELOPE_LOW:g}, {ENVELOPE_HIGH:g}]"
         )
     modes: list[Any] = []
-    for problem in problems_for(beam):
+    problems = problems_for(beam, model)
+    if model is not None and model.names:
+        packed = model_modes.model_args(beam, model)
+        return _find_roots(problems[0], beam, packed, count, digits, model)
+    for problem in problems:
         modes += _find_roots(problem, beam, args, count, digits)
     if len(modes) > count:
         modes.sort(key=lambda mode: mode.omega)
@@ -354,9 +365,18 @@ def find_roots(beam: Beam, count: int, digits: int = DEFAULT_DIGITS) -> list[Any
 
 
 def _find_roots(
-    problem: Problem, beam: Beam, args: tuple[float, ...], count: int, digits: int
+    problem: Problem,
+    beam: Beam,
+    args: tuple[float, ...],
+    count: int,
+    digits: int,
+    model: ModelTerms | None = None,
 ) -> list[Any]:
-    """Return the ``count`` lowest accepted roots of one problem (:func:`find_roots`)."""
+    """Return the ``count`` lowest accepted roots of one problem (:func:`find_roots`).
+
+    ``args`` is the packed tuple the problem's kernels take (with ``model``: the beam and
+    the terms' data).
+    """
     omega_max = 1.0
     # The scan's top: the first power of two where the sine factors have passed count + 1
     # zeros (going down first if 1 rad/s is already far above them).
@@ -373,7 +393,7 @@ def _find_roots(
             f"{MAX_ROOT_RATIO:.0e} a double-precision eigenvalue solver can separate"
         )
     with mpmath.workdps(digits + GUARD_DIGITS):
-        B = mp_beam(beam)
+        B = mp_beam(beam) if model is None else model_modes.mp_model_args(beam, model)
         for _ in range(MAX_DOUBLINGS + 1):
             grid, det = scan_grid(omega_max, args, problem)
             modes: list[Any] = []
