@@ -56,6 +56,9 @@ kernel                  arguments                             returns
 ``charpoly@<tag>``      ``omega, beam_model``                 Eq. (10) with the terms, in s = rho^2
 ``bc_column@<tag>``     ``rho, omega, beam_model``            the fork column of root rho (8 + 8 entries) and
                                                               (thetabar, vbar) of its solution
+``member_state@<tag>``  ``omega, beam_model``                 the 144 entries of A(omega) with the terms
+``member_ends@<tag>``   ``omega, beam_model``                 the 72 + 72 entries of D and F(omega) with the terms
+                                                              (the end forces' kinetic parts depend on omega)
 ======================  ====================================  ====================================
 """
 
@@ -413,6 +416,10 @@ def _model_build(base: str, terms: frozenset[str]) -> Callable[[Any], tuple]:
             ]
         if base == "charpoly":
             return (omega,), list(d.charpoly)
+        if base == "member_state":
+            return (omega,), list(d.member_A)
+        if base == "member_ends":
+            return (omega,), [*d.member_D, *d.member_F]
         return (rho, omega), list(d.bc_col)
 
     return build
@@ -431,6 +438,15 @@ MODEL_KERNELS: dict[str, tuple[tuple[str, ...], str]] = {
         ("rho", "omega"),
         "fork column of root rho with the optional terms: 8 entries in the basis exp(rho x), "
         "8 in exp(rho (x - l)), then (thetabar, vbar) per exp(rho x)",
+    ),
+    "member_state": (
+        ("omega",),
+        "the 144 entries (row-major) of the member's state matrix A(omega) with the optional terms",
+    ),
+    "member_ends": (
+        ("omega",),
+        "the 72 entries of D then the 72 of F(omega) (end forces with their kinetic parts) with "
+        "the optional terms, row-major",
     ),
 }
 

@@ -8,9 +8,14 @@ by parts gives the Euler-Lagrange term and, at the ends,
     \delta \int_0^l L\,dx = \int_0^l \mathrm{EL}(L)\,\delta q\,dx
         + \Bigl[\bigl(L_{q'} - (L_{q''})'\bigr)\,\delta q + L_{q''}\,\delta q'\Bigr]_0^l .
 
-:func:`end_terms` computes the two end coefficients by SymPy.  Applied to the Lagrangian
-density ``T - U + W`` of :mod:`~ftvib.derivation.energy` (only ``U`` holds ``x``-derivatives,
-so the kinetic energy and the load contribute nothing), the action's boundary term is
+:func:`end_terms` computes the two end coefficients by SymPy.  A density holding mixed
+derivatives ``q_{xt}`` (the rotary inertia of :mod:`~ftvib.derivation.terms`, ``terms=``) adds
+``-d/dt (L_{q_{xt}})`` to the coefficient of ``delta q`` (its boundary term in ``x``,
+``L_{q_{xt}} delta q_t``, integrated by parts in ``t``): the end forces then have kinetic
+parts, such as ``varrho J_y w_{xtt}`` in the vertical shear force.  Applied to the paper's
+Lagrangian density ``T - U + W`` of :mod:`~ftvib.derivation.energy` (only ``U`` holds
+``x``-derivatives, so its kinetic energy and the load contribute nothing), the action's
+boundary term is
 ``-[sum F_d delta d]_0^l`` over the six end displacements ``d`` = ``w, w', v, v', theta,
 theta'``; :func:`generalised_forces` returns the ``F_d``.  With ``u = v + z_M theta`` the
 lateral deflection of the shear centre M they are
@@ -53,7 +58,7 @@ import sympy as sp
 from ftvib.derivation.cases import END_DISPLACEMENTS as END_DISPLACEMENTS  # re-exported
 from ftvib.derivation.cases import SUPPORT_KINDS
 from ftvib.derivation.energy import lagrangian_density
-from ftvib.derivation.symbols import theta, v, w, x
+from ftvib.derivation.symbols import t, theta, v, w, x
 
 #: Name of the generalised end force conjugate to each end displacement (see module doc).
 FORCE_NAMES: Mapping[str, str] = MappingProxyType(
@@ -122,26 +127,42 @@ def end_terms(density: sp.Expr, field: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     ValueError
         If ``density`` holds a third or higher ``x``-derivative of ``field``.
     """
-    orders = (
-        sum(n for var, n in d.variable_count if var == x)
-        for d in density.atoms(sp.Derivative)
-        if d.expr == field
+    derivs = sorted(
+        (d for d in density.atoms(sp.Derivative) if d.expr == field), key=sp.default_sort_key
     )
-    if max(orders, default=0) > 2:
-        raise ValueError("end_terms: only densities of order <= 2 in x are supported")
+    counts = {d: (_count(d, x), _count(d, t)) for d in derivs}
+    if any(nx > 2 or (nx == 2 and nt) for nx, nt in counts.values()):
+        raise ValueError("end_terms: only densities of order <= 2 in x (<= 1 with t) are supported")
+    # each derivative a symbol of its own (SymPy's diff by a mixed Derivative gives 0)
+    named = {d: sp.Dummy(f"d{i}") for i, d in enumerate(derivs)}
+    back = {s: d for d, s in named.items()}
+    flat = density.xreplace(named)
+
+    def partial(d: sp.Expr) -> sp.Expr:
+        return sp.diff(flat, named[d]).xreplace(back) if d in named else sp.Integer(0)
+
     d1, d2 = sp.Derivative(field, x), sp.Derivative(field, (x, 2))
-    L1, L2 = sp.diff(density, d1), sp.diff(density, d2)
+    L1, L2 = partial(d1), partial(d2)
+    for d, (nx, nt) in counts.items():
+        if nx == 1 and nt:  # L_{q_x t..t} delta q_{t..t}: by parts in t
+            L1 += (-1) ** nt * sp.diff(partial(d), (t, nt))
     return sp.expand(L1 - sp.diff(L2, x)), sp.expand(L2)
 
 
-def _energy(zero: Iterable[sp.Symbol]) -> sp.Expr:
-    """Return the Lagrangian density with the parameters in ``zero`` set to 0."""
-    return lagrangian_density().subs({s: 0 for s in zero})
+def _count(d: sp.Derivative, var: sp.Symbol) -> int:
+    return sum(n for v, n in d.variable_count if v == var)
+
+
+def _energy(zero: Iterable[sp.Symbol], terms: frozenset[str] = frozenset()) -> sp.Expr:
+    """Return the Lagrangian density (with ``terms``) with the parameters in ``zero`` set to 0."""
+    return lagrangian_density(sorted(terms)).subs({s: 0 for s in zero})
 
 
 @cache
-def _pairs(zero: frozenset[sp.Symbol]) -> tuple[ConjugatePair, ...]:
-    L = _energy(zero)
+def _pairs(
+    zero: frozenset[sp.Symbol], terms: frozenset[str] = frozenset()
+) -> tuple[ConjugatePair, ...]:
+    L = _energy(zero, terms)
     out = []
     for name, field in _FIELDS.items():
         F0, F1 = end_terms(L, field)
@@ -152,7 +173,9 @@ def _pairs(zero: frozenset[sp.Symbol]) -> tuple[ConjugatePair, ...]:
     return tuple(out)
 
 
-def conjugate_pairs(zero: Iterable[sp.Symbol] = ()) -> tuple[ConjugatePair, ...]:
+def conjugate_pairs(
+    zero: Iterable[sp.Symbol] = (), terms: frozenset[str] = frozenset()
+) -> tuple[ConjugatePair, ...]:
     """Return the six conjugate pairs, in the order of :data:`END_DISPLACEMENTS`.
 
     Parameters
@@ -160,13 +183,16 @@ def conjugate_pairs(zero: Iterable[sp.Symbol] = ()) -> tuple[ConjugatePair, ...]
     zero
         Section parameters (``CM``, ``Jd``, ``zM`` of :mod:`~ftvib.derivation.symbols`)
         set to zero in the energy before the variation: a degenerate section.
+    terms
+        Names of the optional energy terms (:data:`ftvib.derivation.terms.TERMS`).
 
     Returns
     -------
     tuple of ConjugatePair
-        Each end displacement with its generalised force from the boundary terms.
+        Each end displacement with its generalised force from the boundary terms (with
+        rotary inertia, time derivatives of the fields too).
     """
-    return _pairs(frozenset(zero))
+    return _pairs(frozenset(zero), frozenset(terms))
 
 
 def generalised_forces(zero: Iterable[sp.Symbol] = ()) -> dict[str, sp.Expr]:

@@ -32,6 +32,11 @@ member's exact dynamic stiffness follows numerically: ``delta U``'s boundary ter
 (Wittrick & Williams, *Q. J. Mech. Appl. Math.* 24 (1971) 263-284, for the dynamic stiffness
 of a member; Pilkey, *Analysis and design of elastic beams*, 2002, Ch. 4 for the transfer
 matrix of a beam).  ``K(0)`` is the static stiffness of the member.
+
+With optional energy terms (``terms=``, :mod:`~ftvib.derivation.terms`) the same steps run
+on the extended equations of motion and boundary terms; the harmonic substitution
+``d^2/dt^2 -> -omega^2`` then also acts on the mixed derivatives of the rotary inertia, in
+the equations and in the end forces (whose kinetic parts make ``F`` depend on ``omega``).
 """
 
 from __future__ import annotations
@@ -55,20 +60,33 @@ def _jet(field: sp.Expr, j: int) -> sp.Expr:
     return sp.diff(field, x, j) if j else field
 
 
+def _harmonic(expr: sp.Expr) -> sp.Expr:
+    """Replace each time derivative of order ``2j`` of a field by ``(-omega^2)^j`` times it."""
+    subs = {}
+    for d in expr.atoms(sp.Derivative):
+        if d.expr in FIELDS and any(var == t for var, _ in d.variable_count):
+            nt = sum(c for var, c in d.variable_count if var == t)
+            if nt % 2:
+                raise ValueError(f"an odd time derivative in harmonic vibration: {d}")
+            nx = sum(c for var, c in d.variable_count if var == x)
+            subs[d] = (-(omega**2)) ** (nt // 2) * _jet(d.expr, nx)
+    return expr.xreplace(subs)
+
+
 @cache
-def fourth_derivatives() -> tuple[sp.Expr, ...]:
+def fourth_derivatives(terms: frozenset[str] = frozenset()) -> tuple[sp.Expr, ...]:
     """Return ``w'''', v'''', theta''''`` of harmonic free vibration in the jet (Eqs. 5a-c).
 
     Each is linear in the fields and their ``x``-derivatives up to order 3 (``theta''`` from
     the Saint-Venant term), with ``omega^2`` from the inertia terms.
     """
     names = [[sp.Symbol(f"y_{i}_{j}") for j in range(ORDER + 1)] for i in range(len(FIELDS))]
-    harmonic = [(sp.diff(f, t, 2), -(omega**2) * f) for f in FIELDS]
     # the highest derivatives first, so that w is not replaced inside its derivatives
     jets = [
         (_jet(f, j), names[i][j]) for i, f in enumerate(FIELDS) for j in reversed(range(ORDER + 1))
     ]
-    lhs = [sp.expand(eq.lhs.subs(harmonic).subs(jets)) for eq in equations_of_motion(loaded=False)]
+    eqs = equations_of_motion(loaded=False, terms=terms)
+    lhs = [sp.expand(_harmonic(eq.lhs).subs(jets)) for eq in eqs]
     fourth = [names[i][ORDER] for i in range(len(FIELDS))]
     solution = sp.solve(lhs, fourth, dict=True)[0]
     back = {names[i][j]: _jet(f, j) for i, f in enumerate(FIELDS) for j in range(ORDER)}
@@ -76,9 +94,9 @@ def fourth_derivatives() -> tuple[sp.Expr, ...]:
 
 
 @cache
-def state_matrix() -> sp.ImmutableMatrix:
+def state_matrix(terms: frozenset[str] = frozenset()) -> sp.ImmutableMatrix:
     """Return the 12 x 12 matrix ``A(omega)`` of ``y' = A y`` (module docstring)."""
-    rows = jet_matrix(fourth_derivatives())
+    rows = jet_matrix(fourth_derivatives(terms))
     size = ORDER * len(FIELDS)
     A = sp.zeros(size, size)
     for i in range(len(FIELDS)):
@@ -89,13 +107,15 @@ def state_matrix() -> sp.ImmutableMatrix:
 
 
 @cache
-def end_matrices() -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
+def end_matrices(
+    terms: frozenset[str] = frozenset(),
+) -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
     """Return ``(D, F)``: the end displacements and their conjugate forces as rows over ``y``.
 
     In the order of :data:`ftvib.derivation.boundary_terms.END_DISPLACEMENTS`; ``F`` is
     :func:`~ftvib.derivation.boundary_terms.generalised_forces`, read as a jet matrix.
     """
-    pairs = conjugate_pairs()
+    pairs = conjugate_pairs(terms=terms)
     D = jet_matrix([p.kinematic for p in pairs])
-    F = jet_matrix([p.force for p in pairs])
+    F = jet_matrix([_harmonic(p.force) for p in pairs])
     return sp.ImmutableMatrix(D), sp.ImmutableMatrix(F)

@@ -508,6 +508,9 @@ class ModelEquations:
     bc_col : sympy.ImmutableMatrix
         The fork boundary column of one root (bases ``exp(rho x)``, ``exp(rho (x - l))``)
         and ``(thetabar, vbar)`` of its solution.
+    member_A, member_D, member_F : sympy.ImmutableMatrix
+        The member's 12 x 12 state matrix ``A(omega)`` and 6 x 12 end displacements and
+        forces (``F`` depends on ``omega`` with rotary inertia), :mod:`~ftvib.derivation.member`.
     """
 
     terms: frozenset[str]
@@ -519,6 +522,9 @@ class ModelEquations:
     omega2_upper: Expr
     charpoly: Exprs
     bc_col: Matrix
+    member_A: Matrix
+    member_D: Matrix
+    member_F: Matrix
 
 
 class _LazyModel(ModelEquations):

@@ -14,9 +14,10 @@ derives them and the steps whose objects it uses::
 The optional energy terms (:mod:`~ftvib.derivation.terms`) make a family of steps derived
 on demand, not by ``ftvib derive``: for each set of term names (:func:`model_tag`)
 ``model_motion@<tag>`` (Eq. 5 with the terms) -> ``model_modal@<tag>`` (Eq. 7, the
-modal matrices and their two roots per ``n``) and ``model_charpoly@<tag>`` (Eq. 11 and the
-fork boundary column of its determinant), in :data:`MODEL_STEPS`; their outputs are named
-``<object>@<tag>``.
+modal matrices and their two roots per ``n``), ``model_charpoly@<tag>`` (Eq. 11 and the
+fork boundary column of its determinant) and ``model_member@<tag>`` (the member's state
+matrix and end matrices, with the kinetic parts of the end forces), in :data:`MODEL_STEPS`;
+their outputs are named ``<object>@<tag>``.
 
 :mod:`ftvib.derivation.results` caches every step in its own entry, keyed by the source of
 its build function, of the derivation modules that function calls and of the modules
@@ -334,6 +335,21 @@ def _model_charpoly(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
     return build
 
 
+def _model_member(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        displacements, forces = member.end_matrices(terms)
+        return {
+            f"member_A@{tag}": member.state_matrix(terms),
+            f"member_D@{tag}": displacements,
+            f"member_F@{tag}": forces,
+        }
+
+    build.__qualname__ = f"_model_member_{tag}"
+    return build
+
+
 def _term_sets() -> tuple[frozenset[str], ...]:
     names = cases.TERM_NAMES
     return tuple(
@@ -359,6 +375,12 @@ MODEL_STEPS: tuple[Step, ...] = tuple(
             f"model_charpoly@{tag}",
             (f"charpoly@{tag}", f"bc_col@{tag}"),
             _model_charpoly(terms),
+            (f"model_motion@{tag}",),
+        ),
+        Step(
+            f"model_member@{tag}",
+            (f"member_A@{tag}", f"member_D@{tag}", f"member_F@{tag}"),
+            _model_member(terms),
             (f"model_motion@{tag}",),
         ),
     )

@@ -40,6 +40,7 @@ import pytest
 from cli_tools import run
 
 from ftvib.codegen import kernel
+from ftvib.derivation.cases import model_tag
 from ftvib.free.frequencies import coupled_frequencies, vertical_frequencies
 from ftvib.free.model_modes import mp_model_args
 from ftvib.model.beam import paper_beam
@@ -124,7 +125,9 @@ def test_mass_centre_at_the_shear_centre_decouples(n: int) -> None:
     beam = BEAM.with_(ThetaM=60000.0)  # ThetaM > m zM^2: the moment about M is positive
     k = kernel("omega2_coupled@mass_centre", "mpmath")
     with mpmath.workdps(40):
-        B = _mp(ModelTerms(mass_centre=BEAM.zM), beam)
+        # zG = zM exactly: the same decimal as the beam's zM (its double differs by 1e-16)
+        zG = ModelTerms(mass_centre=BEAM.zM, exact={"mass_centre": BEAM.exact["zM"]})
+        B = _mp(zG, beam)
         l, E, G, Jy, Jz, Jd, CM, zM, m, ThetaM = B[:10]
         kn = n * mpmath.pi / l
         bending = E * Jz * kn**4 / m
@@ -165,5 +168,46 @@ def test_determinant_and_closed_form_agree_to_25_digits(name: str) -> None:
     paper = coupled_frequencies(BEAM, 5, 30, "closed-form")
     for a, b, c in zip(closed, det, paper, strict=True):
         assert (a.n, a.branch) == (b.n, b.branch)
-        assert _rel(mpmath.mpf(a.omega_digits), mpmath.mpf(b.omega_digits)) < TOL
+        with mpmath.workdps(40):
+            assert _rel(mpmath.mpf(a.omega_digits), mpmath.mpf(b.omega_digits)) < TOL
         assert a.omega_digits != c.omega_digits  # the term changes the frequency
+
+
+def _fork_determinant(model: ModelTerms, omega):
+    """det of the fork conditions at both ends of one member (kernels ``member_*@<tag>``):
+    ``w = v = theta = 0`` (rows of D) and the forces conjugate to ``w', v', theta'`` zero
+    (rows of F), on ``y(0)`` and on ``y(l) = expm(A l) y(0)``."""
+    tag = model_tag(model.names)
+    B = _mp(model)
+    A = mpmath.matrix(12, 12)
+    for i, a in enumerate(kernel(f"member_state@{tag}", "mpmath")(omega, B)):
+        A[i // 12, i % 12] = a
+    ends = kernel(f"member_ends@{tag}", "mpmath")(omega, B)
+    rows = [
+        ends[12 * r : 12 * r + 12] if r % 2 == 0 else ends[72 + 12 * r : 84 + 12 * r]
+        for r in range(6)
+    ]
+    C = mpmath.matrix(rows)
+    T = mpmath.expm(A * B[0])
+    CT = C * T
+    M = mpmath.matrix(12, 12)
+    for i in range(6):
+        for j in range(12):
+            M[i, j], M[6 + i, j] = C[i, j], CT[i, j]
+    return mpmath.det(M)
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_member_matrices_on_forks_give_the_closed_form(name: str) -> None:
+    """The member's derived state matrix and end relations (with the kinetic parts of the
+    end forces) vanish the fork determinant at the closed-form frequencies: the exact route's
+    derivation agrees with the sine modes."""
+    model = MODELS[name]
+    digits = [
+        vertical_frequencies(BEAM, 1, 30, model=model)[0].omega_digits,
+        coupled_frequencies(BEAM, 1, 30, model=model)[0].omega_digits,
+    ]
+    with mpmath.workdps(40):
+        for omega in map(mpmath.mpf, digits):
+            near = abs(_fork_determinant(model, omega * (1 + mpmath.mpf("1e-3"))))
+            assert abs(_fork_determinant(model, omega)) < mpmath.mpf("1e-20") * near
