@@ -58,7 +58,9 @@ def child(argv: list[str], pythonpath: str | None = None) -> tuple[float, float,
         env["PYTHONPATH"] = pythonpath + os.pathsep + env.get("PYTHONPATH", "")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    run = subprocess.run(argv, capture_output=True, env=env, check=True)
+    # ``python -m`` puts the working directory first on sys.path: run in the checkout timed.
+    cwd = pythonpath or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    run = subprocess.run(argv, capture_output=True, env=env, check=True, cwd=cwd)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)

@@ -191,6 +191,10 @@ class Candidates:
         The candidate is a grid local extreme (or an end point).
     n_rows, per_row : int
         ``S`` and ``2 K``.
+    same : ndarray of int
+        Index of the first candidate of the same row and grid time (the end points of a row's
+        window are candidates of both senses): the function and its rate are evaluated there
+        once.
     """
 
     rows: np.ndarray
@@ -202,6 +206,7 @@ class Candidates:
     ok: np.ndarray
     n_rows: int
     per_row: int
+    same: np.ndarray
 
 
 def candidates(t: np.ndarray, f: np.ndarray, n_candidates: int = N_CANDIDATES) -> Candidates:
@@ -215,12 +220,19 @@ def candidates(t: np.ndarray, f: np.ndarray, n_candidates: int = N_CANDIDATES) -
     rows = np.repeat(np.arange(S), 2 * K)
     sign = np.tile(np.concatenate([np.ones(K), -np.ones(K)]), S)
     h = 0.5 * (t[rows, np.minimum(idx + 1, T - 1)] - t[rows, np.maximum(idx - 1, 0)])
-    return Candidates(rows, sign, t[rows, idx], h, t[rows, 0], t[rows, -1], ok, S, 2 * K)
+    # The two end points open both senses' lists (_candidates): those of the minimum are
+    # those of the maximum.
+    same = np.arange(rows.size).reshape(S, 2 * K)
+    same[:, K : K + 2] = same[:, 0:2]
+    return Candidates(
+        rows, sign, t[rows, idx], h, t[rows, 0], t[rows, -1], ok, S, 2 * K, same.ravel()
+    )
 
 
 def join_candidates(parts: list[Candidates]) -> Candidates:
     """Join the candidates of the rows of ``parts``, one after another (same ``per_row``)."""
     offsets = np.cumsum([0] + [p.n_rows for p in parts[:-1]])
+    starts = np.cumsum([0] + [p.rows.size for p in parts[:-1]])
     joined = {
         f: np.concatenate([getattr(p, f) for p in parts])
         for f in ("sign", "t_i", "h", "t_lo", "t_hi", "ok")
@@ -229,6 +241,7 @@ def join_candidates(parts: list[Candidates]) -> Candidates:
         rows=np.concatenate([p.rows + o for p, o in zip(parts, offsets, strict=True)]),
         n_rows=sum(p.n_rows for p in parts),
         per_row=parts[0].per_row,
+        same=np.concatenate([p.same + o for p, o in zip(parts, starts, strict=True)]),
         **joined,
     )
 
@@ -274,8 +287,12 @@ def refine_candidates(cand: Candidates, value: Fn, rate: Fn) -> Extrema:
     S, K2 = cand.n_rows, cand.per_row
     K = K2 // 2
     t_lo, t_hi, h = cand.t_lo, cand.t_hi, cand.h.copy()
-    f_i = value(rows, t_i)
-    g_i = sign * rate(rows, t_i)
+    once = np.flatnonzero(cand.same == np.arange(rows.size))  # each (row, time) once
+    at = np.empty(rows.size, dtype=np.intp)
+    at[once] = np.arange(once.size)
+    at = at[cand.same]
+    f_i = value(rows[once], t_i[once])[at]
+    g_i = sign * rate(rows[once], t_i[once])[at]
     # Bracket the zero of g = sign * f' uphill of the candidate: probe t_i + d h 2^j
     # (d the uphill direction) until g changes sign; a probe clipped to the window's end
     # without a sign change means the extreme is on the boundary.
@@ -312,7 +329,9 @@ def refine_candidates(cand: Candidates, value: Fn, rate: Fn) -> Extrema:
             return sign[sel[j]] * rate(rows[sel[j]], tq)
 
         x[sel] = _illinois(lo, hi, glo, ghi, g, tol)
-    fx = value(rows, x)
+    fx = f_i.copy()  # where the candidate did not move, its value is f_i
+    moved = np.flatnonzero(x != t_i)
+    fx[moved] = value(rows[moved], x[moved])
     better = sign * fx >= sign * f_i
     x = np.where(better, x, t_i).reshape(S, K2)
     fx = np.where(better, fx, f_i).reshape(S, K2)

@@ -2,7 +2,8 @@
 
 Coverage: :func:`refine` finds an interior maximum and minimum to rounding from a coarse
 grid; the result does not depend on the grid; boundary extremes are kept at the end of the
-window; a constant row; several rows at once.  The 1-D minimiser finds a known minimum;
+window; a constant row; several rows at once; each point is evaluated once (the end points
+shared by both senses' candidates, the value of a candidate that did not move).  The 1-D minimiser finds a known minimum;
 the records (:class:`Pair`, :class:`Extrema`) name their fields and join batches.
 """
 
@@ -80,3 +81,25 @@ def test_pair_and_joined_extrema() -> None:
     joined = join_extrema([a, b])
     np.testing.assert_array_equal(joined.t_min, [0.2, 0.4])
     np.testing.assert_array_equal(joined.peak(), [2.0, 3.0])
+
+
+def test_each_point_is_evaluated_once() -> None:
+    """The function is evaluated at the candidates once per (row, time) and then only where a
+    candidate moved; the extremes are those of the functions (the previous tests)."""
+    t = np.tile(np.linspace(0, 30.0, 301), (3, 1))  # every row has 3 local maxima and minima
+    rows = np.arange(3)[:, None] * np.ones_like(t, dtype=int)
+    f = _f(rows.ravel(), t.ravel()).reshape(t.shape)
+    calls: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def value(r: np.ndarray, tq: np.ndarray) -> np.ndarray:
+        calls.append((r, tq))
+        return _f(r, tq)
+
+    res = refine(t, f, value, lambda r, tq: _df(r, tq))
+    first, last = calls
+    points = set(zip(first[0].tolist(), first[1].tolist(), strict=True))
+    assert len(points) == first[0].size  # no (row, time) twice
+    assert {(r, 0.0) for r in range(3)} <= points and {(r, 30.0) for r in range(3)} <= points
+    moved = set(zip(last[0].tolist(), last[1].tolist(), strict=True))
+    assert not moved & points  # a candidate that did not move is not evaluated again
+    assert np.all(np.isin(res.t_max, last[1]) | np.isin(res.t_max, first[1]))
