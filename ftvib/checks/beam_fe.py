@@ -19,7 +19,8 @@ unconditionally stable and second-order accurate.  The load is a force ``P`` on 
 torque ``e P`` on ``theta`` at ``x = c t``, distributed to the dofs of the loaded element with
 the Hermite shape functions (the consistent load of a point force), while ``0 <= c t <=
 span``; it is zero afterwards.  Supports are forks (Eq. 12): end values of ``w, v, theta``
-constrained, slopes free.
+constrained, slopes free; or any ``[supports]`` (``supports=``, the constrained dofs of
+:func:`~ftvib.checks.fe_assembly.support_dofs`, a node on each intermediate fork).
 
 No modal closed form, sine series or Duhamel integral is used here; the only shared inputs
 with the closed form are the beam and load data.  The vertical block ``(w, w')`` and the
@@ -49,9 +50,11 @@ from ftvib.checks.fe_assembly import (
     constrained_dofs,
     hermite_shape,
     interpolation_rows,
+    support_dofs,
 )
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
+from ftvib.model.supports import FIXED, Supports
 
 FIELDS = ("w", "v", "theta")
 
@@ -120,9 +123,9 @@ def _check_positions(x: object, span: float, field: str) -> np.ndarray:
 
 
 def fem_matrices(
-    beam: Beam, n_elements: int
+    beam: Beam, n_elements: int, supports: Supports | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Stiffness and mass matrices of the fork-supported beam, constrained dofs removed.
+    """Stiffness and mass matrices of the supported beam, constrained dofs removed.
 
     Parameters
     ----------
@@ -130,6 +133,9 @@ def fem_matrices(
         The beam (SI units).
     n_elements : int
         Number of equal Hermite-cubic elements (``>= 2``).
+    supports : Supports, optional
+        End supports and spans (:func:`ftvib.checks.fe_assembly.support_dofs`); every
+        intermediate fork must fall on a node.  Default: the paper's forks on one span.
 
     Returns
     -------
@@ -146,7 +152,7 @@ def fem_matrices(
     """
     n = _check_int(n_elements, "n_elements", 2)
     K, M = assemble(beam.span, n, **fe_properties(beam))
-    fixed = constrained_dofs(n)
+    fixed = constrained_dofs(n) if supports is None else _support_dofs(beam, n, supports)
     free = np.setdiff1d(np.arange(K.shape[0]), fixed)
     dof_index = -np.ones(K.shape[0], dtype=int)
     dof_index[free] = np.arange(free.size)
@@ -156,6 +162,18 @@ def fem_matrices(
         free,
         dof_index.reshape(n + 1, DOFS_PER_NODE),
     )
+
+
+def _support_dofs(beam: Beam, n: int, supports: Supports) -> np.ndarray:
+    """Return the constrained dofs of ``supports`` on ``n`` equal elements (piers on nodes)."""
+    h = beam.span / n
+    piers = []
+    for pier in supports.piers:
+        node = round(pier / h)
+        if abs(node * h - pier) > 1e-9 * beam.span:
+            raise InputError("n_elements", f"puts no node on the support at {pier:g} m")
+        piers.append(node)
+    return support_dofs(n + 1, FIXED[supports.left], FIXED[supports.right], piers)
 
 
 def fem_static(
@@ -276,6 +294,7 @@ def fem_response(
     steps_per_pass: int = 2000,
     t_after_exit: float = 0.0,
     rayleigh: tuple[float, float] | None = None,
+    supports: Supports | None = None,
 ) -> FemResult:
     """Finite-element/Newmark response to a moving eccentric force (Eq. 16).
 
@@ -297,6 +316,8 @@ def fem_response(
     rayleigh : (float, float), optional
         Rayleigh coefficients ``(a, b)`` (1/s, s) of ``C = a M + b K``
         (:attr:`ftvib.forced.damping.Damping.coefficients`); default undamped.
+    supports : Supports, optional
+        End supports and spans (:func:`fem_matrices`); default the paper's forks.
 
     Returns
     -------
@@ -314,7 +335,7 @@ def fem_response(
     scalar_out = x_out is None or np.ndim(x_out) == 0
     xo = _check_positions(0.5 * span if x_out is None else x_out, span, "x_out")
 
-    K, M, free, dof_index = fem_matrices(beam, n)
+    K, M, free, dof_index = fem_matrices(beam, n, supports)
     h = span / n
     dt = span / (load.speed * steps)
     n_extra = math.ceil(t_after_exit / dt - 1e-9) if t_after_exit > 0.0 else 0

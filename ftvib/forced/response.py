@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -532,36 +533,77 @@ def moving_load_response(
     -------
     Response
     """
-    N = check_modes(modes)
-    xs = check_section(beam, x)
-    n_times = check_times(n_times)
-    t_after = check_after_exit(t_after_exit)
-    if not isinstance(load, MovingLoad):
-        raise InputError("load", "must be a MovingLoad")
+    N, xs, n_times, t_after = check_passage(beam, load, modes, x, n_times, t_after_exit)
     series = modal_series(beam, N, xs, damping)
-    c = np.array([load.speed])
-    t_e = beam.span / load.speed
-    n_pass = n_times if n_times is not None else max(HISTORY_TIMES, auto_times(series, t_e))
-    t = time_grid(beam.span, c, n_pass, t_after)
+    c, t_e, t = passage_times(
+        beam.span, load.speed, n_times, t_after, lambda t_e: auto_times(series, t_e)
+    )
     truncs = [N, N // 2]
     grid = evaluate(series, c, t, truncs)
     ext = batch_extremes(series, [load.P], [load.e], c, t, truncs, grid=grid)
     extremes, estimate, peaks = passage_extremes(ext, N, load.speed, t_e)
     check_rounding(series, np.array([load.P]), np.array([load.e]), c, t[:, -1], peaks)
-    tt = t[0]
+    return response_from(
+        beam, load, xs, (N, t_after), t[0], grid, (extremes, estimate), series.damping
+    )
+
+
+def passage_times(
+    span: float, speed: float, n_times: int | None, t_after: float, auto: Callable[[float], int]
+) -> tuple[np.ndarray, float, np.ndarray]:
+    """Return ``(c, t_e, t)`` of one passage: the speed as an array, the exit time, the grid.
+
+    ``n_times`` samples on the beam (default the larger of :data:`HISTORY_TIMES` and
+    ``auto(t_e)``), then the free phase (:func:`time_grid`).
+    """
+    c = np.array([speed])
+    t_e = span / speed
+    n_pass = n_times if n_times is not None else max(HISTORY_TIMES, auto(t_e))
+    return c, t_e, time_grid(span, c, n_pass, t_after)
+
+
+def check_passage(
+    beam: Beam, load: object, modes: object, x: float | None, n_times: object, t_after_exit: object
+) -> tuple[int, float, int | None, float]:
+    """Return the checked ``(modes, x, n_times, t_after_exit)`` of one passage of ``load``."""
+    N = check_modes(modes)
+    xs = check_section(beam, x)
+    n = check_times(n_times)
+    t_after = check_after_exit(t_after_exit)
+    if not isinstance(load, MovingLoad):
+        raise InputError("load", "must be a MovingLoad")
+    return N, xs, n, t_after
+
+
+def response_from(
+    beam: Beam,
+    load: MovingLoad,
+    x: float,
+    options: tuple[int, float],
+    t: np.ndarray,
+    grid: np.ndarray,
+    found: tuple[dict[str, Pair[Extreme]], TruncationEstimate],
+    damping: Damping | None,
+) -> Response:
+    """Return the :class:`Response` of a unit-load history ``grid`` (``evaluate``'s row 0) on ``t``.
+
+    ``options`` is ``(modes, t_after_exit)``, ``found`` the extremes and truncation estimate
+    (:func:`passage_extremes`); any modal series gives its response through this function.
+    """
+    t_e = beam.span / load.speed
     return Response(
         beam=beam,
         load=load,
-        x=xs,
-        modes=N,
-        t_after_exit=t_after,
-        t=tt,
-        x_load=load.speed * tt,
+        x=x,
+        modes=options[0],
+        t_after_exit=options[1],
+        t=t,
+        x_load=load.speed * t,
         w=load.P * grid[0, 0, 0],
         v=load.e * load.P * grid[0, 1, 0],
         theta=load.e * load.P * grid[0, 2, 0],
-        phase=np.where(tt <= t_e, "passage", "free"),
-        extremes=extremes,
-        truncation_estimate=estimate,
-        damping=series.damping,
+        phase=np.where(t <= t_e, "passage", "free"),
+        extremes=found[0],
+        truncation_estimate=found[1],
+        damping=damping,
     )

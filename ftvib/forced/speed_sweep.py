@@ -195,6 +195,16 @@ def resonant_speeds(beam: Beam, modes: int, c_max: float) -> list[dict]:
     return sorted(out, key=lambda d: d["speed"])
 
 
+def check_speeds(speeds: object) -> np.ndarray:
+    """Return ``speeds`` as a 1-D array of positive finite speeds or raise :class:`InputError`."""
+    c_all = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if c_all.ndim != 1 or c_all.size == 0 or not np.all(np.isfinite(c_all)):
+        raise InputError("speeds", "must be a non-empty 1-D array of finite speeds")
+    if np.any(c_all <= 0):
+        raise InputError("speeds", "must all be positive")
+    return c_all
+
+
 def speed_sweep(
     beam: Beam,
     P: float,
@@ -236,11 +246,7 @@ def speed_sweep(
     N = check_modes(modes)
     xs = check_section(beam, x)
     t_after = check_after_exit(t_after_exit)
-    c_all = np.atleast_1d(np.asarray(speeds, dtype=float))
-    if c_all.ndim != 1 or c_all.size == 0 or not np.all(np.isfinite(c_all)):
-        raise InputError("speeds", "must be a non-empty 1-D array of finite speeds")
-    if np.any(c_all <= 0):
-        raise InputError("speeds", "must all be positive")
+    c_all = check_speeds(speeds)
     series = modal_series(beam, N, xs, damping)
 
     def extremes_at(c: np.ndarray) -> dict[str, Extrema]:
@@ -251,12 +257,46 @@ def speed_sweep(
         check_rounding(series, np.full(c.size, P), np.full(c.size, e), c, t[:, -1], scale)
         return res
 
+    return sweep_from(
+        c_all,
+        extremes_at,
+        static_extremes(beam, P, e, x=xs),
+        resonant_speeds(beam, N, float(c_all.max())),
+        SweepInputs(float(P), float(e), xs, N, t_after, series.damping),
+    )
+
+
+@dataclass(frozen=True)
+class SweepInputs:
+    """The inputs a :class:`SpeedSweep` reports: load (N, m), section (m), modes, free time (s)."""
+
+    P: float
+    e: float
+    x: float
+    modes: int
+    t_after_exit: float
+    damping: Damping | None
+
+
+def sweep_from(
+    c_all: np.ndarray,
+    extremes_at: Callable[[np.ndarray], dict[str, Extrema]],
+    static: dict,
+    resonant: list[dict],
+    inputs: SweepInputs,
+) -> SpeedSweep:
+    """Return the :class:`SpeedSweep` of ``extremes_at(c)`` (the extremes of a batch of speeds).
+
+    The speeds are evaluated in batches of :data:`_BATCH`; the amplification is over the
+    ``static`` reference, its peaks refined between the grid points with ``extremes_at`` of
+    one speed.  Any modal series (sines or the exact modes of other supports) gives its
+    sweep through this function.
+    """
     parts = [extremes_at(c_all[s0 : s0 + _BATCH]) for s0 in range(0, c_all.size, _BATCH)]
     joined = {q: join_extrema([part[q] for part in parts]) for q in QUANTITIES}
     ext = {
         q: SweepExtremes(r.max, r.min, c_all * r.t_max, c_all * r.t_min) for q, r in joined.items()
     }
-    static = static_extremes(beam, P, e, x=xs)
     amp: dict = {}
     peaks: dict = {}
     warnings: list[str] = []
@@ -285,16 +325,16 @@ def speed_sweep(
         warnings += [f"{q}: {w}" for w in found]
     return SpeedSweep(
         speeds=c_all,
-        P=float(P),
-        e=float(e),
-        x=xs,
-        modes=N,
-        t_after_exit=t_after,
+        P=inputs.P,
+        e=inputs.e,
+        x=inputs.x,
+        modes=inputs.modes,
+        t_after_exit=inputs.t_after_exit,
         extremes=ext,
         static=static,
         amplification=amp,
-        resonant_speeds=resonant_speeds(beam, N, float(c_all.max())),
+        resonant_speeds=resonant,
         peaks=peaks,
-        damping=series.damping,
+        damping=inputs.damping,
         warnings=tuple(warnings),
     )
