@@ -189,16 +189,20 @@ class Passage:
 
 
 def passage(
-    args: argparse.Namespace, config: Config | None = None, at_field: str = "--at"
+    args: argparse.Namespace,
+    config: Config | None = None,
+    at_field: str = "--at",
+    any_supports: bool = False,
 ) -> Passage:
     """Parse the options of a closed-form history into a :class:`Passage`.
 
-    In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given),
-    ``--damping`` and the section ``--at`` (named ``at_field``).
+    In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given;
+    ``any_supports``: the command solves any ``[supports]``), ``--damping`` and the section
+    ``--at`` (named ``at_field``).
     """
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    config = config if config is not None else load_from_args(args)
+    config = config if config is not None else load_from_args(args, any_supports)
     damping = chosen_damping(args.damping, config.damping)
     return Passage(config, N, t_after, damping, section(args.at, config.beam, at_field))
 
@@ -332,7 +336,19 @@ def print_amplification(sw: Any, peaks: dict[str, list[dict]], reference: str) -
 
 
 def print_resonant(label: str, resonant: list[dict]) -> None:
-    """Print the line of resonant speeds, ``<label> (n pi c / l = omega_n): ...``."""
+    """Print the line of resonant speeds, ``<label> (n pi c / l = omega_n): ...``.
+
+    Exact modes of other supports have ``n`` None: their speed is that of the mode's
+    dominant wave (:func:`ftvib.forced.supported.resonant_speeds`).
+    """
+    if any(r["n"] is None for r in resonant):
+        print(
+            f"{label} (c |Im lambda| = omega of each mode's dominant wave): "
+            + ", ".join(
+                f"{r['mode']} {r['omega']:.5g} rad/s: {r['speed']:.4g} m/s" for r in resonant
+            )
+        )
+        return
     print(
         f"{label} (n pi c / l = omega_n): "
         + ", ".join(f"{r['mode']} n={r['n']}: {r['speed']:.4g} m/s" for r in resonant)

@@ -70,11 +70,17 @@ def compute(args: argparse.Namespace, config: Config | None = None) -> Response:
 
     P, e = load_and_eccentricity(args)
     c = speed(args.speed)
-    opts = passage(args, config)
+    opts = passage(args, config, any_supports=True)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=opts.t_after)
     cost.check_histories(beam, [c], opts.modes, opts.t_after)
-    return moving_load_response(beam, MovingLoad(P=P, e=e, speed=c), **opts.keywords())
+    load = MovingLoad(P=P, e=e, speed=c)
+    supports = opts.config.supports
+    if supports is not None and not supports.is_paper:
+        from ftvib.forced.supported import Options, supported_response
+
+        return supported_response(beam, supports, load, Options(**opts.keywords()))
+    return moving_load_response(beam, load, **opts.keywords())
 
 
 def _print_text(resp) -> None:  # noqa: ANN001 - a Response
@@ -84,5 +90,11 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a Response
         f"section x = {resp.x:g} m; passage {resp.beam.span / ld.speed:.6g} s"
         + (f", then {resp.t_after_exit:g} s free vibration" if resp.t_after_exit else "")
     )
-    print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
+    if resp.supports is not None:
+        print(
+            f"Modes: {resp.modes} vertical + {2 * resp.modes} coupled exact modes on "
+            f"{resp.supports.describe()}; {describe(resp.damping)}"
+        )
+    else:
+        print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
     print_extremes(resp, "x_load [m]")

@@ -96,19 +96,31 @@ def compute(args: argparse.Namespace, config: Config | None = None) -> SpeedSwee
     P, e = load_and_eccentricity(args)
     c0, c1 = speed_range(args.c_from, args.c_to)
     steps = integer(args.steps, "--steps", 2, MAX_STEPS)
-    opts = passage(args, config)
+    opts = passage(args, config, any_supports=True)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c0, c1], speed_field="--to", t_after=opts.t_after)
     cost.check_histories(beam, [c0, c1], opts.modes, opts.t_after, histories=steps, field="--steps")
-    return speed_sweep(beam, P, e, np.linspace(c0, c1, steps), **opts.keywords())
+    speeds = np.linspace(c0, c1, steps)
+    supports = opts.config.supports
+    if supports is not None and not supports.is_paper:
+        from ftvib.forced.supported import Options, supported_speed_sweep
+
+        return supported_speed_sweep(beam, supports, (P, e), speeds, Options(**opts.keywords()))
+    return speed_sweep(beam, P, e, speeds, **opts.keywords())
 
 
 def _print_text(sw) -> None:  # noqa: ANN001 - a SpeedSweep
     c0, c1 = float(sw.speeds[0]), float(sw.speeds[-1])
     print(
         f"Speed sweep: P = {sw.P / KP:g} kp, e = {sw.e:g} m, section x = {sw.x:g} m, "
-        f"{sw.speeds.size} speeds {c0:g}..{c1:g} m/s, modes n = 1..{sw.modes}; "
-        f"{describe(sw.damping)}"
+        f"{sw.speeds.size} speeds {c0:g}..{c1:g} m/s, "
+        + (
+            f"modes n = 1..{sw.modes}; "
+            if sw.supports is None
+            else f"{sw.modes} vertical + {2 * sw.modes} coupled exact modes on "
+            f"{sw.supports.describe()}; "
+        )
+        + describe(sw.damping)
     )
     st = sw.static
     print(

@@ -58,6 +58,7 @@ from ftvib.forced.series import (
 )
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
+from ftvib.model.supports import Supports
 
 #: The responses, their family of modes and their unit.
 QUANTITIES: dict[str, tuple[Family, str]] = {
@@ -139,6 +140,9 @@ class Response:
         The change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
     damping : Damping or None
         The modal damping used (``None``: undamped, the paper's model).
+    supports : Supports or None
+        The supports of the exact modes used (:mod:`ftvib.forced.supported`); ``None``: the
+        paper's forks and sine modes.
     """
 
     beam: Beam
@@ -155,6 +159,7 @@ class Response:
     extremes: dict[str, Pair[Extreme]]
     truncation_estimate: TruncationEstimate
     damping: Damping | None = None
+    supports: Supports | None = None
 
     def summary(self) -> dict:
         """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s).

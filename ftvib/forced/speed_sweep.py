@@ -44,6 +44,7 @@ from ftvib.forced.static import static_extremes
 from ftvib.free.sine_modes import coupled_modes, vertical_omegas
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
+from ftvib.model.supports import Supports
 from ftvib.model.units import KP
 
 #: Largest number of speeds evaluated in one batch (memory bound).
@@ -95,6 +96,9 @@ class SpeedSweep:
         largest sampled value next to it).
     damping : Damping or None
         The modal damping used (``None``: undamped).
+    supports : Supports or None
+        The supports of the exact modes used (:mod:`ftvib.forced.supported`); ``None``: the
+        paper's forks and sine modes.
     """
 
     speeds: np.ndarray
@@ -111,6 +115,7 @@ class SpeedSweep:
     damping: Damping | None = None
     #: One sentence per peak the grid resolves too coarsely (see the module docstring).
     warnings: tuple[str, ...] = ()
+    supports: Supports | None = None
 
     def as_json(self) -> dict:
         """Return the sweep as in ``ftvib speed-sweep --json`` (SI units, but ``P`` in kp).

@@ -20,6 +20,7 @@ bound of :mod:`ftvib.forced.error_bound` is specific to the sine series and is n
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -252,9 +253,9 @@ def supported_response(
     grid = evaluate(series, c, t, truncs)
     ext = batch_extremes(series, np.array([load.P]), np.array([load.e]), c, t, truncs, grid=grid)
     extremes, estimate, _ = passage_extremes(ext, N, load.speed, t_e)
-    return response_from(
-        beam, load, xs, (N, t_after), t[0], grid, (extremes, estimate), series.damping
-    )
+    found = (extremes, estimate)
+    resp = response_from(beam, load, xs, (N, t_after), t[0], grid, found, series.damping)
+    return dataclasses.replace(resp, supports=supports)
 
 
 def _branch(beam: Beam, mode: SupportedMode) -> str:
@@ -310,10 +311,11 @@ def supported_speed_sweep(
         t = time_grid(beam.span, c, n_pass, t_after)
         return batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])[N]
 
-    return sweep_from(
+    sweep = sweep_from(
         c_all,
         extremes_at,
         supported_static_extremes(beam, supports, P, e, xs),
         resonant_speeds(series, float(c_all.max())),
         SweepInputs(float(P), float(e), xs, N, t_after, series.damping),
     )
+    return dataclasses.replace(sweep, supports=supports)

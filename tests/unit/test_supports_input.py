@@ -144,7 +144,6 @@ def test_config_check_shows_the_supports(
     "argv",
     [
         ("sweep", "--parameter", "Jz", "--steps", "2"),
-        ("response", "--load", "1500 kp", "--eccentricity", "1 m", "--speed", "20 m/s"),
         ("table1",),
         ("audit",),
         ("convoy", "--preset", "HS20"),
@@ -189,6 +188,29 @@ def test_frequencies_of_other_supports(tmp_path: Path, capsys: pytest.CaptureFix
     beta_l = 50.0 * (data["vertical"][0]["omega"] ** 2 * beam.m / (beam.E * beam.Jy)) ** 0.25
     assert beta_l == pytest.approx(1.87510407, abs=1e-8)  # Blevins 1979, Table 8-1
     assert len(data["vertical"][0]["omega_digits"]) == 13  # 12 digits and the point
+
+
+def test_response_and_speed_sweep_on_other_supports(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``response`` and ``speed-sweep`` solve any supports: the same JSON keys, ``n`` null."""
+    plain = tmp_path / "plain.toml"
+    plain.write_text(CONFIG)
+    path = _write(tmp_path, 'left = "clamped"')
+    moving = ("--load", "1500 kp", "--eccentricity", "1 m", "--modes", "4", "--json")
+    outputs = []
+    for config in (str(plain), path):
+        code, out, err = run(capsys, "response", *moving, "--speed", "20 m/s", "--config", config)
+        assert code == 0, err
+        outputs.append(json.loads(out))
+    assert outputs[0].keys() == outputs[1].keys()
+    assert outputs[1]["w"]["max"] < outputs[0]["w"]["max"]  # a clamped end is stiffer
+    sweep = ("speed-sweep", *moving, "--from", "10 m/s", "--to", "30 m/s", "--steps", "3")
+    code, out, err = run(capsys, *sweep, "--config", path)
+    assert code == 0, err
+    data = json.loads(out)
+    assert all(r["n"] is None for r in data["resonant_speeds"])
+    assert len(data["amplification"]["w"]) == 3
 
 
 @pytest.mark.parametrize("method", ["closed-form", "determinant"])
