@@ -83,6 +83,13 @@ ROWS: tuple[Row, ...] = (
         goal_ratio=2.0,
         goal_peak_mib=300.0,
     ),
+    Row(
+        "supports-sweep",
+        "`speed-sweep` of 1000 speeds, 32 modes, three-span beam, warm",
+        "≤ 2 s CPU",
+        "python benchmarks/bench_supports_sweep.py",
+        2.0,
+    ),
     Row("startup-frequencies", "`ftvib frequencies`, warm", "≤ 0.3 s CPU", _STARTUP, 0.3),
     Row("startup-response", "`ftvib response`, warm", "≤ 0.3 s CPU", _STARTUP, 0.3),
     Row(

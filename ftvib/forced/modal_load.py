@@ -41,7 +41,7 @@ A critically damped mode (``|zeta - 1| < 1e-6``), where ``nu_1 = nu_2``, is refu
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -49,7 +49,10 @@ from ftvib.free.supports.modes import FIELD_INDEX, SupportedMode
 from ftvib.model.errors import InputError
 
 #: Largest number of (speed x mode x time x exponent) elements in one array operation.
-_CHUNK = 1 << 16
+_CHUNK = 1 << 18
+
+#: Most speeds whose crossed-piece sums one :class:`LoadedModes` keeps.
+MAX_CARRIED = 4096
 
 #: Damping ratios this close to 1 (critical damping, a double pole) are refused.
 CRITICAL_GAP = 1e-6
@@ -77,11 +80,24 @@ class LoadedModes:
     edges: np.ndarray
     lam: np.ndarray
     b: np.ndarray
+    #: ``R_p`` per (pole, speed): the pieces crossed depend on the speed only (:func:`_crossed`).
+    carry: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def size(self) -> int:
         """The number of modes."""
         return int(self.omega.size)
+
+    def head(self, k: int) -> LoadedModes:
+        """Return the first ``k`` modes (the lowest), one object per ``k`` (it keeps its cache)."""
+        if k >= self.size:
+            return self
+        key = ("head", k)
+        if key not in self.carry:
+            self.carry[key] = LoadedModes(
+                self.omega[:k], self.zeta[:k], self.edges[:k], self.lam[:k], self.b[:k]
+            )
+        return self.carry[key]
 
 
 def pack(modes: list[SupportedMode], zeta: np.ndarray | None = None) -> LoadedModes:
@@ -130,26 +146,45 @@ def _piece_integral(b: np.ndarray, mu: np.ndarray, nu: np.ndarray, delta: np.nda
     z = mu - nu[..., None]
     d = delta[..., None]
     zd = z * d
+    e_nu = np.exp(nu * delta)[..., None]
     near = np.abs(zd) < 1.0
-    safe_z = np.where(near, 1.0, z)
-    far = (np.exp(mu * d) - np.exp(nu[..., None] * d)) / safe_z
-    close = np.exp(nu[..., None] * d) * d * _expm1_ratio(np.where(near, zd, 0.0))
-    return np.sum(b * np.where(near, close, far), axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        val = (np.exp(mu * d) - e_nu) / z
+    if near.any():
+        e_b, d_b = np.broadcast_arrays(e_nu, d, zd)[:2]
+        val[near] = e_b[near] * d_b[near] * _expm1_ratio(zd[near])
+    return np.einsum("...k,...k->...", b, val)
 
 
-def _pole_sum(modes: LoadedModes, nu: np.ndarray, c: np.ndarray, t: np.ndarray) -> np.ndarray:
+def _crossed(modes: LoadedModes, pole: int, nu: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """``R_p`` of every piece for the speeds ``c`` (S,): (S, M, P + 1), cached per speed."""
+    M, P, K = modes.b.shape
+    speeds, inverse = np.unique(c, return_inverse=True)
+    new = np.array([v for v in speeds if (pole, float(v)) not in modes.carry])
+    if new.size:
+        tau = modes.edges[None, :, :] / new[:, None, None]
+        dur = np.diff(tau, axis=2)
+        mu = modes.lam[None, :, :] * new[:, None, None]
+        nu_s = np.broadcast_to(nu[None, :], (new.size, M))
+        R = np.zeros((new.size, M, P + 1), dtype=complex)
+        for p in range(P):
+            Hp = _piece_integral(modes.b[None, :, p, :], mu, nu_s, dur[:, :, p])
+            R[:, :, p + 1] = np.exp(nu_s * dur[:, :, p]) * R[:, :, p] + Hp
+        if len(modes.carry) + new.size > MAX_CARRIED:
+            modes.carry.clear()  # the heads too: they are rebuilt on demand
+        modes.carry.update({(pole, float(v)): R[i] for i, v in enumerate(new)})
+    return np.stack([modes.carry[(pole, float(v))] for v in speeds])[inverse]
+
+
+def _pole_sum(
+    modes: LoadedModes, pole: int, nu: np.ndarray, c: np.ndarray, t: np.ndarray
+) -> np.ndarray:
     """``H(t)`` of pole ``nu`` (M,) for speeds ``c`` (S,) at times ``t`` (S, T): (S, M, T)."""
-    S, T = t.shape
     M, P, K = modes.b.shape
     tau = modes.edges[None, :, :] / c[:, None, None]  # (S, M, P + 1)
-    dur = np.diff(tau, axis=2)  # (S, M, P)
     mu = modes.lam[None, :, :] * c[:, None, None]  # (S, M, K)
-    nu_s = np.broadcast_to(nu[None, :], (S, M))
     # R_p: the pieces already crossed, carried to the entry of piece p
-    R = np.zeros((S, M, P + 1), dtype=complex)
-    for p in range(P):
-        Hp = _piece_integral(modes.b[None, :, p, :], mu, nu_s, dur[:, :, p])
-        R[:, :, p + 1] = np.exp(nu_s * dur[:, :, p]) * R[:, :, p] + Hp
+    R = _crossed(modes, pole, nu, c)
     x_load = c[:, None] * t  # (S, T)
     # the piece holding the load: the piece ends passed (padded ends are L; P after the exit)
     p = np.sum(modes.edges[None, :, 1:, None] <= x_load[:, None, None, :], axis=2)  # (S, M, T)
@@ -203,11 +238,11 @@ def coordinates(
         sl = slice(s0, s0 + s_step)
         for t0 in range(0, T, t_step):
             tl = slice(t0, t0 + t_step)
-            H1 = _pole_sum(modes, nu1, c[sl], t[sl, tl])
+            H1 = _pole_sum(modes, 1, nu1, c[sl], t[sl, tl])
             f1 = nu1[None, :, None] * H1 if rate else H1
             part = np.imag(f1) / (np.imag(nu1)[None, :, None] + ~under[None, :, None])
             if np.any(~under):
-                H2 = _pole_sum(modes, nu2, c[sl], t[sl, tl])
+                H2 = _pole_sum(modes, 2, nu2, c[sl], t[sl, tl])
                 f2 = nu2[None, :, None] * H2 if rate else H2
                 over = np.real(f1 - f2) / np.real(nu1 - nu2 + under)[None, :, None]
                 part = np.where(under[None, :, None], part, over)

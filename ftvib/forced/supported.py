@@ -31,6 +31,7 @@ from ftvib.forced.damping import Damping
 from ftvib.forced.extremes import Extrema, refine
 from ftvib.forced.modal_load import LoadedModes, coordinates, pack, shapes_at
 from ftvib.forced.response import (
+    GRID_MODES,
     MAX_TIMES,
     MIN_TIMES,
     QUANTITIES,
@@ -170,12 +171,15 @@ def evaluate(
     ``w`` per unit ``P`` (m/N), ``v`` and ``theta`` per unit ``e P``, as
     :func:`ftvib.forced.series.evaluate`.
     """
-    q = {b: coordinates(series.loaded[b], c, t, rate=rate) for b in series.loaded}
+    top = max(truncations)
+    keep = {"vertical": top, "coupled": COUPLED_PER_MODE * top}
+    q = {b: coordinates(m.head(keep[b]), c, t, rate=rate) for b, m in series.loaded.items()}
     out = np.zeros((len(truncations), 3, *np.shape(t)))
     for i, n in enumerate(truncations):
         w = series.weights(n)
         for j, name in enumerate(QUANTITIES):
-            out[i, j] = np.einsum("m,smt->st", w[name], q[BLOCK_OF[name][0]])
+            block = BLOCK_OF[name][0]
+            out[i, j] = np.einsum("m,smt->st", w[name][: q[block].shape[1]], q[block])
     return out
 
 
@@ -202,10 +206,14 @@ def batch_extremes(
     truncations: list[int],
     grid: np.ndarray | None = None,
 ) -> dict[int, dict[str, Extrema]]:
-    """Refined extremes ``ext[N][q]`` of a batch of loads (:func:`ftvib.forced.response.batch_extremes`)."""
+    """Refined extremes ``ext[N][q]`` of a batch of loads (:func:`ftvib.forced.response.batch_extremes`).
+
+    Without ``grid`` the candidates are located with the lowest :data:`GRID_MODES` vertical
+    (twice as many coupled) modes, as the sine series does; the refinement uses all.
+    """
     P, e, c = (np.asarray(a, dtype=float) for a in (P, e, c))
     if grid is None:
-        grid = evaluate(series, c, t, truncations)
+        grid = evaluate(series, c, t, [min(n, GRID_MODES) for n in truncations])
     scale = {"w": P, "v": e * P, "theta": e * P}
     out: dict[int, dict[str, Extrema]] = {}
     for i, n in enumerate(truncations):
