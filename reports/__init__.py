@@ -11,6 +11,9 @@ The last stage of the pipeline (see :mod:`ftvib`); nothing here computes physics
 * :mod:`ftvib.reports.output`: :func:`write_report` (atomic directory, latexmk).
 * :mod:`ftvib.reports.sample`: :func:`sample_context`.
 * :mod:`ftvib.reports.figcache`: rendered figures cached by content.
+* :mod:`ftvib.reports.gif`: matplotlib frames to a deterministic looping GIF, :class:`~ftvib.reports.gif.Animation`.
+* :mod:`ftvib.reports.sectionmotion`: the cross-section's outline moving as a rigid body.
+* :mod:`ftvib.reports.animation`: the animated mode pair of ``n = 1`` and passage of the load.
 * :mod:`ftvib.reports.content`: the paper's report (one builder per section).
 * :mod:`ftvib.reports.command`: ``ftvib report``.
 """
