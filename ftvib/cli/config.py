@@ -78,6 +78,14 @@ def _as_text(config: Config) -> str:
     lines.append(f"{'CS':<7} {f'{_num(config.beam.CS)} m^6':<24} {'':<24} CM + zM^2 Jz")
     if config.supports is not None:
         lines.append(f"supports: {config.supports.describe()}")
+    if config.model is not None:
+        model = config.model.as_dict()
+        terms = ", ".join(model["terms"]) or "none (the paper's model)"  # type: ignore[arg-type]
+        data = ", ".join(f"{k} = {_num(v)}" for k, v in model.items() if isinstance(v, float))
+        taken = model["from_section"]
+        lines.append(f"model: terms {terms}; {data} (SI)")
+        if taken:
+            lines.append(f"model: from [section]: {', '.join(taken)}")  # type: ignore[arg-type]
     return "\n".join(lines) + "\n"
 
 
@@ -108,4 +116,6 @@ def _as_json(config: Config) -> dict[str, object]:
             "right": config.supports.right,
             "spans_m": list(config.supports.spans),
         }
+    if config.model is not None:
+        out["model"] = config.model.as_dict()
     return out

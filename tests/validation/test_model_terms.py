@@ -211,3 +211,23 @@ def test_member_matrices_on_forks_give_the_closed_form(name: str) -> None:
         for omega in map(mpmath.mpf, digits):
             near = abs(_fork_determinant(model, omega * (1 + mpmath.mpf("1e-3"))))
             assert abs(_fork_determinant(model, omega)) < mpmath.mpf("1e-20") * near
+
+
+def test_mass_centre_from_the_section_is_the_sections_estimate() -> None:
+    """``mass_centre = "section"``: the model's coupled frequencies equal the section's own
+    two-by-two estimate with the cross term (:func:`ftvib.crosssection.mass.frequency_shift`,
+    the paper's stiffness kernels and the mass matrix ``[[m, m d], [m d, ThetaM]]``), an
+    independent route; double precision (rel. 1e-12)."""
+    from ftvib.crosssection.mass import frequency_shift
+    from ftvib.input.config import parse_config
+
+    path = Path(__file__).parents[2] / "examples" / "plate_girder_section.toml"
+    text = path.read_text() + '\n[model]\nmass_centre = "section"\n'
+    config = parse_config(text, "section.toml")
+    assert config.model is not None and config.section is not None
+    modes = coupled_frequencies(config.beam, 12, model=config.model)
+    fields = {**config.beam.as_dict()}
+    shift = frequency_shift(fields, config.section.mass.offset, 3)
+    expected = sorted(w for row in shift for w in row[3:])
+    got = sorted(m.omega for m in modes if m.n <= 3)
+    assert got == pytest.approx(expected, rel=1e-12)
