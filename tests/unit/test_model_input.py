@@ -11,6 +11,7 @@ on stderr; a command that does not use the model refuses terms in force with one
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -149,3 +150,19 @@ def test_a_mass_centre_beyond_the_polar_radius_is_refused() -> None:
     with pytest.raises(InputError) as info:
         _model('mass_centre = "0.77 m"')
     assert info.value.field == "model.mass_centre"
+
+
+def test_frequencies_json_names_the_terms_and_exact_is_refused(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    path = tmp_path / "model.toml"
+    path.write_text(f'{CONFIG}\n[model]\ndensity = "7850 kg/m^3"\nmass_centre = "0.2 m"\n')
+    code, out, _ = run(capsys, "frequencies", "--config", str(path), "--json", "--count", "2")
+    assert code == 0
+    data = json.loads(out)
+    assert data["model"]["terms"] == ["mass_centre", "rotary_inertia"]
+    assert set(data) == {"vertical", "coupled", "digits_true", "model"}
+    code, out, _ = run(capsys, "frequencies", "--config", str(path), "--count", "2")
+    assert out.startswith("Energy terms beyond the paper's model: mass_centre, rotary_inertia\n")
+    code, _, err = run(capsys, "frequencies", "--config", str(path), "--method", "exact")
+    assert code == 2 and err.count("\n") == 1 and "model:" in err
