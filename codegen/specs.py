@@ -39,6 +39,9 @@ kernel                  arguments                             returns (paper equ
                                                               of a member, y' = A y (derivation.member)
 ``member_ends``         ``beam``                              the 72 + 72 entries (row-major) of the end displacements D
                                                               and conjugate end forces F over the state (boundary terms)
+``fe_element``          ``h, zG, A, varrho, beam``            the 3 x 144 entries of the Hermite-cubic element's K, Kg
+                                                              (per unit axial force) and M (derivation.elements)
+``fe_shape``            ``s, h``                              the four Hermite cubics at s = x / h
 ======================  ====================================  ====================================
 """
 
@@ -222,6 +225,23 @@ def _member_ends(d: DerivedEquations) -> tuple:
     return (), [*d.member_D, *d.member_F]
 
 
+def _fe_element(d: DerivedEquations) -> tuple:
+    from ftvib.derivation.elements import h
+    from ftvib.derivation.symbols import A, varrho, zG
+
+    return (h, zG, A, varrho), [*d.element_K, *d.element_Kg, *d.element_M]
+
+
+def _fe_shape(d: DerivedEquations) -> tuple:
+    import sympy as sp
+
+    from ftvib.derivation.elements import h
+    from ftvib.derivation.symbols import x
+
+    s = sp.Symbol("s", real=True)
+    return (s, h), [f.subs(x, s * h) for f in d.element_shapes]
+
+
 SPECS: dict[str, KernelSpec] = {
     s.name: s
     for s in (
@@ -369,6 +389,20 @@ SPECS: dict[str, KernelSpec] = {
             "the 72 entries of D (end displacements w, w', v, v', theta, theta') then the 72 of F "
             "(their conjugate end forces) over the state, row-major (boundary terms of the energy)",
             _member_ends,
+        ),
+        # -- the finite-element check: Hermite-cubic elements of the functional --
+        KernelSpec(
+            "fe_element",
+            ("h", "zG", "A", "varrho", "beam"),
+            "the 144 + 144 + 144 entries (row-major) of the element stiffness, geometric "
+            "stiffness per unit axial force and mass of length h (derivation.elements)",
+            _fe_element,
+        ),
+        KernelSpec(
+            "fe_shape",
+            ("s", "h"),
+            "the four Hermite cubics at the local coordinate s = x / h (derivation.elements)",
+            _fe_shape,
         ),
     )
 }

@@ -118,6 +118,12 @@ class DerivedEquations:
         A member in harmonic free vibration (:mod:`~ftvib.derivation.member`): the 12 x 12
         state matrix ``A(omega)`` of ``y' = A y``, and the 6 x 12 end displacements ``D`` and
         conjugate end forces ``F`` (boundary terms of the energy) over the state.
+    element_K, element_Kg, element_M : sympy.ImmutableMatrix
+        The 12 x 12 Hermite-cubic element matrices of the functional with every optional term
+        (:mod:`~ftvib.derivation.elements`): stiffness, geometric stiffness per unit axial
+        force, mass; in the element length ``h``.
+    element_shapes : tuple of sympy.Expr
+        The four Hermite cubics in the element's local ``x``.
     """
 
     U: Expr
@@ -171,6 +177,10 @@ class DerivedEquations:
     member_A: Matrix
     member_D: Matrix
     member_F: Matrix
+    element_K: Matrix
+    element_Kg: Matrix
+    element_M: Matrix
+    element_shapes: Exprs
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of

@@ -9,6 +9,7 @@ derives them and the steps whose objects it uses::
                              -> vertical (7), ratio (5b), modal_equations (18)
     energy -> modal_matrices -> coupled (omega_sigma^2, torsion, torque flexibility)
     duhamel (19), duhamel_forms (19, stable) -> damped -> heavy
+    elements (Hermite-cubic element matrices of the functional, the FE check)
     motion, elimination, charpoly, boundary, modal_equations, duhamel -> audit
 
 :mod:`ftvib.derivation.results` caches every step in its own entry, keyed by the source of
@@ -31,6 +32,7 @@ from ftvib.derivation import (
     compare_printed,
     damped,
     degenerate,
+    elements,
     elimination,
     energy,
     forced,
@@ -69,6 +71,16 @@ def _energy() -> dict[str, object]:
         "U": energy.strain_energy_density(),
         "T": energy.kinetic_energy_density(),
         "W": energy.load_work_density(),
+    }
+
+
+def _elements() -> dict[str, object]:
+    K, Kg, M = elements.element_matrices(elements.EVERY_TERM)
+    return {
+        "element_K": K,
+        "element_Kg": Kg,
+        "element_M": M,
+        "element_shapes": elements.hermite_shapes(),
     }
 
 
@@ -262,6 +274,7 @@ STEPS: tuple[Step, ...] = (
         ("damped",),
     ),
     Step("member", ("member_A", "member_D", "member_F"), _member, ("motion",)),
+    Step("elements", ("element_K", "element_Kg", "element_M", "element_shapes"), _elements),
     *(
         Step(f"reduced_{p}", (f"charpoly_{p}", f"bc_col_{p}"), _reduced(p), ("energy",))
         for p in REDUCED

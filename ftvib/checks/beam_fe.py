@@ -12,7 +12,11 @@ modal expansion (17)-(19) it discretises
 
 (Eq. 16, with ``CS = CM + zM**2 Jz``) with Hermite-cubic beam elements for ``w``, ``v`` and
 ``theta`` (warping included through the ``theta''`` curvature energy, consistent mass; see
-:mod:`ftvib.checks.fe_assembly`) and integrates ``M u'' + K u = f(t)`` in time with Newmark's
+:mod:`ftvib.checks.fe_assembly`).  It is an independent *discretisation* of the same energy
+functional (:mod:`ftvib.derivation.energy`; the element matrices are derived from it by
+SymPy), not of the closed form; with the optional terms in force (``model``: a mass centre off
+S, a constant axial force with Wagner's term, rotary and warping inertia) it discretises the
+extended functional, whose mass matrix then couples ``v`` and ``theta``.  It integrates ``M u'' + K u = f(t)`` in time with Newmark's
 average-acceleration method (``gamma = 1/2``, ``beta = 1/4``; Newmark, *J. Eng. Mech. Div.
 ASCE* 85 (1959) 67-94; Bathe, *Finite Element Procedures*, 1996, Sec. 9.2.4), which is
 unconditionally stable and second-order accurate.  The load is a force ``P`` on ``w`` and a
@@ -32,12 +36,14 @@ damping is exactly modal (every mode of ``K, M`` gets ``zeta = a / (2 omega) + b
 Chopra 2012, Ch. 11), so it checks the damped closed form of :mod:`ftvib.forced.series`.
 
 Not covered: load mass/vehicle dynamics, second-order (``zM theta E Jy w''''``) terms
-of Eq. (2), which the paper's Eqs. (4)-(5) also drop.
+of Eq. (2), which the paper's Eqs. (4)-(5) also drop (the axial force of ``model`` is a
+prescribed constant).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,19 +97,6 @@ class FemResult:
     dt: float
 
 
-def fe_properties(beam: Beam) -> dict[str, float]:
-    """Return the rigidities and inertias as the keywords of ``element_matrices``."""
-    return {
-        "EJy": beam.E * beam.Jy,
-        "EJz": beam.E * beam.Jz,
-        "ECM": beam.E * beam.CM,
-        "GJd": beam.G * beam.Jd,
-        "zM": beam.zM,
-        "m": beam.m,
-        "ThetaM": beam.ThetaM,
-    }
-
-
 def _check_int(value: object, field: str, minimum: int) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
         raise InputError(field, f"must be an integer >= {minimum}")
@@ -120,7 +113,7 @@ def _check_positions(x: object, span: float, field: str) -> np.ndarray:
 
 
 def fem_matrices(
-    beam: Beam, n_elements: int
+    beam: Beam, n_elements: int, model: Mapping[str, float] | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Stiffness and mass matrices of the fork-supported beam, constrained dofs removed.
 
@@ -130,6 +123,9 @@ def fem_matrices(
         The beam (SI units).
     n_elements : int
         Number of equal Hermite-cubic elements (``>= 2``).
+    model : mapping, optional
+        The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
+        model.
 
     Returns
     -------
@@ -145,7 +141,7 @@ def fem_matrices(
         ``v``, ``theta``).
     """
     n = _check_int(n_elements, "n_elements", 2)
-    K, M = assemble(beam.span, n, **fe_properties(beam))
+    K, M = assemble(beam.span, n, beam, model)
     fixed = constrained_dofs(n)
     free = np.setdiff1d(np.arange(K.shape[0]), fixed)
     dof_index = -np.ones(K.shape[0], dtype=int)
@@ -166,6 +162,7 @@ def fem_static(
     x_out: float,
     *,
     n_elements: int = 40,
+    model: Mapping[str, float] | None = None,
 ) -> dict[str, float]:
     """Return the static solution ``K u = f`` for a force ``P`` and torque ``e P`` at ``x_load``.
 
@@ -179,13 +176,16 @@ def fem_static(
         Load and output positions in m, in ``[0, span]``.
     n_elements : int, optional
         Number of elements.
+    model : mapping, optional
+        The optional terms in force; with an axial force the solution is the second-order
+        static deflection.
 
     Returns
     -------
     dict
         ``{"w": ..., "v": ..., "theta": ...}`` at ``x_out`` (m, m, rad).
     """
-    K, _, free, _ = fem_matrices(beam, n_elements)
+    K, _, free, _ = fem_matrices(beam, n_elements, model)
     xl = _check_positions(x_load, beam.span, "x_load")
     xo = _check_positions(x_out, beam.span, "x_out")
     if xl.size != 1 or xo.size != 1:
@@ -276,6 +276,7 @@ def fem_response(
     steps_per_pass: int = 2000,
     t_after_exit: float = 0.0,
     rayleigh: tuple[float, float] | None = None,
+    model: Mapping[str, float] | None = None,
 ) -> FemResult:
     """Finite-element/Newmark response to a moving eccentric force (Eq. 16).
 
@@ -297,6 +298,9 @@ def fem_response(
     rayleigh : (float, float), optional
         Rayleigh coefficients ``(a, b)`` (1/s, s) of ``C = a M + b K``
         (:attr:`ftvib.forced.damping.Damping.coefficients`); default undamped.
+    model : mapping, optional
+        The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
+        model.
 
     Returns
     -------
@@ -314,7 +318,7 @@ def fem_response(
     scalar_out = x_out is None or np.ndim(x_out) == 0
     xo = _check_positions(0.5 * span if x_out is None else x_out, span, "x_out")
 
-    K, M, free, dof_index = fem_matrices(beam, n)
+    K, M, free, dof_index = fem_matrices(beam, n, model)
     h = span / n
     dt = span / (load.speed * steps)
     n_extra = math.ceil(t_after_exit / dt - 1e-9) if t_after_exit > 0.0 else 0
@@ -373,6 +377,7 @@ def fem_extremes(
     steps_per_pass: int,
     *,
     x_out: float | None = None,
+    model: Mapping[str, float] | None = None,
 ) -> dict[str, float]:
     """Extremes of the midspan (or ``x_out``) response while the load is on the span.
 
@@ -387,6 +392,8 @@ def fem_extremes(
         Mesh and time-step resolution.
     x_out : float, optional
         Output position; default midspan.
+    model : mapping, optional
+        The optional terms in force.
 
     Returns
     -------
@@ -396,7 +403,12 @@ def fem_extremes(
     if x_out is not None and np.ndim(x_out) != 0:
         raise InputError("x_out", "fem_extremes takes one output position")
     res = fem_response(
-        beam, load, x_out=x_out, n_elements=n_elements, steps_per_pass=steps_per_pass
+        beam,
+        load,
+        x_out=x_out,
+        n_elements=n_elements,
+        steps_per_pass=steps_per_pass,
+        model=model,
     )
     return {
         "max_w": float(np.max(res.w)),

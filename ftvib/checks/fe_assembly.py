@@ -1,27 +1,31 @@
-r"""Hermite-cubic finite elements of the thin-walled beam: shape functions and assembly.
+r"""Hermite-cubic finite elements of the thin-walled beam: element matrices and assembly.
 
-The finite-element check of the paper's moving-load response (:mod:`ftvib.checks.beam_fe`) discretises
-the energy functionals whose Euler-Lagrange equations are the paper's Eqs. (5a-c) and (16):
+The finite-element check (:mod:`ftvib.checks.beam_fe`, :mod:`ftvib.checks.fe_frequencies`) is
+an independent *discretisation* of the energy functional of :mod:`ftvib.derivation.energy`
+-- the functional whose Euler-Lagrange equations are the paper's Eqs. (5a-c) and (16) --,
+not of their closed-form solution:
 
 .. math::
 
     U = \tfrac12 \int_0^\ell \big[E J_y w''^2 + E J_z (v'' + z_M \vartheta'')^2
         + E C_M \vartheta''^2 + G J_d \vartheta'^2\big]\,dx, \qquad
     T = \tfrac12 \int_0^\ell \big[m \dot w^2 + m \dot v^2
-        + \Theta_M \dot\vartheta^2\big]\,dx .
+        + \Theta_M \dot\vartheta^2\big]\,dx,
 
-Varying ``U`` gives ``E Jy w''''``, ``E Jz (v'''' + zM theta'''')`` and
-``E CS theta'''' + E Jz zM v'''' - G Jd theta''`` with ``CS = CM + zM**2 Jz``, i.e. the
-left-hand sides of Eqs. (5a-c).  Each of ``w``, ``v``, ``theta`` is interpolated with the
-same Hermite cubics (value and slope at each node), so an element has 12 dofs and the matrices
-below are the standard ones of Euler-Bernoulli beam elements (Przemieniecki, *Theory of Matrix
-Structural Analysis*, 1968, Ch. 5 and 11; Cook et al., *Concepts and Applications of Finite
-Element Analysis*, 4th ed., 2002, Sec. 2.6, 11.3 and 18.4):
+with the optional terms of :mod:`ftvib.derivation.terms` in force (a mass centre off S, a
+constant axial force with Wagner's term, rotary and warping inertia).  Each of ``w``, ``v``,
+``theta`` is interpolated with the same Hermite cubics (value and slope at each node), so an
+element has 12 dofs; its stiffness, geometric stiffness and mass matrices are the Hessians of
+the element's share of ``U`` and ``T`` in the nodal dofs, derived by SymPy
+(:mod:`ftvib.derivation.elements`) and evaluated by the generated kernel ``fe_element``.  For
+the paper's functional they are the standard matrices of Euler-Bernoulli beam elements
+(Przemieniecki, *Theory of Matrix Structural Analysis*, 1968, Ch. 5 and 11; Cook et al.,
+*Concepts and Applications of Finite Element Analysis*, 4th ed., 2002, Sec. 2.6, 11.3 and 18.4).
 
-* bending stiffness ``int N''^T N'' dx``  (:func:`bending_stiffness`),
-* consistent mass ``int N^T N dx``  (:func:`consistent_mass`),
-* "geometric" matrix ``int N'^T N' dx`` of the Saint-Venant term ``G Jd theta'^2``
-  (:func:`slope_matrix`).
+The terms in force are given as a mapping of the ``[model]`` keys to SI values
+(:data:`MODEL_KEYS`): ``mass_centre`` (m), ``axial_force`` (N, tension positive), ``area``
+(m^2, needed by the axial force's Wagner term) and ``density`` (kg/m^3, rotary and warping
+inertia); a key left out is a term not in force.
 
 Dof ordering
 ------------
@@ -40,9 +44,13 @@ Nothing here uses a modal or sine-series solution.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
+
+from ftvib.codegen import kernel
+from ftvib.free.sine_modes import beam_args
+from ftvib.model.beam import Beam
 
 #: The six dof components of a node, in their order inside the node's block of dofs.
 COMPONENTS: tuple[str, ...] = ("w", "dw", "v", "dv", "theta", "dtheta")
@@ -53,9 +61,12 @@ FIELD_OFFSET: dict[str, int] = {"w": 0, "v": 2, "theta": 4}
 #: Dofs per node.
 DOFS_PER_NODE = 6
 
+#: The ``[model]`` keys of the optional terms (module docstring), in SI.
+MODEL_KEYS: tuple[str, ...] = ("mass_centre", "axial_force", "area", "density")
+
 
 def hermite_shape(xi: np.ndarray | float, h: float) -> np.ndarray:
-    """Hermite cubic shape functions at local coordinates ``xi = (x - x_i) / h``.
+    """Hermite cubic shape functions at local coordinates ``xi = (x - x_i) / h`` (kernel ``fe_shape``).
 
     Parameters
     ----------
@@ -68,54 +79,12 @@ def hermite_shape(xi: np.ndarray | float, h: float) -> np.ndarray:
     -------
     numpy.ndarray
         Shape ``xi.shape + (4,)``: ``N1`` (value at node i), ``N2`` (slope at node i),
-        ``N3`` (value at node i+1), ``N4`` (slope at node i+1).
+        ``N3`` (value at node i+1), ``N4`` (slope at node i+1)
+        (:func:`ftvib.derivation.elements.hermite_shapes`).
     """
     s = np.asarray(xi, dtype=float)
-    s2 = s * s
-    s3 = s2 * s
-    return np.stack(
-        [1.0 - 3.0 * s2 + 2.0 * s3, h * (s - 2.0 * s2 + s3), 3.0 * s2 - 2.0 * s3, h * (s3 - s2)],
-        axis=-1,
-    )
-
-
-def bending_stiffness(h: float) -> np.ndarray:
-    """``int_0^h N''^T N'' dx`` for Hermite cubics (multiply by ``E J`` for bending)."""
-    return (
-        np.array(
-            [
-                [12.0, 6.0 * h, -12.0, 6.0 * h],
-                [6.0 * h, 4.0 * h * h, -6.0 * h, 2.0 * h * h],
-                [-12.0, -6.0 * h, 12.0, -6.0 * h],
-                [6.0 * h, 2.0 * h * h, -6.0 * h, 4.0 * h * h],
-            ]
-        )
-        / h**3
-    )
-
-
-def consistent_mass(h: float) -> np.ndarray:
-    """``int_0^h N^T N dx`` for Hermite cubics (multiply by ``m`` or ``ThetaM``)."""
-    return (h / 420.0) * np.array(
-        [
-            [156.0, 22.0 * h, 54.0, -13.0 * h],
-            [22.0 * h, 4.0 * h * h, 13.0 * h, -3.0 * h * h],
-            [54.0, 13.0 * h, 156.0, -22.0 * h],
-            [-13.0 * h, -3.0 * h * h, -22.0 * h, 4.0 * h * h],
-        ]
-    )
-
-
-def slope_matrix(h: float) -> np.ndarray:
-    """``int_0^h N'^T N' dx`` for Hermite cubics (multiply by ``G Jd`` for Saint-Venant torsion)."""
-    return np.array(
-        [
-            [36.0, 3.0 * h, -36.0, 3.0 * h],
-            [3.0 * h, 4.0 * h * h, -3.0 * h, -h * h],
-            [-36.0, -3.0 * h, 36.0, -3.0 * h],
-            [3.0 * h, -h * h, -3.0 * h, 4.0 * h * h],
-        ]
-    ) / (30.0 * h)
+    shapes = kernel("fe_shape")(s, h)
+    return np.stack([np.broadcast_to(np.asarray(f, dtype=float), s.shape) for f in shapes], axis=-1)
 
 
 def element_dofs(element: int, field: str) -> np.ndarray:
@@ -127,39 +96,42 @@ def element_dofs(element: int, field: str) -> np.ndarray:
 
 
 def element_matrices(
-    h: float, *, EJy: float, EJz: float, ECM: float, GJd: float, zM: float, m: float, ThetaM: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Element stiffness and mass matrices (12 x 12) in the local order of :data:`COMPONENTS`.
+    h: float, beam: Beam, model: Mapping[str, float] | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Element stiffness, geometric stiffness and mass matrices (12 x 12), local order of :data:`COMPONENTS`.
 
-    The local order is node i (w, w', v, v', theta, theta') then node i+1.  The stiffness is
-    the Hessian of the element's share of ``U`` (module docstring), the mass that of ``T``.
+    The local order is node i (w, w', v, v', theta, theta') then node i+1 (kernel
+    ``fe_element``, derived in :mod:`ftvib.derivation.elements`).
+
+    Parameters
+    ----------
+    h : float
+        Element length.
+    beam : Beam
+        The beam (its span is not used).
+    model : mapping, optional
+        The optional terms in force (module docstring); default none, the paper's model.
 
     Returns
     -------
-    (Ke, Me) : tuple of numpy.ndarray
+    (Ke, Kge, Me) : tuple of numpy.ndarray
+        ``Ke`` the Hessian of the element's ``U`` without the axial force, ``Kge`` its part
+        per unit axial force (the stiffness with the axial force ``N`` is ``Ke + N Kge``),
+        ``Me`` the Hessian of ``T`` in the dof rates.
     """
-    kb = bending_stiffness(h)
-    kg = slope_matrix(h)
-    mm = consistent_mass(h)
-    loc = {f: np.array([c, c + 1, c + 6, c + 7]) for f, c in FIELD_OFFSET.items()}
-    Ke = np.zeros((12, 12))
-    Me = np.zeros((12, 12))
-
-    def add(A: np.ndarray, a: str, b: str, block: np.ndarray) -> None:
-        A[np.ix_(loc[a], loc[b])] += block
-
-    add(Ke, "w", "w", EJy * kb)
-    add(Ke, "v", "v", EJz * kb)
-    add(Ke, "v", "theta", EJz * zM * kb)
-    add(Ke, "theta", "v", EJz * zM * kb)
-    add(Ke, "theta", "theta", (ECM + EJz * zM * zM) * kb + GJd * kg)
-    add(Me, "w", "w", m * mm)
-    add(Me, "v", "v", m * mm)
-    add(Me, "theta", "theta", ThetaM * mm)
-    return Ke, Me
+    terms = dict(model or {})
+    unknown = sorted(set(terms) - set(MODEL_KEYS))
+    if unknown:
+        raise KeyError(unknown[0])
+    args = (terms.get("mass_centre", 0.0), terms.get("area", 1.0), terms.get("density", 0.0))
+    out = np.asarray(kernel("fe_element")(h, *args, beam_args(beam)), dtype=float)
+    Ke, Kge, Me = out.reshape(3, 12, 12)
+    return Ke, Kge, Me
 
 
-def assemble(span: float, n_elements: int, **properties: float) -> tuple[np.ndarray, np.ndarray]:
+def assemble(
+    span: float, n_elements: int, beam: Beam, model: Mapping[str, float] | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Assemble the full (unconstrained) stiffness and mass matrices of a uniform mesh.
 
     Parameters
@@ -168,43 +140,60 @@ def assemble(span: float, n_elements: int, **properties: float) -> tuple[np.ndar
         Beam length.
     n_elements : int
         Number of equal elements.
-    **properties : float
-        ``EJy, EJz, ECM, GJd, zM, m, ThetaM`` passed to :func:`element_matrices`.
+    beam, model
+        As in :func:`element_matrices`.
 
     Returns
     -------
     (K, M) : tuple of numpy.ndarray
         Dense ``6 (n_elements + 1)`` square matrices in the global order of the module
-        docstring.
+        docstring; ``K`` includes the axial force's geometric stiffness.
     """
-    return assemble_elements((span / n_elements,) * n_elements, **properties)
+    return assemble_elements((span / n_elements,) * n_elements, beam, model)
 
 
 def assemble_elements(
-    lengths: Sequence[float], **properties: float
+    lengths: Sequence[float],
+    beam: Beam,
+    model: Mapping[str, float] | None = None,
+    *,
+    geometric: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Assemble the full (unconstrained) matrices of a mesh of elements of the given lengths.
 
     Node ``i`` sits at ``sum(lengths[:i])``; the dof order is that of the module docstring.
     Element matrices are computed once per distinct length.
 
+    Parameters
+    ----------
+    lengths : sequence of float
+        The element lengths.
+    beam, model
+        As in :func:`element_matrices`.
+    geometric : bool, optional
+        Return the geometric stiffness per unit axial force ``Kg`` in place of ``M``
+        (buckling: ``K + N Kg`` singular).
+
     Returns
     -------
-    (K, M) : tuple of numpy.ndarray
-        Dense ``6 (len(lengths) + 1)`` square matrices.
+    (K, M) or (K, Kg) : tuple of numpy.ndarray
+        Dense ``6 (len(lengths) + 1)`` square matrices; ``K`` includes the axial force's
+        geometric stiffness ``N Kg`` (none without ``axial_force``).
     """
     n_dof = DOFS_PER_NODE * (len(lengths) + 1)
+    axial = float((model or {}).get("axial_force", 0.0))
     K = np.zeros((n_dof, n_dof))
-    M = np.zeros((n_dof, n_dof))
+    B = np.zeros((n_dof, n_dof))
     blocks: dict[float, tuple[np.ndarray, np.ndarray]] = {}
     for e, h in enumerate(lengths):
         if h not in blocks:
-            blocks[h] = element_matrices(h, **properties)
-        Ke, Me = blocks[h]
+            Ke, Kge, Me = element_matrices(h, beam, model)
+            blocks[h] = (Ke + axial * Kge if axial else Ke, Kge if geometric else Me)
+        Ke, Be = blocks[h]
         sl = slice(DOFS_PER_NODE * e, DOFS_PER_NODE * (e + 2))
         K[sl, sl] += Ke
-        M[sl, sl] += Me
-    return K, M
+        B[sl, sl] += Be
+    return K, B
 
 
 def constrained_dofs(n_elements: int) -> np.ndarray:

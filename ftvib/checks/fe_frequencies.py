@@ -21,12 +21,12 @@ No sine mode, closed form or transfer matrix is used here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
 
-from ftvib.checks.beam_fe import fe_properties
 from ftvib.checks.fe_assembly import COMPONENTS, DOFS_PER_NODE, assemble_elements, support_dofs
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
@@ -71,9 +71,18 @@ def mesh(supports: Supports, n_per_span: int) -> tuple[tuple[float, ...], tuple[
 
 
 def supported_blocks(
-    beam: Beam, supports: Supports, n_per_span: int
+    beam: Beam,
+    supports: Supports,
+    n_per_span: int,
+    model: Mapping[str, float] | None = None,
+    *,
+    geometric: bool = False,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Return the constrained stiffness and mass matrices of each block of :data:`BLOCKS`.
+
+    ``model`` holds the optional terms in force (:mod:`ftvib.checks.fe_assembly`); with
+    ``geometric`` the second matrix of each block is the geometric stiffness per unit axial
+    force instead of the mass (buckling: ``K + N Kg`` singular).
 
     Returns
     -------
@@ -82,7 +91,7 @@ def supported_blocks(
         definite.
     """
     lengths, piers = mesh(supports, n_per_span)
-    K, M = assemble_elements(lengths, **fe_properties(beam))
+    K, M = assemble_elements(lengths, beam, model, geometric=geometric)
     n_nodes = len(lengths) + 1
     fixed = set(support_dofs(n_nodes, FIXED[supports.left], FIXED[supports.right], piers).tolist())
     out = {}
@@ -98,8 +107,34 @@ def supported_blocks(
     return out
 
 
+def _lowest_eigenvalues(K: np.ndarray, M: np.ndarray, count: int) -> np.ndarray:
+    """Return the ``count`` lowest ``omega^2`` of ``K phi = omega^2 M phi``, ascending.
+
+    They are the largest ``mu = 1 / omega^2`` of ``M phi = mu K phi``: ``eigh(K, M)`` would
+    lose about ``log10(omega_max^2 / omega^2)`` digits on the lowest modes (nine at 32
+    elements), the inverse pencil keeps them to rounding.
+
+    Raises
+    ------
+    InputError
+        If ``K`` is not positive definite: an axial compression at or above the mesh's
+        lowest buckling load (the supports of a held beam leave no rigid motion).
+    """
+    size = K.shape[0]
+    try:
+        mu = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[size - count, size - 1])
+    except np.linalg.LinAlgError:
+        raise InputError("axial_force", "is at or above the lowest buckling load") from None
+    return np.asarray(1.0 / mu[::-1], dtype=float)
+
+
 def fem_frequencies(
-    beam: Beam, supports: Supports | None = None, *, n_per_span: int = 16, count: int = 10
+    beam: Beam,
+    supports: Supports | None = None,
+    *,
+    n_per_span: int = 16,
+    count: int = 10,
+    model: Mapping[str, float] | None = None,
 ) -> FemFrequencies:
     """Return the ``count`` lowest vertical and coupled frequencies by finite elements.
 
@@ -113,11 +148,15 @@ def fem_frequencies(
         Equal Hermite-cubic elements in each span (``2 .. 400``).
     count : int, optional
         Frequencies of each block (at most the block's free dofs).
+    model : mapping, optional
+        The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
+        model.
 
     Raises
     ------
     InputError
-        For a bad ``n_per_span`` or ``count``, or spans that do not add up to the span.
+        For a bad ``n_per_span`` or ``count``, spans that do not add up to the span, or an
+        axial compression at or above the mesh's lowest buckling load.
     """
     supports = supports if supports is not None else Supports(spans=(beam.span,))
     if abs(supports.length - beam.span) > 1e-12 * beam.span:
@@ -130,14 +169,13 @@ def fem_frequencies(
         or not 2 <= n_per_span <= MAX_ELEMENTS_PER_SPAN
     ):
         raise InputError("n_per_span", f"must be an integer from 2 to {MAX_ELEMENTS_PER_SPAN}")
-    blocks = supported_blocks(beam, supports, n_per_span)
+    blocks = supported_blocks(beam, supports, n_per_span, model)
     size = min(K.shape[0] for K, _ in blocks.values())
     if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= size:
         raise InputError("count", f"must be an integer from 1 to {size} for this mesh")
     omegas = {}
     for name, (K, M) in blocks.items():
-        lam = scipy.linalg.eigh(K, M, eigvals_only=True, subset_by_index=[0, count - 1])
-        omegas[name] = np.sqrt(np.maximum(lam, 0.0))
+        omegas[name] = np.sqrt(_lowest_eigenvalues(K, M, count))
     return FemFrequencies(
         vertical=omegas["vertical"],
         coupled=omegas["coupled"],

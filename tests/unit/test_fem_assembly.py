@@ -2,7 +2,9 @@
 
 Coverage: shape functions (interpolation of cubics, nodal values), element matrices
 (symmetry, definiteness, rigid-body null space, exact integrals of polynomials), dof ordering
-and constraints, output interpolation, input validation and result shapes.
+and constraints, output interpolation, input validation and result shapes.  The element
+matrices are the derived kernel ``fe_element``; their blocks are read from the paper's element
+(the textbook comparison is ``tests/validation/test_fe_elements.py``).
 """
 
 from __future__ import annotations
@@ -14,17 +16,33 @@ from ftvib import MovingLoad, paper_beam
 from ftvib.checks import fe_assembly
 from ftvib.checks.beam_fe import FemResult, fem_extremes, fem_matrices, fem_response, fem_static
 from ftvib.checks.fe_assembly import (
-    bending_stiffness,
-    consistent_mass,
     constrained_dofs,
     element_matrices,
     hermite_shape,
     interpolation_rows,
-    slope_matrix,
 )
+from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 
 H = 1.7  # an element length that is not 1, so that h-scaling errors show
+#: A beam with unit rigidities and inertias and no shear centre offset: the element's
+#: blocks are then the unit matrices ``int N^T N``, ``int N'^T N'``, ``int N''^T N''``.
+UNIT = Beam(span=10.0, E=1.0, G=1.0, Jy=1.0, Jz=1.0, Jd=1.0, CM=1.0, zM=0.0, m=1.0, ThetaM=1.0)
+
+
+def consistent_mass(h: float) -> np.ndarray:
+    """``int_0^h N^T N dx``: the w block of the mass of :data:`UNIT`."""
+    return element_matrices(h, UNIT)[2][np.ix_([0, 1, 6, 7], [0, 1, 6, 7])]
+
+
+def bending_stiffness(h: float) -> np.ndarray:
+    """``int_0^h N''^T N'' dx``: the w block of the stiffness of :data:`UNIT`."""
+    return element_matrices(h, UNIT)[0][np.ix_([0, 1, 6, 7], [0, 1, 6, 7])]
+
+
+def slope_matrix(h: float) -> np.ndarray:
+    """``int_0^h N'^T N' dx``: the w block of the geometric stiffness of :data:`UNIT`."""
+    return element_matrices(h, UNIT)[1][np.ix_([0, 1, 6, 7], [0, 1, 6, 7])]
 
 
 def test_shape_functions_interpolate_cubics_exactly() -> None:
@@ -70,16 +88,7 @@ def test_bending_null_space_is_rigid_motion() -> None:
 
 def test_element_matrices_symmetric_and_semidefinite() -> None:
     beam = paper_beam()
-    Ke, Me = element_matrices(
-        H,
-        EJy=beam.E * beam.Jy,
-        EJz=beam.E * beam.Jz,
-        ECM=beam.E * beam.CM,
-        GJd=beam.G * beam.Jd,
-        zM=beam.zM,
-        m=beam.m,
-        ThetaM=beam.ThetaM,
-    )
+    Ke, _, Me = element_matrices(H, beam)
     np.testing.assert_array_equal(Ke, Ke.T)
     np.testing.assert_array_equal(Me, Me.T)
     assert np.all(np.linalg.eigvalsh(Me) > 0)
@@ -162,9 +171,10 @@ def test_static_rejects_positions_outside_span() -> None:
 
 def test_uniform_mesh_of_lengths_is_the_uniform_assembly() -> None:
     """:func:`assemble` is :func:`assemble_elements` with equal lengths, bit for bit."""
-    props = dict(EJy=2.0, EJz=3.0, ECM=5.0, GJd=0.7, zM=0.3, m=11.0, ThetaM=13.0)
-    K, M = fe_assembly.assemble(7.0, 5, **props)
-    K2, M2 = fe_assembly.assemble_elements((7.0 / 5,) * 5, **props)
+    beam = Beam(span=7.0, E=2.0, G=1.0, Jy=1.0, Jz=1.5, Jd=0.7, CM=2.5, zM=0.3, m=11.0, ThetaM=13.0)
+    model = {"mass_centre": 0.2, "axial_force": -0.5, "area": 0.9, "density": 0.4}
+    K, M = fe_assembly.assemble(7.0, 5, beam, model)
+    K2, M2 = fe_assembly.assemble_elements((7.0 / 5,) * 5, beam, model)
     assert np.array_equal(K, K2) and np.array_equal(M, M2)
 
 

@@ -17,7 +17,7 @@ import pytest
 import scipy.linalg
 
 from ftvib import paper_beam
-from ftvib.checks.fe_assembly import bending_stiffness
+from ftvib.checks.fe_assembly import element_matrices
 from ftvib.free.sine_modes import beam_args, mp_beam
 from ftvib.free.supports.count import clamped_lower_bound, make_mesh
 from ftvib.free.supports.member import member_model
@@ -27,7 +27,8 @@ from ftvib.model.supports import Supports
 def test_static_bending_stiffness_is_the_hermite_element() -> None:
     beam = paper_beam()
     K = member_model("vertical", beam_args(beam)).stiffness(0.0, 3.0)
-    np.testing.assert_allclose(K, beam.E * beam.Jy * bending_stiffness(3.0), rtol=1e-12)
+    w = np.ix_([0, 1, 6, 7], [0, 1, 6, 7])  # the w block of the Hermite element
+    np.testing.assert_allclose(K, element_matrices(3.0, beam)[0][w], rtol=1e-12)
 
 
 @pytest.mark.parametrize("omega", [0.0, 3.0, 40.0])
