@@ -1,15 +1,16 @@
-"""The tables shared by derivation and solvers: reduced problems and support kinds.
+"""The tables shared by derivation and solvers: reduced problems, support kinds, model terms.
 
 Plain data (no SymPy), so that the determinant route (:mod:`ftvib.free.determinant.problems`)
 reads the same table as the derivation (:mod:`ftvib.derivation.degenerate`, which derives
 each problem and checks the table: the orders add up to that of the lateral-torsional
 system, and a zero ``Jd`` lowers nothing); the support kinds likewise
-(:mod:`ftvib.model.supports` and :mod:`ftvib.derivation.boundary_terms`).
+(:mod:`ftvib.model.supports` and :mod:`ftvib.derivation.boundary_terms`); the names of the
+optional energy terms likewise (:mod:`ftvib.derivation.terms`, :mod:`ftvib.model.terms`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from types import MappingProxyType
 
 #: Reduced problem name -> (parameters set to zero, Beam field names; its unknown).
@@ -70,3 +71,24 @@ SUPPORT_KINDS: Mapping[str, frozenset[str]] = MappingProxyType(
         "fork-warping-fixed": frozenset({"w", "v", "theta", "theta'"}),
     }
 )
+
+
+#: The names of the optional energy terms beyond the paper's model, in the order messages
+#: list them (the keys of :data:`ftvib.derivation.terms.TERMS`, which a test checks).
+TERM_NAMES: tuple[str, ...] = ("mass_centre", "axial_force", "rotary_inertia")
+
+
+def model_tag(terms: Iterable[str]) -> str:
+    """Return the name of a non-empty set of term names: joined by ``+`` in :data:`TERM_NAMES` order.
+
+    It names the model's derivation steps and kernels (``omega_k2@mass_centre+axial_force``).
+
+    Raises
+    ------
+    KeyError
+        For an empty set or an unknown name.
+    """
+    chosen = frozenset(terms)
+    if not chosen or not chosen <= set(TERM_NAMES):
+        raise KeyError(f"not a non-empty set of term names: {sorted(chosen)}")
+    return "+".join(name for name in TERM_NAMES if name in chosen)
