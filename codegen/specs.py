@@ -39,7 +39,7 @@ kernel                  arguments                             returns (paper equ
                                                               of a member, y' = A y (derivation.member)
 ``member_ends``         ``beam``                              the 72 + 72 entries (row-major) of the end displacements D
                                                               and conjugate end forces F over the state (boundary terms)
-``fe_element``          ``h, zG, A, varrho, beam``            the 3 x 144 entries of the Hermite-cubic element's K, Kg
+``fe_element``          ``h, beam_model``                     the 3 x 144 entries of the Hermite-cubic element's K, Kg
                                                               (per unit axial force) and M (derivation.elements)
 ``fe_shape``            ``s, h``                              the four Hermite cubics at s = x / h
 ======================  ====================================  ====================================
@@ -244,9 +244,8 @@ def _member_ends(d: DerivedEquations) -> tuple:
 
 def _fe_element(d: DerivedEquations) -> tuple:
     from ftvib.derivation.elements import h
-    from ftvib.derivation.symbols import A, varrho, zG
 
-    return (h, zG, A, varrho), [*d.element_K, *d.element_Kg, *d.element_M]
+    return (h,), [*d.element_K, *d.element_Kg, *d.element_M]
 
 
 def _fe_shape(d: DerivedEquations) -> tuple:
@@ -410,7 +409,7 @@ SPECS: dict[str, KernelSpec] = {
         # -- the finite-element check: Hermite-cubic elements of the functional --
         KernelSpec(
             "fe_element",
-            ("h", "zG", "A", "varrho", "beam"),
+            ("h", "beam_model"),
             "the 144 + 144 + 144 entries (row-major) of the element stiffness, geometric "
             "stiffness per unit axial force and mass of length h (derivation.elements)",
             _fe_element,

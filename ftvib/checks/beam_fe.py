@@ -43,7 +43,6 @@ prescribed constant).
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -58,6 +57,7 @@ from ftvib.checks.fe_assembly import (
 )
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 
 FIELDS = ("w", "v", "theta")
 
@@ -113,7 +113,7 @@ def _check_positions(x: object, span: float, field: str) -> np.ndarray:
 
 
 def fem_matrices(
-    beam: Beam, n_elements: int, model: Mapping[str, float] | None = None
+    beam: Beam, n_elements: int, model: ModelTerms | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Stiffness and mass matrices of the fork-supported beam, constrained dofs removed.
 
@@ -123,7 +123,7 @@ def fem_matrices(
         The beam (SI units).
     n_elements : int
         Number of equal Hermite-cubic elements (``>= 2``).
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
         model.
 
@@ -162,7 +162,7 @@ def fem_static(
     x_out: float,
     *,
     n_elements: int = 40,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
 ) -> dict[str, float]:
     """Return the static solution ``K u = f`` for a force ``P`` and torque ``e P`` at ``x_load``.
 
@@ -176,7 +176,7 @@ def fem_static(
         Load and output positions in m, in ``[0, span]``.
     n_elements : int, optional
         Number of elements.
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force; with an axial force the solution is the second-order
         static deflection.
 
@@ -276,7 +276,7 @@ def fem_response(
     steps_per_pass: int = 2000,
     t_after_exit: float = 0.0,
     rayleigh: tuple[float, float] | None = None,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
 ) -> FemResult:
     """Finite-element/Newmark response to a moving eccentric force (Eq. 16).
 
@@ -298,7 +298,7 @@ def fem_response(
     rayleigh : (float, float), optional
         Rayleigh coefficients ``(a, b)`` (1/s, s) of ``C = a M + b K``
         (:attr:`ftvib.forced.damping.Damping.coefficients`); default undamped.
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
         model.
 
@@ -377,7 +377,7 @@ def fem_extremes(
     steps_per_pass: int,
     *,
     x_out: float | None = None,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
 ) -> dict[str, float]:
     """Extremes of the midspan (or ``x_out``) response while the load is on the span.
 
@@ -392,7 +392,7 @@ def fem_extremes(
         Mesh and time-step resolution.
     x_out : float, optional
         Output position; default midspan.
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force.
 
     Returns

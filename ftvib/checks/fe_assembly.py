@@ -22,10 +22,8 @@ the paper's functional they are the standard matrices of Euler-Bernoulli beam el
 (Przemieniecki, *Theory of Matrix Structural Analysis*, 1968, Ch. 5 and 11; Cook et al.,
 *Concepts and Applications of Finite Element Analysis*, 4th ed., 2002, Sec. 2.6, 11.3 and 18.4).
 
-The terms in force are given as a mapping of the ``[model]`` keys to SI values
-(:data:`MODEL_KEYS`): ``mass_centre`` (m), ``axial_force`` (N, tension positive), ``area``
-(m^2, needed by the axial force's Wagner term) and ``density`` (kg/m^3, rotary and warping
-inertia); a key left out is a term not in force.
+The terms in force are a :class:`~ftvib.model.terms.ModelTerms` (the ``[model]`` table:
+``mass_centre``, ``axial_force`` with ``area``, ``density``); ``None`` is the paper's model.
 
 Dof ordering
 ------------
@@ -44,13 +42,14 @@ Nothing here uses a modal or sine-series solution.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
 from ftvib.codegen import kernel
-from ftvib.free.sine_modes import beam_args
+from ftvib.free.model_modes import model_args
 from ftvib.model.beam import Beam
+from ftvib.model.terms import ModelTerms
 
 #: The six dof components of a node, in their order inside the node's block of dofs.
 COMPONENTS: tuple[str, ...] = ("w", "dw", "v", "dv", "theta", "dtheta")
@@ -60,9 +59,6 @@ FIELD_OFFSET: dict[str, int] = {"w": 0, "v": 2, "theta": 4}
 
 #: Dofs per node.
 DOFS_PER_NODE = 6
-
-#: The ``[model]`` keys of the optional terms (module docstring), in SI.
-MODEL_KEYS: tuple[str, ...] = ("mass_centre", "axial_force", "area", "density")
 
 
 def hermite_shape(xi: np.ndarray | float, h: float) -> np.ndarray:
@@ -96,7 +92,7 @@ def element_dofs(element: int, field: str) -> np.ndarray:
 
 
 def element_matrices(
-    h: float, beam: Beam, model: Mapping[str, float] | None = None
+    h: float, beam: Beam, model: ModelTerms | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Element stiffness, geometric stiffness and mass matrices (12 x 12), local order of :data:`COMPONENTS`.
 
@@ -109,7 +105,7 @@ def element_matrices(
         Element length.
     beam : Beam
         The beam (its span is not used).
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force (module docstring); default none, the paper's model.
 
     Returns
@@ -119,18 +115,14 @@ def element_matrices(
         per unit axial force (the stiffness with the axial force ``N`` is ``Ke + N Kge``),
         ``Me`` the Hessian of ``T`` in the dof rates.
     """
-    terms = dict(model or {})
-    unknown = sorted(set(terms) - set(MODEL_KEYS))
-    if unknown:
-        raise KeyError(unknown[0])
-    args = (terms.get("mass_centre", 0.0), terms.get("area", 1.0), terms.get("density", 0.0))
-    out = np.asarray(kernel("fe_element")(h, *args, beam_args(beam)), dtype=float)
+    packed = model_args(beam, model if model is not None else ModelTerms())
+    out = np.asarray(kernel("fe_element")(h, packed), dtype=float)
     Ke, Kge, Me = out.reshape(3, 12, 12)
     return Ke, Kge, Me
 
 
 def assemble(
-    span: float, n_elements: int, beam: Beam, model: Mapping[str, float] | None = None
+    span: float, n_elements: int, beam: Beam, model: ModelTerms | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """Assemble the full (unconstrained) stiffness and mass matrices of a uniform mesh.
 
@@ -155,7 +147,7 @@ def assemble(
 def assemble_elements(
     lengths: Sequence[float],
     beam: Beam,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
     *,
     geometric: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -181,7 +173,7 @@ def assemble_elements(
         geometric stiffness ``N Kg`` (none without ``axial_force``).
     """
     n_dof = DOFS_PER_NODE * (len(lengths) + 1)
-    axial = float((model or {}).get("axial_force", 0.0))
+    axial = (model.axial_force if model is not None else None) or 0.0
     K = np.zeros((n_dof, n_dof))
     B = np.zeros((n_dof, n_dof))
     blocks: dict[float, tuple[np.ndarray, np.ndarray]] = {}

@@ -21,7 +21,6 @@ No sine mode, closed form or transfer matrix is used here.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +30,7 @@ from ftvib.checks.fe_assembly import COMPONENTS, DOFS_PER_NODE, assemble_element
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
 from ftvib.model.supports import FIXED, Supports
+from ftvib.model.terms import ModelTerms
 
 #: The components of each independent block of the eigenproblem.
 BLOCKS: dict[str, tuple[str, ...]] = {
@@ -74,7 +74,7 @@ def supported_blocks(
     beam: Beam,
     supports: Supports,
     n_per_span: int,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
     *,
     geometric: bool = False,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -124,7 +124,9 @@ def _lowest_eigenvalues(K: np.ndarray, M: np.ndarray, count: int) -> np.ndarray:
     try:
         mu = scipy.linalg.eigh(M, K, eigvals_only=True, subset_by_index=[size - count, size - 1])
     except np.linalg.LinAlgError:
-        raise InputError("axial_force", "is at or above the lowest buckling load") from None
+        raise InputError(
+            "model.axial_force", "is at or above the lowest buckling load of the mesh"
+        ) from None
     return np.asarray(1.0 / mu[::-1], dtype=float)
 
 
@@ -134,7 +136,7 @@ def fem_frequencies(
     *,
     n_per_span: int = 16,
     count: int = 10,
-    model: Mapping[str, float] | None = None,
+    model: ModelTerms | None = None,
 ) -> FemFrequencies:
     """Return the ``count`` lowest vertical and coupled frequencies by finite elements.
 
@@ -148,7 +150,7 @@ def fem_frequencies(
         Equal Hermite-cubic elements in each span (``2 .. 400``).
     count : int, optional
         Frequencies of each block (at most the block's free dofs).
-    model : mapping, optional
+    model : ModelTerms, optional
         The optional terms in force (:mod:`ftvib.checks.fe_assembly`); default the paper's
         model.
 

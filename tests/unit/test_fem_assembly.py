@@ -23,6 +23,7 @@ from ftvib.checks.fe_assembly import (
 )
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 
 H = 1.7  # an element length that is not 1, so that h-scaling errors show
 #: A beam with unit rigidities and inertias and no shear centre offset: the element's
@@ -172,7 +173,7 @@ def test_static_rejects_positions_outside_span() -> None:
 def test_uniform_mesh_of_lengths_is_the_uniform_assembly() -> None:
     """:func:`assemble` is :func:`assemble_elements` with equal lengths, bit for bit."""
     beam = Beam(span=7.0, E=2.0, G=1.0, Jy=1.0, Jz=1.5, Jd=0.7, CM=2.5, zM=0.3, m=11.0, ThetaM=13.0)
-    model = {"mass_centre": 0.2, "axial_force": -0.5, "area": 0.9, "density": 0.4}
+    model = ModelTerms(mass_centre=0.2, axial_force=-0.5, area=0.9, density=0.4)
     K, M = fe_assembly.assemble(7.0, 5, beam, model)
     K2, M2 = fe_assembly.assemble_elements((7.0 / 5,) * 5, beam, model)
     assert np.array_equal(K, K2) and np.array_equal(M, M2)

@@ -50,6 +50,7 @@ from ftvib.checks.fe_frequencies import fem_frequencies, supported_blocks
 from ftvib.derivation import elements
 from ftvib.derivation.symbols import CM, A, E, G, Jd, Jy, Jz, N, ThetaM, m, varrho, zG, zM
 from ftvib.model.supports import Supports
+from ftvib.model.terms import ModelTerms
 
 MESHES = (4, 8, 16, 32)
 AREA = 0.62  # m^2, the issue's example area of the paper's bridge (polar radius about M)
@@ -140,7 +141,7 @@ def fitted_order(errors: list[float]) -> float:
     return float(np.polyfit(np.log(h), np.log(np.abs(errors)), 1)[0])
 
 
-def lowest_buckling(block: str, n_per_span: int, model: dict[str, float]) -> float:
+def lowest_buckling(block: str, n_per_span: int, model: ModelTerms) -> float:
     """Lowest compressive ``P = -N`` with ``K + N Kg`` singular on the paper's span."""
     beam = paper_beam()
     blocks = supported_blocks(beam, Supports(spans=(beam.span,)), n_per_span, model, geometric=True)
@@ -152,7 +153,7 @@ def lowest_buckling(block: str, n_per_span: int, model: dict[str, float]) -> flo
 def test_euler_buckling_load_converges_at_order_four() -> None:
     beam = paper_beam()
     euler = math.pi**2 * beam.E * beam.Jy / beam.span**2
-    errors = [lowest_buckling("vertical", n, {"area": AREA}) / euler - 1.0 for n in MESHES]
+    errors = [lowest_buckling("vertical", n, ModelTerms(area=AREA)) / euler - 1.0 for n in MESHES]
     assert all(e > 0 for e in errors)  # from above, as a Rayleigh-Ritz method
     assert abs(errors[-1]) < (1.0 / MESHES[-1]) ** 4  # the h^4 error, constant below 1
     assert fitted_order(errors) == pytest.approx(4.0, abs=0.2)
@@ -166,7 +167,9 @@ def test_flexural_torsional_buckling_load_converges_at_order_four() -> None:
     # (Pz - P)(Pt - P) - P^2 zM^2 / r0^2 = a P^2 + b P + c, smaller root, stably
     a, b, c = 1.0 - beam.zM**2 / r02, -(Pz + Pt), Pz * Pt
     classical = 2.0 * c / (-b + math.sqrt(b * b - 4.0 * a * c))
-    errors = [lowest_buckling("coupled", n, {"area": AREA}) / classical - 1.0 for n in MESHES]
+    errors = [
+        lowest_buckling("coupled", n, ModelTerms(area=AREA)) / classical - 1.0 for n in MESHES
+    ]
     assert all(e > 0 for e in errors)
     assert abs(errors[-1]) < (1.0 / MESHES[-1]) ** 4
     assert fitted_order(errors) == pytest.approx(4.0, abs=0.3)
@@ -181,7 +184,7 @@ def test_rayleigh_beam_frequency_converges_at_order_four() -> None:
     plain = math.sqrt(beam.E * beam.Jy * k**4 / beam.m)
     errors = []
     for n in MESHES:
-        omega = fem_frequencies(beam, n_per_span=n, count=1, model={"density": density})
+        omega = fem_frequencies(beam, n_per_span=n, count=1, model=ModelTerms(density=density))
         errors.append(float(omega.vertical[0]) / exact - 1.0)
     assert exact < plain  # rotary inertia lowers the frequency
     assert abs(errors[-1]) < (1.0 / MESHES[-1]) ** 4
@@ -196,7 +199,9 @@ def test_mass_centre_at_the_shear_centre_decouples_lateral_bending() -> None:
     lateral = [
         (j * math.pi / beam.span) ** 2 * math.sqrt(beam.E * beam.Jz / beam.m) for j in (1, 2)
     ]
-    got = fem_frequencies(beam, n_per_span=32, count=6, model={"mass_centre": beam.zM}).coupled
+    got = fem_frequencies(
+        beam, n_per_span=32, count=6, model=ModelTerms(mass_centre=beam.zM)
+    ).coupled
     for j, omega in enumerate(lateral, start=1):
         # the FE error of mode j: order (h k)^4, below (j / 32)^4 at 32 elements
         assert np.min(np.abs(got / omega - 1.0)) < (j / 32) ** 4
@@ -207,7 +212,7 @@ def test_mass_centre_at_the_shear_centre_decouples_lateral_bending() -> None:
 @pytest.mark.parametrize("axial", [-2.0e7, 2.0e7])
 def test_compression_lowers_tension_raises_every_frequency(axial: float) -> None:
     beam = paper_beam()
-    model = {"axial_force": axial, "area": AREA}
+    model = ModelTerms(axial_force=axial, area=AREA)
     paper = fem_frequencies(beam, n_per_span=8, count=4)
     loaded = fem_frequencies(beam, n_per_span=8, count=4, model=model)
     for name in ("vertical", "coupled"):
