@@ -57,6 +57,8 @@ kernel                  arguments                             returns
 ``omega2_coupled@<tag>`` ``n, beam_model``                    (lower, upper) roots of det(K_n - omega^2 M_n)
 ``modal_KM@<tag>``      ``n, beam_model``                     K11, K12, K22, M11, M12, M22 of mode n
 ``charpoly@<tag>``      ``omega, beam_model``                 Eq. (10) with the terms, in s = rho^2
+``amp_vertical@<tag>``  ``n, omega, P, beam_model``           P / (omega M_w), Eq. (19a) with the terms
+``amp_coupled@<tag>``   ``n, omega, r, P, e, beam_model``     e P / (omega phi^T M_n phi), phi = (r, 1), Eq. (19b)
 ``bc_column@<tag>``     ``rho, omega, beam_model``            the fork column of root rho (8 + 8 entries) and
                                                               (thetabar, vbar) of its solution
 ======================  ====================================  ====================================
@@ -446,6 +448,12 @@ def _model_build(base: str, terms: frozenset[str]) -> Callable[[Any], tuple]:
             ]
         if base == "charpoly":
             return (omega,), list(d.charpoly)
+        if base in ("amp_vertical", "amp_coupled"):
+            from ftvib.derivation.forced import r
+            from ftvib.derivation.symbols import P, e
+
+            scalars = (n, omega, P) if base == "amp_vertical" else (n, omega, r, P, e)
+            return scalars, [_k_of_n(getattr(d, base))]
         return (rho, omega), list(d.bc_col)
 
     return build
@@ -460,6 +468,11 @@ MODEL_KERNELS: dict[str, tuple[tuple[str, ...], str]] = {
     ),
     "modal_KM": (("n",), "K11, K12, K22, M11, M12, M22 of mode n with the optional terms"),
     "charpoly": (("omega",), "Eq. (10) with the optional terms: coefficients in s = rho^2"),
+    "amp_vertical": (("n", "omega", "P"), "P / (omega M_w), Eq. (19a) with the optional terms"),
+    "amp_coupled": (
+        ("n", "omega", "r", "P", "e"),
+        "e P / (omega phi^T M_n phi), phi = (r, 1), Eq. (19b) with the optional terms",
+    ),
     "bc_column": (
         ("rho", "omega"),
         "fork column of root rho with the optional terms: 8 entries in the basis exp(rho x), "

@@ -518,6 +518,9 @@ class ModelEquations:
     bc_col : sympy.ImmutableMatrix
         The fork boundary column of one root (bases ``exp(rho x)``, ``exp(rho (x - l))``)
         and ``(thetabar, vbar)`` of its solution.
+    amp_vertical, amp_coupled : sympy.Expr
+        Eqs. (19a-b) with the terms: the factors of ``I`` of the vertical and of a coupled
+        mode ``(r, 1)`` (:func:`~ftvib.derivation.amplitudes.model_amplitudes`), in ``k``.
     """
 
     terms: frozenset[str]
@@ -529,6 +532,8 @@ class ModelEquations:
     omega2_upper: Expr
     charpoly: Exprs
     bc_col: Matrix
+    amp_vertical: Expr
+    amp_coupled: Expr
 
 
 class _LazyModel(ModelEquations):

@@ -15,7 +15,8 @@ derives them and the steps whose objects it uses::
 The optional energy terms (:mod:`~ftvib.derivation.terms`) make a family of steps derived
 on demand, not by ``ftvib derive``: for each set of term names (:func:`model_tag`)
 ``model_motion@<tag>`` (Eq. 5 with the terms) -> ``model_modal@<tag>`` (Eq. 7, the
-modal matrices and their two roots per ``n``) and ``model_charpoly@<tag>`` (Eq. 11 and the
+modal matrices and their two roots per ``n``) -> ``model_forced@<tag>`` (the modal
+amplitudes of Eqs. 19a-b) and ``model_charpoly@<tag>`` (Eq. 11 and the
 fork boundary column of its determinant), in :data:`MODEL_STEPS`; their outputs are named
 ``<object>@<tag>``.
 
@@ -35,6 +36,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ftvib.derivation import (
+    amplitudes,
     boundary,
     cases,
     compare_printed,
@@ -334,6 +336,17 @@ def _model_modal(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
     return build
 
 
+def _model_forced(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        vertical, coupled = amplitudes.model_amplitudes(terms)
+        return {f"amp_vertical@{tag}": vertical, f"amp_coupled@{tag}": coupled}
+
+    build.__qualname__ = f"_model_forced_{tag}"
+    return build
+
+
 def _model_charpoly(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
     tag = model_tag(terms)
 
@@ -367,6 +380,12 @@ MODEL_STEPS: tuple[Step, ...] = tuple(
             tuple(f"{o}@{tag}" for o in ("omega_k2", "K_n", "M_n", "omega2_lower", "omega2_upper")),
             _model_modal(terms),
             (f"model_motion@{tag}",),
+        ),
+        Step(
+            f"model_forced@{tag}",
+            (f"amp_vertical@{tag}", f"amp_coupled@{tag}"),
+            _model_forced(terms),
+            (f"model_modal@{tag}",),
         ),
         Step(
             f"model_charpoly@{tag}",

@@ -189,16 +189,20 @@ class Passage:
 
 
 def passage(
-    args: argparse.Namespace, config: Config | None = None, at_field: str = "--at"
+    args: argparse.Namespace,
+    config: Config | None = None,
+    at_field: str = "--at",
+    any_model: bool = False,
 ) -> Passage:
     """Parse the options of a closed-form history into a :class:`Passage`.
 
-    In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given),
-    ``--damping`` and the section ``--at`` (named ``at_field``).
+    In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given;
+    ``any_model``: the command uses the terms of ``[model]``), ``--damping`` and the section
+    ``--at`` (named ``at_field``).
     """
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    config = config if config is not None else load_from_args(args)
+    config = config if config is not None else load_from_args(args, any_model=any_model)
     damping = chosen_damping(args.damping, config.damping)
     return Passage(config, N, t_after, damping, section(args.at, config.beam, at_field))
 

@@ -70,11 +70,12 @@ def compute(args: argparse.Namespace, config: Config | None = None) -> Response:
 
     P, e = load_and_eccentricity(args)
     c = speed(args.speed)
-    opts = passage(args, config)
+    opts = passage(args, config, any_model=True)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=opts.t_after)
     cost.check_histories(beam, [c], opts.modes, opts.t_after)
-    return moving_load_response(beam, MovingLoad(P=P, e=e, speed=c), **opts.keywords())
+    load = MovingLoad(P=P, e=e, speed=c)
+    return moving_load_response(beam, load, **opts.keywords(), model=opts.config.model)
 
 
 def _print_text(resp) -> None:  # noqa: ANN001 - a Response
@@ -85,4 +86,7 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a Response
         + (f", then {resp.t_after_exit:g} s free vibration" if resp.t_after_exit else "")
     )
     print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
+    if resp.model is not None:
+        terms = ", ".join(resp.model.as_dict()["terms"])
+        print(f"Model: the paper's functional with {terms} (exact modes of K_n, M_n per n)")
     print_extremes(resp, "x_load [m]")

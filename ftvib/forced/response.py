@@ -57,6 +57,7 @@ from ftvib.forced.series import (
 )
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 
 #: The responses, their family of modes and their unit.
 QUANTITIES: dict[str, tuple[Family, str]] = {
@@ -138,6 +139,8 @@ class Response:
         The change of each extreme from ``N // 2`` to ``N`` half-wave numbers.
     damping : Damping or None
         The modal damping used (``None``: undamped, the paper's model).
+    model : ModelTerms or None
+        The optional energy terms in force (``None``: the paper's model).
     """
 
     beam: Beam
@@ -154,6 +157,7 @@ class Response:
     extremes: dict[str, Pair[Extreme]]
     truncation_estimate: TruncationEstimate
     damping: Damping | None = None
+    model: ModelTerms | None = None
 
     def summary(self) -> dict:
         """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s).
@@ -162,7 +166,8 @@ class Response:
         -------
         dict
             For ``w``, ``v`` and ``theta`` their extremes with time, load position and
-            phase; ``modes``, ``truncation_estimate`` and ``damping``.
+            phase; ``modes``, ``truncation_estimate`` and ``damping``; ``model`` (the terms
+            in force and their data) only with terms in force.
         """
         out: dict = {}
         for q in QUANTITIES:
@@ -171,6 +176,8 @@ class Response:
         out["modes"] = self.modes
         out["truncation_estimate"] = self.truncation_estimate.as_dict()
         out["damping"] = damping_summary(self.damping)
+        if self.model is not None:
+            out["model"] = self.model.as_dict()
         return out
 
 
@@ -504,6 +511,7 @@ def moving_load_response(
     n_times: int | None = None,
     t_after_exit: float = 0.0,
     damping: Damping | None = None,
+    model: ModelTerms | None = None,
 ) -> Response:
     """Response ``w, v, theta`` at section ``x`` to one passage of the load (Eqs. 17-19).
 
@@ -527,6 +535,9 @@ def moving_load_response(
         Free vibration to compute after the load left the span, in s.
     damping : Damping, optional
         Modal damping ratios; default undamped (the paper's model).
+    model : ModelTerms, optional
+        The optional energy terms of ``[model]``; default the paper's model
+        (:func:`ftvib.forced.series.modal_series`).
 
     Returns
     -------
@@ -538,7 +549,7 @@ def moving_load_response(
     t_after = check_after_exit(t_after_exit)
     if not isinstance(load, MovingLoad):
         raise InputError("load", "must be a MovingLoad")
-    series = modal_series(beam, N, xs, damping)
+    series = modal_series(beam, N, xs, damping, model)
     c = np.array([load.speed])
     t_e = beam.span / load.speed
     n_pass = n_times if n_times is not None else max(HISTORY_TIMES, auto_times(series, t_e))
@@ -564,4 +575,5 @@ def moving_load_response(
         extremes=extremes,
         truncation_estimate=estimate,
         damping=series.damping,
+        model=series.model,
     )

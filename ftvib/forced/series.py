@@ -26,6 +26,13 @@ undamped series gives bit-identical results with or without a :class:`Damping`. 
 ``zM = 0`` the pure lateral modes have ``r = inf`` and are not loaded
 (``r a^theta -> 0``); they are dropped.
 
+With the optional energy terms of ``[model]`` (a :class:`~ftvib.model.terms.ModelTerms` in
+force) the modes are still sine modes; ``omega`` and ``r`` are the exact generalised
+eigenpairs of ``K_n, M_n`` per ``n`` (:mod:`ftvib.free.model_modes`; the mass is not
+diagonal with a mass centre off S) and the amplitudes ``F / (omega phi^T M phi)`` the
+derived kernels ``amp_vertical@<tag>``, ``amp_coupled@<tag>``
+(:func:`ftvib.derivation.amplitudes.model_amplitudes`).  Without terms in force nothing changes.
+
 Every evaluation is vectorised as (loads x modes x times) arrays.
 """
 
@@ -39,10 +46,13 @@ from functools import lru_cache
 import numpy as np
 
 from ftvib.codegen import kernel
+from ftvib.derivation.cases import model_tag
 from ftvib.forced.damping import Damping
+from ftvib.free import model_modes
 from ftvib.free.sine_modes import beam_args, coupled_modes, vertical_omegas
 from ftvib.model.beam import Beam
 from ftvib.model.errors import InputError
+from ftvib.model.terms import ModelTerms
 
 #: Default number of half-wave numbers ``n = 1..N`` (each gives one vertical and two
 #: coupled modes).  The midspan deflections of a point load converge like ``n^-4``; with
@@ -118,6 +128,8 @@ class ModalSeries:
         Damping ratios of the vertical and coupled modes kept (``None``: all zero).
     damping : Damping or None
         The damping the ratios came from (``None``: undamped, the paper's model).
+    model : ModelTerms or None
+        The optional energy terms in force (``None``: the paper's model).
     """
 
     beam: Beam
@@ -136,6 +148,7 @@ class ModalSeries:
     zeta_w: np.ndarray | None = None
     zeta_c: np.ndarray | None = None
     damping: Damping | None = None
+    model: ModelTerms | None = None
 
     def modes(self, family: Family) -> tuple[np.ndarray, np.ndarray]:
         """Wave numbers ``k`` (1/m) and frequencies ``omega`` (rad/s) of ``family``'s modes."""
@@ -155,7 +168,13 @@ class ModalSeries:
         return self.a_w * keep_w, self.a_v * keep_c, self.a_theta * keep_c
 
 
-def modal_series(beam: Beam, n_max: int, x: float, damping: Damping | None = None) -> ModalSeries:
+def modal_series(
+    beam: Beam,
+    n_max: int,
+    x: float,
+    damping: Damping | None = None,
+    model: ModelTerms | None = None,
+) -> ModalSeries:
     """Build (and cache) the :class:`ModalSeries` of ``beam`` at section ``x``.
 
     Parameters
@@ -169,6 +188,8 @@ def modal_series(beam: Beam, n_max: int, x: float, damping: Damping | None = Non
     damping : Damping, optional
         Modal damping ratios; ``None`` (or a :class:`Damping` with every ratio 0) is the
         paper's undamped model.
+    model : ModelTerms, optional
+        The optional energy terms; ``None`` (or no term in force) is the paper's model.
 
     Raises
     ------
@@ -179,24 +200,38 @@ def modal_series(beam: Beam, n_max: int, x: float, damping: Damping | None = Non
         raise InputError("damping", "must be a ftvib.forced.damping.Damping or None")
     if damping is not None and damping.undamped:
         damping = None
-    return _modal_series(beam, n_max, x, damping)
+    if model is not None and not model.names:
+        model = None
+    return _modal_series(beam, n_max, x, damping, model)
 
 
 @lru_cache(maxsize=64)
-def _modal_series(beam: Beam, n_max: int, x: float, damping: Damping | None) -> ModalSeries:
+def _modal_series(
+    beam: Beam, n_max: int, x: float, damping: Damping | None, model: ModelTerms | None
+) -> ModalSeries:
     n = np.arange(1, n_max + 1)
-    args = beam_args(beam)
     k = n * math.pi / beam.span
     shape = np.sin(k * x)  # X_n(x) = Psi_n(x), Eq. (17)
     on = np.abs(shape) > _NODE_TOL
-    omega_w = vertical_omegas(beam, n_max)
-    a_w = np.asarray(kernel("amp_vertical")(omega_w, 1.0, args), dtype=float) * shape
-
-    cm = coupled_modes(beam, n_max)
+    if model is None:
+        args = beam_args(beam)
+        omega_w = vertical_omegas(beam, n_max)
+        a_w = np.asarray(kernel("amp_vertical")(omega_w, 1.0, args), dtype=float) * shape
+        cm = coupled_modes(beam, n_max)
+    else:
+        args = model_modes.model_args(beam, model)
+        tag = model_tag(model.names)
+        omega_w = model_modes.vertical_omegas(beam, model, n_max)
+        a_w = kernel(f"amp_vertical@{tag}")(n, omega_w, 1.0, args)
+        a_w = np.asarray(a_w, dtype=float) * shape
+        cm = model_modes.coupled_modes(beam, model, n_max)
     finite = np.isfinite(cm.r)
     r = np.where(finite, cm.r, 0.0)
-    a_theta = np.asarray(kernel("amp_coupled")(cm.omega, r, 1.0, 1.0, args), dtype=float)
-    a_theta = np.where(finite, a_theta, 0.0) * shape[:, None]
+    if model is None:
+        a_theta = kernel("amp_coupled")(cm.omega, r, 1.0, 1.0, args)
+    else:
+        a_theta = kernel(f"amp_coupled@{tag}")(n[:, None], cm.omega, r, 1.0, 1.0, args)
+    a_theta = np.where(finite, np.asarray(a_theta, dtype=float), 0.0) * shape[:, None]
     a_v = r * a_theta
     keep_c = on[:, None] & finite
     nn = np.broadcast_to(n[:, None], cm.omega.shape)
@@ -222,6 +257,7 @@ def _modal_series(beam: Beam, n_max: int, x: float, damping: Damping | None) -> 
         zeta_w=zeta_w,
         zeta_c=zeta_c,
         damping=damping,
+        model=model,
     )
 
 

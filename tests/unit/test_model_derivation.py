@@ -80,7 +80,9 @@ def test_tags_and_kernel_names() -> None:
 
 
 def test_model_steps_are_a_family_apart() -> None:
-    assert len(steps.MODEL_STEPS) == 3 * (2 ** len(TERM_NAMES) - 1)
+    assert len(steps.MODEL_STEPS) == 4 * (
+        2 ** len(TERM_NAMES) - 1
+    )  # motion, modal, forced, charpoly
     assert not set(steps.MODEL_BY_NAME) & set(steps.BY_NAME)
     keys = results.step_keys()
     assert set(keys) == set(steps.BY_NAME) | set(steps.MODEL_BY_NAME)
