@@ -27,7 +27,7 @@ from typing import Any
 from ftvib.checks.section_fe import CONVERGED, SectionCheck, compare
 from ftvib.cli.options import add_config_argument, add_json_argument, print_json
 from ftvib.crosssection import SectionInput
-from ftvib.crosssection.mass import frequency_shift
+from ftvib.free.mass_centre import mass_centre_shift
 from ftvib.input.config import Config, load_config
 from ftvib.model.beam import BEAM_FIELDS
 from ftvib.model.errors import InputError
@@ -142,14 +142,25 @@ def _as_text(config: Config, section: SectionInput, check: SectionCheck | None) 
         f"mass centre G at z = {mass.zG:.6g} m, {mass.offset:+.4g} m above S "
         f"(d sqrt(m/ThetaM) = {section.coupling:+.3g}; the paper's model puts G at S)",
     ]
-    if mass.offset != 0:
+    model = config.model
+    if model is not None and "mass_centre" in model.names:
+        origin = "the section's" if "mass_centre" in model.from_section else "given"
+        out.append(
+            f"coupled frequencies (rad/s) of the paper's model / of the model in force "
+            f"([model] mass_centre = {model.mass_centre:.6g} m, {origin}; the model's own "
+            "frequencies, as ftvib frequencies computes them):"
+        )
+        shifts = mass_centre_shift(beam, float(model.mass_centre or 0.0), SHIFT_MODES)
+    elif mass.offset != 0:
         out.append("coupled frequencies (rad/s) without / with the neglected coupling m d:")
-        shifts = frequency_shift(beam.as_dict(), mass.offset, SHIFT_MODES)
-        for n, lo, hi, lo_d, hi_d in shifts:
-            out.append(
-                f"  n = {n}: {lo:.5g} / {lo_d:.5g} ({100 * (lo_d / lo - 1):+.2f} %), "
-                f"{hi:.5g} / {hi_d:.5g} ({100 * (hi_d / hi - 1):+.2f} %)"
-            )
+        shifts = mass_centre_shift(beam, mass.offset, SHIFT_MODES)
+    else:
+        shifts = []
+    for n, lo, hi, lo_d, hi_d in shifts:
+        out.append(
+            f"  n = {n}: {lo:.5g} / {lo_d:.5g} ({100 * (lo_d / lo - 1):+.2f} %), "
+            f"{hi:.5g} / {hi_d:.5g} ({100 * (hi_d / hi - 1):+.2f} %)"
+        )
     out += [f"warning: {w}" for w in section.warnings]
     if check is not None:
         state = "converged" if check.converged else "NOT converged"

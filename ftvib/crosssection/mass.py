@@ -16,9 +16,9 @@ width ``w_i``).  Masses off the axis of symmetry come in mirror pairs (half of `
 each side), so the mass centre G stays on the axis; it lies at the height
 ``d = zG - zS`` above S.  With ``v`` the motion of S the exact kinetic energy is
 ``1/2 [m v_t^2 + 2 m d v_t theta_t + ThetaM theta_t^2]``: the model (paper, Eq. 5) neglects
-the cross term ``m d v_t theta_t``.  :func:`coupling_ratio` measures it, and
-:func:`frequency_shift` computes the first coupled frequencies with and without it (the
-2x2 modal problem of Eq. 5 for ``sin(n pi x / l)``, mass matrix ``[[m, m d], [m d, ThetaM]]``).
+the cross term ``m d v_t theta_t``.  :func:`coupling_ratio` measures it; the frequencies
+with it are the model's own, with the term ``mass_centre`` of ``[model]``
+(:func:`ftvib.free.mass_centre.mass_centre_shift`).
 """
 
 from __future__ import annotations
@@ -26,12 +26,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ftvib.codegen import kernel
 from ftvib.crosssection.plates import SectionProperties
 from ftvib.model.errors import InputError
-
-#: The packed beam order of the kernels (:func:`ftvib.free.sine_modes.beam_args`).
-_BEAM_ORDER = ("span", "E", "G", "Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
 
 #: Steel density in kg/m^3 (EN 1991-1-1, Table A.4: 77-78.5 kN/m^3).
 STEEL_DENSITY = 7850.0
@@ -115,61 +111,3 @@ def coupling_ratio(mass: MassProperties) -> float:
     model, and at most 1 in magnitude (``ThetaM >= m d^2``).
     """
     return mass.offset * math.sqrt(mass.m / mass.ThetaM)
-
-
-def frequency_shift(
-    fields: dict[str, float], offset: float, n_max: int = 3
-) -> list[tuple[int, float, float, float, float]]:
-    """Return the coupled frequencies of Eq. (5) without and with the inertial coupling ``m d``.
-
-    Parameters
-    ----------
-    fields
-        The beam fields in SI (``span, E, G, Jz, Jd, CM, zM, m, ThetaM``).
-    offset
-        ``d``, the height of the mass centre above S (m).
-    n_max
-        Half-waves ``n = 1..n_max``.
-
-    Returns
-    -------
-    list of (n, omega_low, omega_high, omega_low_d, omega_high_d)
-        In rad/s; ``_d`` with the cross term.  The stiffness of mode ``sin(k x)``,
-        ``k = n pi / l``, is ``(l/2) (k^4 [[E Jz, E Jz zM], [E Jz zM, E CS]] + k^2 [[0, 0], [0,
-        G Jd]])`` (Eq. 5b-c; ``CS = CM + zM^2 Jz``; kernel ``modal_KM``), its determinant
-        ``K11 S`` with ``S = (l/2) k^2 (E CM k^2 + G Jd)`` (kernel ``torsion_S``).
-    """
-    f = fields
-    args = tuple(float(f.get(name, 0.0)) for name in _BEAM_ORDER)  # Jy is not used
-    out = []
-    for n in range(1, n_max + 1):
-        # The generated stiffness of Eq. (5) (kernel modal_KM, times l/2) and its determinant
-        # as K11 times the derived shear-centre stiffness (kernel torsion_S): forming
-        # K11 K22 - K12^2 in doubles cancels log10(zM^2 Jz / CM) digits for a tee.
-        K11, K12, K22, _, _ = (float(q) for q in kernel("modal_KM")(n, args))
-        det = K11 * float(kernel("torsion_S")(n, args))
-        half = f["span"] / 2
-        plain = _eig2((K11, K12, K22), (half * f["m"], 0.0, half * f["ThetaM"]), det)
-        M = (half * f["m"], half * f["m"] * offset, half * f["ThetaM"])
-        coupled = _eig2((K11, K12, K22), M, det)
-        out.append((n, *plain, *coupled))
-    return out
-
-
-def _eig2(
-    K: tuple[float, float, float], M: tuple[float, float, float], det_K: float
-) -> tuple[float, float]:
-    """Square roots of the eigenvalues of the symmetric pencil ``K - omega^2 M`` (2x2).
-
-    ``det_K`` is ``K11 K22 - K12^2``, passed in accurately by the caller.
-    """
-    k11, k12, k22 = K
-    m11, m12, m22 = M
-    a = m11 * m22 - m12**2
-    b = -(k11 * m22 + k22 * m11 - 2 * k12 * m12)
-    c = det_K
-    disc = math.sqrt(max(b * b - 4 * a * c, 0.0))
-    # Stable roots of a x^2 + b x + c (b < 0 for a positive definite pencil).
-    hi = (-b + disc) / (2 * a)
-    lo = c / (a * hi)
-    return math.sqrt(lo), math.sqrt(hi)

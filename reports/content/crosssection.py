@@ -14,8 +14,9 @@ from typing import Any
 
 from ftvib.checks.section_fe import CONVERGED, available, compare
 from ftvib.crosssection import SectionInput
-from ftvib.crosssection.mass import COUPLING_WARNING, frequency_shift
+from ftvib.crosssection.mass import COUPLING_WARNING
 from ftvib.crosssection.shapes import SHAPE_KEYS
+from ftvib.free.mass_centre import mass_centre_shift
 from ftvib.model.beam import BEAM_FIELDS
 from ftvib.model.units import SI_UNITS
 from ftvib.reports.content.base import ReportData, Section, percent, sci, unit_text
@@ -140,9 +141,19 @@ def _mass_text(sec: Section, data: ReportData, s: SectionInput) -> None:
         "The paper's model (Eq. 5) puts the mass centre at $S$: it neglects the inertial "
         "coupling term $m d\\,\\dot v\\,\\dot\\vartheta$ of the kinetic energy."
     )
-    if m.offset != 0:
-        rows_n = frequency_shift(data.beam.as_dict(), m.offset, 1)
-        _, lo, hi, lo_d, hi_d = rows_n[0]
+    model = data.config.model
+    if model is not None and "mass_centre" in model.names:
+        _, lo, hi, lo_d, hi_d = mass_centre_shift(data.beam, float(model.mass_centre or 0.0), 1)[0]
+        origin = "from this section" if "mass_centre" in model.from_section else "as given"
+        text += (
+            f"  The input's [model] table includes it (mass centre {sci(model.mass_centre, 4)} "
+            f"m above $S$, {origin}): its first coupled frequencies are the model's own, "
+            f"{sci(lo_d, 4)} and {sci(hi_d, 4)} rad/s (the exact roots of the $2\\times$2 modal "
+            f"problem with the full mass matrix), against {sci(lo, 4)} and {sci(hi, 4)} rad/s "
+            f"of the paper's model ({percent(lo_d / lo - 1)}, {percent(hi_d / hi - 1)})."
+        )
+    elif m.offset != 0:
+        _, lo, hi, lo_d, hi_d = mass_centre_shift(data.beam, m.offset, 1)[0]
         text += (
             "  With it included (the 2$\\times$2 modal problem of Eq. 5 for $n = 1$ with the "
             "mass matrix $[[m, m d], [m d, \\Theta_M]]$), the first coupled frequencies "

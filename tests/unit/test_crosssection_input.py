@@ -23,7 +23,8 @@ from sections import BEAM_TOML, GIRDER_TOML
 
 import ftvib.checks.section_fe as fe_check
 from ftvib.crosssection import ExtraMass, Plate, shapes, thin_walled_properties
-from ftvib.crosssection.mass import frequency_shift, mass_properties
+from ftvib.crosssection.mass import mass_properties
+from ftvib.free.mass_centre import mass_centre_shift
 from ftvib.free.sine_modes import coupled_modes
 from ftvib.input.config import parse_config
 from ftvib.model.beam import paper_beam
@@ -212,7 +213,7 @@ def test_extra_masses_enter_m_and_thetam_about_s() -> None:
 
 def test_frequency_shift_without_offset_is_the_model() -> None:
     beam = paper_beam()
-    rows = frequency_shift(beam.as_dict(), 0.0, 4)
+    rows = mass_centre_shift(beam, 0.0, 4)
     ref = coupled_modes(beam, 4).omega
     got = np.array([[lo, hi] for _, lo, hi, _, _ in rows])
     assert np.allclose(got, ref, rtol=1e-12)
@@ -242,6 +243,24 @@ def test_cli_section_text_and_json(capsys: pytest.CaptureFixture[str], girder_fi
     assert doc["shape"] == "I" and doc["check"] is None
     assert doc["beam"]["m"] == pytest.approx(doc["mass"]["steel_m"] + 500.0)
     assert doc["mass"]["offset"] > 0 and doc["warnings"]
+
+
+def test_cli_section_with_the_model_prints_its_frequencies(
+    capsys: pytest.CaptureFixture[str], girder_file: Path
+) -> None:
+    """With ``[model] mass_centre = "section"`` the numbers are the model's own frequencies."""
+    plain = run(capsys, "section", "--config", str(girder_file))[1]
+    assert "with the neglected coupling m d" in plain
+    girder_file.write_text(girder_file.read_text() + '\n[model]\nmass_centre = "section"\n')
+    code, out, err = run(capsys, "section", "--config", str(girder_file))
+    assert (code, err) == (0, "")
+    assert "of the model in force ([model] mass_centre" in out and "the section's" in out
+    assert "neglected coupling" not in out.split("warning:")[0]
+    config = parse_config(girder_file.read_text(), "girder.toml")
+    from ftvib.free.frequencies import coupled_frequencies
+
+    ranked = coupled_frequencies(config.beam, 1, model=config.model)
+    assert f"/ {ranked[0].omega:.5g} (" in out  # the model's lowest coupled frequency, n = 1
 
 
 def test_cli_section_without_table(capsys: pytest.CaptureFixture[str]) -> None:

@@ -183,11 +183,11 @@ def _mp_pencil_roots(beam: Beam, d: float, n: int) -> list[float]:
 
 @pytest.mark.parametrize("name", SECTIONS)
 def test_mass_offset_frequency_estimate_against_mpmath(name: str) -> None:
-    from ftvib.crosssection.mass import frequency_shift
+    from ftvib.free.mass_centre import mass_centre_shift
 
     beam = SECTIONS[name]()
     for d in (0.0, 0.3 * beam.zM):
-        for n, lo, hi, lo_d, hi_d in frequency_shift(beam.as_dict(), d, 3):
+        for n, lo, hi, lo_d, hi_d in mass_centre_shift(beam, d, 3):
             got = (lo, hi) if d == 0.0 else (lo_d, hi_d)
             # A 2x2 quadratic in a few roundings: 1e-15 (measured 3.1e-16; forming det K in
             # doubles left 6.7e-15 for the thin tee).

@@ -49,3 +49,17 @@ def test_section_with_finite_elements() -> None:
     props = next(b for b in sec.blocks if b["kind"] == "table" and "properties" in b["caption"])
     assert props["columns"][3:] == ["FE", "difference"]
     assert any("agree to" in b.get("text", "") for b in sec.blocks)
+
+
+def test_section_with_the_model_says_its_frequencies_are_the_models(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """With ``[model] mass_centre = "section"`` the paragraph gives the model's own numbers."""
+    path = tmp_path / "model.toml"
+    path.write_text(EXAMPLE.read_text() + '\n[model]\nmass_centre = "section"\n')
+    monkeypatch.setattr(content, "available", lambda: False)
+    text = " ".join(b.get("text", "") for b in content.build(ReportData(load_config(path))).blocks)
+    assert "[model] table includes it" in text and "from this section" in text
+    assert "would be" not in text and "follow the paper's model" not in text
+    plain = content.build(ReportData(load_config(EXAMPLE))).blocks
+    assert "would be" in " ".join(b.get("text", "") for b in plain)

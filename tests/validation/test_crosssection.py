@@ -209,14 +209,14 @@ def test_mass_centre_at_the_shear_centre_uncouples_the_motion() -> None:
     the mass centre G lies at the shear centre M the lateral and torsional motions uncouple,
     ``omega^2 = E Jz k^4 / m`` and ``(E CM k^4 + G Jd k^2) / Theta_G``.  In the coordinates
     of S this needs the cross term ``m d`` with ``d = zM`` (same sign convention), so it
-    checks the sign of :func:`~ftvib.crosssection.mass.frequency_shift`."""
-    from ftvib.crosssection.mass import frequency_shift
+    checks the sign of the term ``mass_centre`` (:func:`~ftvib.free.mass_centre.mass_centre_shift`)."""
+    from ftvib.free.mass_centre import mass_centre_shift
     from ftvib.model.beam import paper_beam
 
     beam = paper_beam()
     theta_G = 0.3 * beam.ThetaM
-    fields = beam.with_(ThetaM=theta_G + beam.m * beam.zM**2).as_dict()
-    for n, _, _, lo_d, hi_d in frequency_shift(fields, beam.zM, 3):
+    decked = beam.with_(ThetaM=theta_G + beam.m * beam.zM**2)
+    for n, _, _, lo_d, hi_d in mass_centre_shift(decked, beam.zM, 3):
         k = n * math.pi / beam.span
         lateral = math.sqrt(beam.E * beam.Jz * k**4 / beam.m)
         torsional = math.sqrt((beam.E * beam.CM * k**4 + beam.G * beam.Jd * k**2) / theta_G)
