@@ -61,6 +61,9 @@ kernel                  arguments                             returns
 ``amp_coupled@<tag>``   ``n, omega, r, P, e, beam_model``     e P / (omega phi^T M_n phi), phi = (r, 1), Eq. (19b)
 ``bc_column@<tag>``     ``rho, omega, beam_model``            the fork column of root rho (8 + 8 entries) and
                                                               (thetabar, vbar) of its solution
+``member_state@<tag>``  ``omega, beam_model``                 the 144 entries of A(omega) with the terms
+``member_ends@<tag>``   ``omega, beam_model``                 the 72 + 72 entries of D and F(omega) with the terms
+                                                              (the end forces' kinetic parts depend on omega)
 ======================  ====================================  ====================================
 """
 
@@ -454,6 +457,10 @@ def _model_build(base: str, terms: frozenset[str]) -> Callable[[Any], tuple]:
 
             scalars = (n, omega, P) if base == "amp_vertical" else (n, omega, r, P, e)
             return scalars, [_k_of_n(getattr(d, base))]
+        if base == "member_state":
+            return (omega,), list(d.member_A)
+        if base == "member_ends":
+            return (omega,), [*d.member_D, *d.member_F]
         return (rho, omega), list(d.bc_col)
 
     return build
@@ -477,6 +484,15 @@ MODEL_KERNELS: dict[str, tuple[tuple[str, ...], str]] = {
         ("rho", "omega"),
         "fork column of root rho with the optional terms: 8 entries in the basis exp(rho x), "
         "8 in exp(rho (x - l)), then (thetabar, vbar) per exp(rho x)",
+    ),
+    "member_state": (
+        ("omega",),
+        "the 144 entries (row-major) of the member's state matrix A(omega) with the optional terms",
+    ),
+    "member_ends": (
+        ("omega",),
+        "the 72 entries of D then the 72 of F(omega) (end forces with their kinetic parts) with "
+        "the optional terms, row-major",
     ),
 }
 

@@ -521,6 +521,9 @@ class ModelEquations:
     amp_vertical, amp_coupled : sympy.Expr
         Eqs. (19a-b) with the terms: the factors of ``I`` of the vertical and of a coupled
         mode ``(r, 1)`` (:func:`~ftvib.derivation.amplitudes.model_amplitudes`), in ``k``.
+    member_A, member_D, member_F : sympy.ImmutableMatrix
+        The member's 12 x 12 state matrix ``A(omega)`` and 6 x 12 end displacements and
+        forces (``F`` depends on ``omega`` with rotary inertia), :mod:`~ftvib.derivation.member`.
     """
 
     terms: frozenset[str]
@@ -534,6 +537,9 @@ class ModelEquations:
     bc_col: Matrix
     amp_vertical: Expr
     amp_coupled: Expr
+    member_A: Matrix
+    member_D: Matrix
+    member_F: Matrix
 
 
 class _LazyModel(ModelEquations):
