@@ -25,6 +25,7 @@ import numpy as np
 from ftvib.forced.response import auto_times, batch_extremes, time_grid
 from ftvib.forced.series import DEFAULT_MODES, check_modes, modal_series
 from ftvib.model.beam import Beam, paper_beam
+from ftvib.model.terms import ModelTerms
 from ftvib.model.units import KP
 from ftvib.paper.printed_table1 import PrintedTable, load_table1
 
@@ -81,7 +82,9 @@ def printed_table1() -> PrintedTable:
     return load_table1()
 
 
-def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[Table1Row]:
+def compute_table1(
+    beam: Beam | None = None, modes: int | None = None, model: ModelTerms | None = None
+) -> list[Table1Row]:
     """Recompute the 18 cases of Table 1 at midspan (passage only).
 
     Parameters
@@ -90,6 +93,8 @@ def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[T
         Default :func:`ftvib.model.beam.paper_beam`.
     modes : int, optional
         Half-wave numbers; default :data:`ftvib.forced.series.DEFAULT_MODES`.
+    model : ModelTerms, optional
+        The optional energy terms of ``[model]``; default the paper's model.
 
     Returns
     -------
@@ -102,7 +107,7 @@ def compute_table1(beam: Beam | None = None, modes: int | None = None) -> list[T
     P = printed.P_kp * KP
     e = np.asarray(printed.e, dtype=float)
     c = np.asarray(printed.speed, dtype=float)
-    series = modal_series(beam, N, 0.5 * beam.span)
+    series = modal_series(beam, N, 0.5 * beam.span, model=model)
     n_pass = auto_times(series, float(beam.span / c.min()))
     t = time_grid(beam.span, c, n_pass, 0.0)
     ext = batch_extremes(series, P, e, c, t, [N])[N]

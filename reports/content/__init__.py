@@ -38,6 +38,7 @@ OPTIONAL_SECTIONS: dict[str, str] = {
     "damping": "damping",
     "convoy": "loads",
     "vehicle": "vehicle",
+    "model": "model",
 }
 #: Number of the report's first figure: the paper's Fig. 3, so Figs. 3-12 keep its numbers.
 FIGURE_START = 3

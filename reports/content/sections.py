@@ -23,6 +23,7 @@ from ftvib.reports.content import (
     forced,
     free,
     inputs,
+    model,
     parametric,
     vehicle,
 )
@@ -41,6 +42,7 @@ MODULES: dict[str, ModuleType] = {
     "damping": damping,
     "convoy": convoy,
     "vehicle": vehicle,
+    "model": model,
     "audit": audit,
     "conclusions": conclusions,
 }
