@@ -19,7 +19,7 @@ from typing import Any
 from ftvib.input.config import Config
 from ftvib.model.beam import Beam
 from ftvib.reports.figures import Figure
-from ftvib.reports.texttools import Text, split_inline
+from ftvib.reports.texttools import Text, plain, split_inline
 
 #: Significant digits of computed values in tables.
 DIGITS = 4
@@ -45,6 +45,14 @@ class Section:
     def para(self, text: Text) -> None:
         """Append a paragraph: the code's markup (``$...$`` inline math) and user text."""
         self.add("paragraph", text=text)
+
+    def not_applied(self, name: str, field_name: str, problem: str) -> Section:
+        """Say that the ``[name]`` table cannot be applied to the beam (its error); return self."""
+        self.para(
+            [f"The {name} cannot be applied to this beam: ", plain(f"{field_name}: {problem}"), "."]
+        )
+        self.summary.append(f"The [{name}] table could not be applied (see the {name} section).")
+        return self
 
     def sub(self, text: str) -> None:
         """Append a numbered subheading (plain text)."""

@@ -23,7 +23,6 @@ from ftvib.model.units import KP
 from ftvib.reports.content.base import ReportData, Section, percent, sci
 from ftvib.reports.content.forced import SCALE, SYMBOL
 from ftvib.reports.figcache import spec_figure
-from ftvib.reports.texttools import plain
 
 #: The section's title.
 TITLE = "Beyond the paper: modal damping"
@@ -154,15 +153,7 @@ def build(data: ReportData) -> Section:
         alpha, undamped, damped = _sweeps(data, damping)
         cases = data.step("Table 1 cases with damping", lambda: _case_rows(data, damping))
     except InputError as exc:
-        sec.para(
-            [
-                "The damping cannot be applied to this beam: ",
-                plain(f"{exc.field}: {exc.problem}"),
-                ".",
-            ]
-        )
-        sec.summary.append("The [damping] table could not be applied (see the damping section).")
-        return sec
+        return sec.not_applied("damping", exc.field, exc.problem)
     sec.add(
         "table",
         caption="Damping ratios of the first vertical modes and of the lowest coupled "

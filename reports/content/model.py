@@ -91,20 +91,18 @@ def _functional(sec: Section, data: ReportData, model: ModelTerms) -> None:
     """Add the densities of the functional in force, the paper's first, each term marked."""
     from ftvib.derivation import energy, terms
 
-    sec.add(
-        "equation",
-        latex=equation_latex(energy.strain_energy_density()),
-        label=None,
-        status=None,
-        note="The paper's strain energy per unit length, U (Vlasov).",
+    paper = (
+        (energy.strain_energy_density(), "strain energy per unit length, U (Vlasov)"),
+        (energy.kinetic_energy_density(), "kinetic energy per unit length, T (ThetaM about S)"),
     )
-    sec.add(
-        "equation",
-        latex=equation_latex(energy.kinetic_energy_density()),
-        label=None,
-        status=None,
-        note="The paper's kinetic energy per unit length, T (translation of S, ThetaM about S).",
-    )
+    for density, what in paper:
+        sec.add(
+            "equation",
+            latex=equation_latex(density),
+            label=None,
+            status=None,
+            note=f"The paper's {what}.",
+        )
     for name in TERM_NAMES:
         if name not in model.names:
             continue
@@ -164,15 +162,7 @@ def build(data: ReportData) -> Section:
             "frequencies and Table 1 with each term", lambda: _term_rows(data, model)
         )
     except InputError as exc:
-        sec.para(
-            [
-                "The model cannot be applied to this beam: ",
-                plain(f"{exc.field}: {exc.problem}"),
-                ".",
-            ]
-        )
-        sec.summary.append("The [model] table could not be applied (see its section).")
-        return sec
+        return sec.not_applied("model", exc.field, exc.problem)
     sec.add(
         "table",
         caption="The derived equations each term changes (derived again with the term alone "
