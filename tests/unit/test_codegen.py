@@ -136,7 +136,8 @@ def test_specs_read_named_fields() -> None:
     eq = equations()
     for spec in SPECS.values():
         scalar_args, outputs = spec.build(eq)
-        assert len(scalar_args) == len([a for a in spec.args if a != "beam"]), spec.name
+        packed = ("beam", "beam_model")  # the packed beam (and model data) arguments
+        assert len(scalar_args) == len([a for a in spec.args if a not in packed]), spec.name
         assert outputs, spec.name
     with pytest.raises(AttributeError):
         SPECS["omega_k2"].build(object())  # type: ignore[arg-type]

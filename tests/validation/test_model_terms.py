@@ -214,11 +214,15 @@ def test_member_matrices_on_forks_give_the_closed_form(name: str) -> None:
 
 
 def test_mass_centre_from_the_section_is_the_sections_estimate() -> None:
-    """``mass_centre = "section"``: the model's coupled frequencies equal the section's own
-    two-by-two estimate with the cross term (:func:`ftvib.crosssection.mass.frequency_shift`,
-    the paper's stiffness kernels and the mass matrix ``[[m, m d], [m d, ThetaM]]``), an
-    independent route; double precision (rel. 1e-12)."""
-    from ftvib.crosssection.mass import frequency_shift
+    """``mass_centre = "section"``: the model's coupled frequencies equal the two-by-two
+    pencil with the cross term solved here (the paper's stiffness kernel ``modal_KM`` and the
+    mass matrix ``(l/2) [[m, m d], [m d, ThetaM]]`` typed as the reference), an independent
+    route; double precision (rel. 1e-12)."""
+    import numpy as np
+    import scipy.linalg
+
+    from ftvib.codegen import kernel
+    from ftvib.free.sine_modes import beam_args
     from ftvib.input.config import parse_config
 
     path = Path(__file__).parents[2] / "examples" / "plate_girder_section.toml"
@@ -226,8 +230,13 @@ def test_mass_centre_from_the_section_is_the_sections_estimate() -> None:
     config = parse_config(text, "section.toml")
     assert config.model is not None and config.section is not None
     modes = coupled_frequencies(config.beam, 12, model=config.model)
-    fields = {**config.beam.as_dict()}
-    shift = frequency_shift(fields, config.section.mass.offset, 3)
-    expected = sorted(w for row in shift for w in row[3:])
+    beam, d = config.beam, config.section.mass.offset
+    expected = []
+    for n in (1, 2, 3):
+        K11, K12, K22, _, _ = (float(q) for q in kernel("modal_KM")(n, beam_args(beam)))
+        M = beam.span / 2 * np.array([[beam.m, beam.m * d], [beam.m * d, beam.ThetaM]])
+        lam = scipy.linalg.eigh(np.array([[K11, K12], [K12, K22]]), M, eigvals_only=True)
+        expected += list(np.sqrt(lam))
+    expected.sort()
     got = sorted(m.omega for m in modes if m.n <= 3)
     assert got == pytest.approx(expected, rel=1e-12)
