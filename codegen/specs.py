@@ -41,6 +41,9 @@ kernel                  arguments                             returns (paper equ
                                                               and conjugate end forces F over the state (boundary terms)
 ``member_energy``       ``beam``                              the 144 + 144 entries (row-major) of the mass and stiffness
                                                               operators over the state (derivation.member_energy)
+``fe_element``          ``h, beam_model``                     the 3 x 144 entries of the Hermite-cubic element's K, Kg
+                                                              (per unit axial force) and M (derivation.elements)
+``fe_shape``            ``s, h``                              the four Hermite cubics at s = x / h
 ======================  ====================================  ====================================
 
 The model with optional energy terms (:mod:`ftvib.derivation.terms`) has a family of
@@ -56,6 +59,8 @@ kernel                  arguments                             returns
 ``omega2_coupled@<tag>`` ``n, beam_model``                    (lower, upper) roots of det(K_n - omega^2 M_n)
 ``modal_KM@<tag>``      ``n, beam_model``                     K11, K12, K22, M11, M12, M22 of mode n
 ``charpoly@<tag>``      ``omega, beam_model``                 Eq. (10) with the terms, in s = rho^2
+``amp_vertical@<tag>``  ``n, omega, P, beam_model``           P / (omega M_w), Eq. (19a) with the terms
+``amp_coupled@<tag>``   ``n, omega, r, P, e, beam_model``     e P / (omega phi^T M_n phi), phi = (r, 1), Eq. (19b)
 ``bc_column@<tag>``     ``rho, omega, beam_model``            the fork column of root rho (8 + 8 entries) and
                                                               (thetabar, vbar) of its solution
 ``member_state@<tag>``  ``omega, beam_model``                 the 144 entries of A(omega) with the terms
@@ -248,6 +253,22 @@ def _member_energy(d: DerivedEquations) -> tuple:
     return (), [*d.member_mass, *d.member_strain]
 
 
+def _fe_element(d: DerivedEquations) -> tuple:
+    from ftvib.derivation.elements import h
+
+    return (h,), [*d.element_K, *d.element_Kg, *d.element_M]
+
+
+def _fe_shape(d: DerivedEquations) -> tuple:
+    import sympy as sp
+
+    from ftvib.derivation.elements import h
+    from ftvib.derivation.symbols import x
+
+    s = sp.Symbol("s", real=True)
+    return (s, h), [f.subs(x, s * h) for f in d.element_shapes]
+
+
 SPECS: dict[str, KernelSpec] = {
     s.name: s
     for s in (
@@ -403,6 +424,20 @@ SPECS: dict[str, KernelSpec] = {
             "over the state, row-major (Hessians of the energy densities)",
             _member_energy,
         ),
+        # -- the finite-element check: Hermite-cubic elements of the functional --
+        KernelSpec(
+            "fe_element",
+            ("h", "beam_model"),
+            "the 144 + 144 + 144 entries (row-major) of the element stiffness, geometric "
+            "stiffness per unit axial force and mass of length h (derivation.elements)",
+            _fe_element,
+        ),
+        KernelSpec(
+            "fe_shape",
+            ("s", "h"),
+            "the four Hermite cubics at the local coordinate s = x / h (derivation.elements)",
+            _fe_shape,
+        ),
     )
 }
 
@@ -429,6 +464,12 @@ def _model_build(base: str, terms: frozenset[str]) -> Callable[[Any], tuple]:
             ]
         if base == "charpoly":
             return (omega,), list(d.charpoly)
+        if base in ("amp_vertical", "amp_coupled"):
+            from ftvib.derivation.forced import r
+            from ftvib.derivation.symbols import P, e
+
+            scalars = (n, omega, P) if base == "amp_vertical" else (n, omega, r, P, e)
+            return scalars, [_k_of_n(getattr(d, base))]
         if base == "member_state":
             return (omega,), list(d.member_A)
         if base == "member_ends":
@@ -447,6 +488,11 @@ MODEL_KERNELS: dict[str, tuple[tuple[str, ...], str]] = {
     ),
     "modal_KM": (("n",), "K11, K12, K22, M11, M12, M22 of mode n with the optional terms"),
     "charpoly": (("omega",), "Eq. (10) with the optional terms: coefficients in s = rho^2"),
+    "amp_vertical": (("n", "omega", "P"), "P / (omega M_w), Eq. (19a) with the optional terms"),
+    "amp_coupled": (
+        ("n", "omega", "r", "P", "e"),
+        "e P / (omega phi^T M_n phi), phi = (r, 1), Eq. (19b) with the optional terms",
+    ),
     "bc_column": (
         ("rho", "omega"),
         "fork column of root rho with the optional terms: 8 entries in the basis exp(rho x), "

@@ -131,6 +131,12 @@ class DerivedEquations:
     member_mass, member_strain : sympy.ImmutableMatrix
         The kinetic and strain energy densities as 12 x 12 quadratic forms over the same state
         (:mod:`~ftvib.derivation.member_energy`): the mass and stiffness operators of the modes.
+    element_K, element_Kg, element_M : sympy.ImmutableMatrix
+        The 12 x 12 Hermite-cubic element matrices of the functional with every optional term
+        (:mod:`~ftvib.derivation.elements`): stiffness, geometric stiffness per unit axial
+        force, mass; in the element length ``h``.
+    element_shapes : tuple of sympy.Expr
+        The four Hermite cubics in the element's local ``x``.
     """
 
     U: Expr
@@ -186,6 +192,10 @@ class DerivedEquations:
     member_F: Matrix
     member_mass: Matrix
     member_strain: Matrix
+    element_K: Matrix
+    element_Kg: Matrix
+    element_M: Matrix
+    element_shapes: Exprs
 
 
 #: The names of the derived objects: the fields of :class:`DerivedEquations` (the keys of
@@ -513,6 +523,9 @@ class ModelEquations:
     bc_col : sympy.ImmutableMatrix
         The fork boundary column of one root (bases ``exp(rho x)``, ``exp(rho (x - l))``)
         and ``(thetabar, vbar)`` of its solution.
+    amp_vertical, amp_coupled : sympy.Expr
+        Eqs. (19a-b) with the terms: the factors of ``I`` of the vertical and of a coupled
+        mode ``(r, 1)`` (:func:`~ftvib.derivation.amplitudes.model_amplitudes`), in ``k``.
     member_A, member_D, member_F : sympy.ImmutableMatrix
         The member's 12 x 12 state matrix ``A(omega)`` and 6 x 12 end displacements and
         forces (``F`` depends on ``omega`` with rotary inertia), :mod:`~ftvib.derivation.member`.
@@ -527,6 +540,8 @@ class ModelEquations:
     omega2_upper: Expr
     charpoly: Exprs
     bc_col: Matrix
+    amp_vertical: Expr
+    amp_coupled: Expr
     member_A: Matrix
     member_D: Matrix
     member_F: Matrix

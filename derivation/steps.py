@@ -9,12 +9,14 @@ derives them and the steps whose objects it uses::
                              -> vertical (7), ratio (5b), modal_equations (18)
     energy -> modal_matrices -> coupled (omega_sigma^2, torsion, torque flexibility)
     duhamel (19), duhamel_forms (19, stable) -> damped -> heavy
+    elements (Hermite-cubic element matrices of the functional, the FE check)
     motion, elimination, charpoly, boundary, modal_equations, duhamel -> audit
 
 The optional energy terms (:mod:`~ftvib.derivation.terms`) make a family of steps derived
 on demand, not by ``ftvib derive``: for each set of term names (:func:`model_tag`)
 ``model_motion@<tag>`` (Eq. 5 with the terms) -> ``model_modal@<tag>`` (Eq. 7, the
-modal matrices and their two roots per ``n``), ``model_charpoly@<tag>`` (Eq. 11 and the
+modal matrices and their two roots per ``n``) -> ``model_forced@<tag>`` (the modal
+amplitudes of Eqs. 19a-b), ``model_charpoly@<tag>`` (Eq. 11 and the
 fork boundary column of its determinant) and ``model_member@<tag>`` (the member's state
 matrix and end matrices, with the kinetic parts of the end forces), in :data:`MODEL_STEPS`;
 their outputs are named ``<object>@<tag>``.
@@ -35,11 +37,13 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ftvib.derivation import (
+    amplitudes,
     boundary,
     cases,
     compare_printed,
     damped,
     degenerate,
+    elements,
     elimination,
     energy,
     forced,
@@ -79,6 +83,16 @@ def _energy() -> dict[str, object]:
         "U": energy.strain_energy_density(),
         "T": energy.kinetic_energy_density(),
         "W": energy.load_work_density(),
+    }
+
+
+def _elements() -> dict[str, object]:
+    K, Kg, M = elements.element_matrices(elements.EVERY_TERM)
+    return {
+        "element_K": K,
+        "element_Kg": Kg,
+        "element_M": M,
+        "element_shapes": elements.hermite_shapes(),
     }
 
 
@@ -280,6 +294,7 @@ STEPS: tuple[Step, ...] = (
     ),
     Step("member", ("member_A", "member_D", "member_F"), _member, ("motion",)),
     Step("member_energy", ("member_mass", "member_strain"), _member_energy, ("energy",)),
+    Step("elements", ("element_K", "element_Kg", "element_M", "element_shapes"), _elements),
     *(
         Step(f"reduced_{p}", (f"charpoly_{p}", f"bc_col_{p}"), _reduced(p), ("energy",))
         for p in REDUCED
@@ -331,6 +346,17 @@ def _model_modal(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
     return build
 
 
+def _model_forced(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
+    tag = model_tag(terms)
+
+    def build() -> dict[str, object]:
+        vertical, coupled = amplitudes.model_amplitudes(terms)
+        return {f"amp_vertical@{tag}": vertical, f"amp_coupled@{tag}": coupled}
+
+    build.__qualname__ = f"_model_forced_{tag}"
+    return build
+
+
 def _model_charpoly(terms: frozenset[str]) -> Callable[[], dict[str, object]]:
     tag = model_tag(terms)
 
@@ -379,6 +405,12 @@ MODEL_STEPS: tuple[Step, ...] = tuple(
             tuple(f"{o}@{tag}" for o in ("omega_k2", "K_n", "M_n", "omega2_lower", "omega2_upper")),
             _model_modal(terms),
             (f"model_motion@{tag}",),
+        ),
+        Step(
+            f"model_forced@{tag}",
+            (f"amp_vertical@{tag}", f"amp_coupled@{tag}"),
+            _model_forced(terms),
+            (f"model_modal@{tag}",),
         ),
         Step(
             f"model_charpoly@{tag}",

@@ -193,16 +193,20 @@ def passage(
     config: Config | None = None,
     at_field: str = "--at",
     any_supports: bool = False,
+    any_model: bool = False,
 ) -> Passage:
     """Parse the options of a closed-form history into a :class:`Passage`.
 
     In this order: ``--modes``, ``--after-exit``, ``--config`` (unless ``config`` is given;
-    ``any_supports``: the command solves any ``[supports]``), ``--damping`` and the section
+    ``any_supports``: the command solves any ``[supports]``; ``any_model``: it uses the terms
+    of ``[model]``), ``--damping`` and the section
     ``--at`` (named ``at_field``).
     """
     N = modes(args.modes)
     t_after = after_exit(args.after_exit)
-    config = config if config is not None else load_from_args(args, any_supports)
+    config = (
+        config if config is not None else load_from_args(args, any_supports, any_model=any_model)
+    )
     damping = chosen_damping(args.damping, config.damping)
     return Passage(config, N, t_after, damping, section(args.at, config.beam, at_field))
 

@@ -70,17 +70,24 @@ def compute(args: argparse.Namespace, config: Config | None = None) -> Response:
 
     P, e = load_and_eccentricity(args)
     c = speed(args.speed)
-    opts = passage(args, config, any_supports=True)
+    opts = passage(args, config, any_supports=True, any_model=True)
     beam = opts.config.beam
     check_moving_load(beam, P, e, [c], speed_field="--speed", t_after=opts.t_after)
     cost.check_histories(beam, [c], opts.modes, opts.t_after)
     load = MovingLoad(P=P, e=e, speed=c)
     supports = opts.config.supports
+    model = opts.config.model
     if supports is not None and not supports.is_paper:
+        if model is not None and model.names:
+            raise InputError(
+                "model",
+                "the exact modes of [supports] do not yet take [model] terms; "
+                "use forks on one span with [model]",
+            )
         from ftvib.forced.supported import Options, supported_response
 
         return supported_response(beam, supports, load, Options(**opts.keywords()))
-    return moving_load_response(beam, load, **opts.keywords())
+    return moving_load_response(beam, load, **opts.keywords(), model=model)
 
 
 def _print_text(resp) -> None:  # noqa: ANN001 - a Response
@@ -97,4 +104,7 @@ def _print_text(resp) -> None:  # noqa: ANN001 - a Response
         )
     else:
         print(f"Modes: n = 1..{resp.modes} (vertical + 2 coupled per n); {describe(resp.damping)}")
+    if getattr(resp, "model", None) is not None:
+        terms = ", ".join(resp.model.as_dict()["terms"])
+        print(f"Model: the paper's functional with {terms} (exact modes of K_n, M_n per n)")
     print_extremes(resp, "x_load [m]")

@@ -60,6 +60,7 @@ from ftvib.forced.series import (
 from ftvib.model.beam import Beam, MovingLoad
 from ftvib.model.errors import InputError
 from ftvib.model.supports import Supports
+from ftvib.model.terms import ModelTerms
 
 #: The responses, their family of modes and their unit.
 QUANTITIES: dict[str, tuple[Family, str]] = {
@@ -144,6 +145,8 @@ class Response:
     supports : Supports or None
         The supports of the exact modes used (:mod:`ftvib.forced.supported`); ``None``: the
         paper's forks and sine modes.
+    model : ModelTerms or None
+        The optional energy terms in force (``None``: the paper's model).
     """
 
     beam: Beam
@@ -161,6 +164,7 @@ class Response:
     truncation_estimate: TruncationEstimate
     damping: Damping | None = None
     supports: Supports | None = None
+    model: ModelTerms | None = None
 
     def summary(self) -> dict:
         """Return the JSON summary of ``ftvib response --json`` (SI units: m, rad, s).
@@ -169,7 +173,8 @@ class Response:
         -------
         dict
             For ``w``, ``v`` and ``theta`` their extremes with time, load position and
-            phase; ``modes``, ``truncation_estimate`` and ``damping``.
+            phase; ``modes``, ``truncation_estimate`` and ``damping``; ``model`` (the terms
+            in force and their data) only with terms in force.
         """
         out: dict = {}
         for q in QUANTITIES:
@@ -178,6 +183,8 @@ class Response:
         out["modes"] = self.modes
         out["truncation_estimate"] = self.truncation_estimate.as_dict()
         out["damping"] = damping_summary(self.damping)
+        if self.model is not None:
+            out["model"] = self.model.as_dict()
         return out
 
 
@@ -522,6 +529,7 @@ def moving_load_response(
     n_times: int | None = None,
     t_after_exit: float = 0.0,
     damping: Damping | None = None,
+    model: ModelTerms | None = None,
 ) -> Response:
     """Response ``w, v, theta`` at section ``x`` to one passage of the load (Eqs. 17-19).
 
@@ -545,13 +553,16 @@ def moving_load_response(
         Free vibration to compute after the load left the span, in s.
     damping : Damping, optional
         Modal damping ratios; default undamped (the paper's model).
+    model : ModelTerms, optional
+        The optional energy terms of ``[model]``; default the paper's model
+        (:func:`ftvib.forced.series.modal_series`).
 
     Returns
     -------
     Response
     """
     N, xs, n_times, t_after = check_passage(beam, load, modes, x, n_times, t_after_exit)
-    series = modal_series(beam, N, xs, damping)
+    series = modal_series(beam, N, xs, damping, model)
     c, t_e, t = passage_times(
         beam.span, load.speed, n_times, t_after, lambda t_e: auto_times(series, t_e)
     )
@@ -561,7 +572,15 @@ def moving_load_response(
     extremes, estimate, peaks = passage_extremes(ext, N, load.speed, t_e)
     check_rounding(series, np.array([load.P]), np.array([load.e]), c, t[:, -1], peaks)
     return response_from(
-        beam, load, xs, (N, t_after), t[0], grid, (extremes, estimate), series.damping
+        beam,
+        load,
+        xs,
+        (N, t_after),
+        t[0],
+        grid,
+        (extremes, estimate),
+        series.damping,
+        model=series.model,
     )
 
 
@@ -601,6 +620,7 @@ def response_from(
     grid: np.ndarray,
     found: tuple[dict[str, Pair[Extreme]], TruncationEstimate],
     damping: Damping | None,
+    model: ModelTerms | None = None,
 ) -> Response:
     """Return the :class:`Response` of a unit-load history ``grid`` (``evaluate``'s row 0) on ``t``.
 
@@ -623,4 +643,5 @@ def response_from(
         extremes=found[0],
         truncation_estimate=found[1],
         damping=damping,
+        model=model,
     )
