@@ -24,6 +24,7 @@ from ftvib.cli.options import (
 )
 from ftvib.forced.damping import describe
 from ftvib.input.config import Config
+from ftvib.model.errors import InputError
 from ftvib.model.units import KP
 
 if TYPE_CHECKING:
