@@ -63,7 +63,7 @@ def mp_closed_form(n: float, beam: Beam, dps: int = 40) -> tuple[list[float], li
         nn = mpmath.mpf(n)
         roots, KM = kc(nn, B), kKM(nn, B)
         vecs = [
-            guarded._normalise(*guarded._null_vector(KM, w2, mpmath, j), mpmath)
+            guarded.normalise(*guarded._null_vector(KM, w2, mpmath, j), mpmath)
             for j, w2 in enumerate(roots)
         ]
         return [float(w) for w in roots], [(float(v), float(t)) for v, t in vecs]
