@@ -139,16 +139,15 @@ def build_report(
     """
     from ftvib.audit.freqstudy import check_varied
     from ftvib.input.config import load_config
-    from ftvib.input.supports import require_paper_supports
-    from ftvib.reports.content import build_context
+    from ftvib.reports.content import build_context, supports
     from ftvib.reports.output import check_formats, check_out_dir, write_report
 
     say = progress or (lambda _m: None)
     check_formats(formats)  # fail on a bad --format or --out before the computation
     check_out_dir(out)
     config = load_config(config_path)
-    require_paper_supports(config.supports, "report")
-    check_varied(config.beam)  # before the computation: Fig. 3 and the audit vary Jd, CM
+    if not supports.applies(config):
+        check_varied(config.beam)  # before the computation: Fig. 3 and the audit vary Jd, CM
     built = build_context(config, say, formats=formats)
     for failure in built.failures:
         say(f"warning: section {failure}")

@@ -243,6 +243,9 @@ def line_figure(
     ylim: tuple[float, float] | Sequence[tuple[float, float] | None] | None = None,
     legend: bool | str = "auto",
     aspect: str | None = None,
+    xscale: str = "linear",
+    yscale: str = "linear",
+    xticks: Sequence[float] | None = None,
 ) -> MplFigure:
     """Plot line series on one or several panels, in the report's print style.
 
@@ -280,6 +283,10 @@ def line_figure(
     aspect
         ``"equal"`` for one unit of x as long as one of y (a drawing to scale, e.g. a
         cross-section); default automatic.
+    xscale, yscale
+        ``"linear"`` (default) or ``"log"`` for every panel (e.g. a convergence plot).
+    xticks
+        Optional major ticks of every x axis, labelled as plain numbers (no minor ticks).
 
     Returns
     -------
@@ -329,6 +336,13 @@ def line_figure(
             if panels > 1:
                 letter = f"({chr(ord('a') + i)})"
                 ax.set_title(f"{letter} {ptitles[i]}" if ptitles[i] else letter)
+            if xscale != "linear":
+                ax.set_xscale(xscale)
+            if yscale != "linear":
+                ax.set_yscale(yscale)
+            if xticks is not None:
+                ax.set_xticks(list(xticks), [f"{t:g}" for t in xticks])
+                ax.minorticks_off()
             if xlims[i] is not None:
                 ax.set_xlim(*xlims[i])
             if ylims[i] is not None:

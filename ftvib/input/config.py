@@ -16,6 +16,7 @@ An input file has one required table and one optional table::
 
     [report]
     title = "..."               # optional, at most 200 characters
+    at = "35 m"                 # optional, with [supports]: the report's point of interest
 
 The optional tables beyond the paper (``[section]``, ``[damping]``, ``[loads]``, ``[vehicle]``,
 ``[supports]``) are parsed by their own modules of :mod:`ftvib.input`; with ``spans`` in
@@ -43,7 +44,7 @@ from ftvib.input.damping import parse_damping
 from ftvib.input.fields import names, quantity, reject_unknown, toml_type
 from ftvib.input.loads import parse_loads
 from ftvib.input.section import parse_section
-from ftvib.input.supports import parse_spans, parse_supports
+from ftvib.input.supports import parse_point, parse_spans, parse_supports
 from ftvib.input.vehicle import parse_vehicle
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, Beam
 from ftvib.model.errors import InputError
@@ -76,7 +77,7 @@ _TABLES = {
 }
 #: The [beam] keys a [section] table computes (the beam then gives only span, E and G).
 SECTION_FIELDS = ("Jy", "Jz", "Jd", "CM", "zM", "m", "ThetaM")
-_REPORT_KEYS = ("title",)
+_REPORT_KEYS = ("title", "at")
 
 
 @dataclass(frozen=True)
@@ -115,6 +116,9 @@ class Config:
     #: The ``[supports]`` table (:class:`ftvib.model.supports.Supports`), or ``None`` (the paper's
     #: single span with fork supports).
     supports: Supports | None = None
+    #: ``[report] at`` in m (:func:`ftvib.input.supports.parse_point`), or ``None``: the
+    #: report's point of interest on a beam with ``[supports]``.
+    report_at: float | None = None
 
     @property
     def sha256(self) -> str:
@@ -241,7 +245,8 @@ def parse_tables(doc: dict[str, Any], text: str, name: str) -> Config:
         section, computed = parse_section(doc["section"])
     spans = parse_spans(doc["supports"]) if "supports" in doc else None
     beam = _parse_beam(doc["beam"], computed, spans)
-    title = _parse_report(doc.get("report", {}))
+    report = doc.get("report", {})
+    title = _parse_report(report)
     extras: dict[str, Any] = {}
     if "damping" in doc:
         extras["damping"] = parse_damping(doc["damping"])
@@ -251,6 +256,8 @@ def parse_tables(doc: dict[str, Any], text: str, name: str) -> Config:
         extras["vehicle"] = parse_vehicle(doc["vehicle"])
     if "supports" in doc:
         extras["supports"] = parse_supports(doc["supports"], beam.span)
+    if "at" in report:
+        extras["report_at"] = parse_point(report["at"], extras.get("supports"), "report.at")
     return Config(
         beam=beam, title=title, source_text=text, source_name=name, section=section, **extras
     )

@@ -8,7 +8,8 @@ Syntax (every key optional; the kinds and what they fix are in :mod:`ftvib.model
     spans = ["20 m", "30 m"]    # a continuous beam; then [beam] has no span key
 
 Without ``spans`` the beam has the one span of ``[beam]``.  :func:`require_paper_supports` is
-the one refusal of the commands that solve only the paper's fork-supported single span.
+the one refusal of the commands that solve only the paper's fork-supported single span;
+:func:`parse_point` reads a point of such a beam (``[report] at``).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from fractions import Fraction
 
 from ftvib.input.fields import quantity, reject_unknown, toml_type
 from ftvib.model.errors import InputError
-from ftvib.model.supports import MAX_SPANS, SUPPORT_KINDS, Supports
+from ftvib.model.supports import FIXED, MAX_SPANS, SUPPORT_KINDS, Supports
 from ftvib.model.units import exact_quantity
 
 _KEYS = ("left", "right", "spans")
@@ -111,3 +112,43 @@ def require_paper_supports(supports: Supports | None, command: str) -> None:
         f"`ftvib {command}` solves only one span with fork supports (the paper's sine modes); "
         f"it cannot yet use {supports.describe()}",
     )
+
+
+#: Relative distance (of the beam's length) within which a point is on a support.
+ON_SUPPORT = 1e-9
+
+
+def parse_point(value: object, supports: Supports | None, field: str) -> float:
+    """Return a point of a beam with ``supports`` in m, from ``x = 0`` (e.g. ``"35 m"``).
+
+    The point must lie on the beam and not on a support that fixes ``w``, ``v`` and
+    ``theta`` (there every response is zero): a free end is allowed, a fork, clamped end or
+    pier is not.
+
+    Raises
+    ------
+    InputError
+        Naming ``field``: not a length, outside the beam, on a support, or given without
+        ``[supports]`` other than the paper's (whose report shows the midspan, as the paper).
+    """
+    if supports is None or supports.is_paper:
+        raise InputError(
+            field,
+            "is the point of interest of a beam with [supports] other than forks on one "
+            "span; the paper's report shows the midspan (its Figs. 4-12)",
+        )
+    x = quantity(
+        value, "length", field, f'{field.rsplit(".", 1)[-1]} = "10 m"', "with a unit of length"
+    )
+    length = supports.length
+    if not 0.0 <= x <= length:
+        raise InputError(field, f"must lie on the beam, from 0 m to {length:g} m (got {x:g} m)")
+    held = list(supports.piers)
+    held += [0.0] if FIXED[supports.left] else []
+    held += [length] if FIXED[supports.right] else []
+    near = [p for p in held if abs(x - p) <= ON_SUPPORT * length]
+    if near:
+        raise InputError(
+            field, f"is on the support at {near[0]:g} m, where w, v and theta are zero; move it"
+        )
+    return x

@@ -27,7 +27,7 @@ from typing import Any
 
 from ftvib.input.config import Config
 from ftvib.reports import figcache
-from ftvib.reports.content import appendix, store, worker
+from ftvib.reports.content import appendix, store, supports, worker
 from ftvib.reports.content.base import ReportData, Section
 from ftvib.reports.content.sections import SECTION_BUILDERS, build_section
 from ftvib.reports.texttools import Text, concat
@@ -57,13 +57,22 @@ class BuiltReport:
     failures: list[str] = field(default_factory=list)
 
 
-def active_sections(config: Config) -> tuple[str, ...]:
-    """Return the sections of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS` that ``config`` asks for, in report order."""
+def requested_sections(config: Config) -> tuple[str, ...]:
+    """Return the sections of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS` whose tables ``config`` has, in report order."""
     return tuple(
         name
         for name in SECTION_BUILDERS
         if name not in OPTIONAL_SECTIONS or getattr(config, OPTIONAL_SECTIONS[name]) is not None
     )
+
+
+def active_sections(config: Config) -> tuple[str, ...]:
+    """Return the sections of the report of ``config``, in report order.
+
+    Those of :func:`requested_sections`, with the sine-mode sections replaced by the exact
+    ones on ``[supports]`` (:func:`ftvib.reports.content.supports.plan`).
+    """
+    return supports.plan(config, requested_sections(config))
 
 
 def _figure_formats(formats: list[str] | None) -> list[str]:
@@ -93,7 +102,7 @@ def build_context(
         The formats asked for (their figures are drawn while the worker runs).
     """
     say = progress or (lambda _msg: None)
-    data = ReportData(config, say)
+    data = ReportData(config, say, requested_sections(config))
     names = active_sections(config)
     built: dict[str, Section] = {}
     for name in names:
@@ -147,25 +156,29 @@ def build_context(
             'Sophianopoulos, J. Sound Vib. 280 (2005) 479-494 ("the paper"), and checked '
             "against it."
         ),
-        "abstract": _abstract(sections),
+        "abstract": _abstract(sections, config),
         "sections": [s.as_context() for s in sections],
         "figures": figures,
         # The first figure is the paper's Fig. 3 (Figs. 1-2 are its sketches of the beam).
-        "figure_start": FIGURE_START,
+        "figure_start": 1 if supports.applies(config) else FIGURE_START,
         "appendix": appendix.build(data),
     }
     failures = [f"{s.id}: {f}" for s in sections for f in s.failures]
     return BuiltReport(context=context, data=data, failures=failures)
 
 
-def _abstract(sections: list[Section]) -> Text:
+def _abstract(sections: list[Section], config: Config) -> Text:
     text = (
-        "This report re-derives symbolically the flexural-torsional vibration of a simply "
-        "supported thin-walled beam with a monosymmetric open section under an eccentric "
-        "moving load, computes its natural frequencies (closed form and $8 \\times 8$ "
-        "determinant), the parametric study of the paper's Fig. 3, the moving-load response "
-        "of Table 1 and Figs. 4-12, checks the closed form against a finite-element time "
-        "integration, and audits the paper's printed equations, numbers and conclusions."
+        supports.ABSTRACT
+        if supports.applies(config)
+        else (
+            "This report re-derives symbolically the flexural-torsional vibration of a simply "
+            "supported thin-walled beam with a monosymmetric open section under an eccentric "
+            "moving load, computes its natural frequencies (closed form and $8 \\times 8$ "
+            "determinant), the parametric study of the paper's Fig. 3, the moving-load response "
+            "of Table 1 and Figs. 4-12, checks the closed form against a finite-element time "
+            "integration, and audits the paper's printed equations, numbers and conclusions."
+        )
     )
     lines = [line for s in sections for line in s.summary]
     return concat(text, *(concat(" ", line) for line in lines)) if lines else text

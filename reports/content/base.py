@@ -69,10 +69,20 @@ class ReportData:
         The validated input file.
     progress
         Called with one line per computing step (the command adds elapsed times).
+    requested
+        The sections the input asks for (its optional tables included), before the report
+        of ``[supports]`` leaves out those that need the sine modes
+        (:func:`ftvib.reports.content.supports.plan`).
     """
 
-    def __init__(self, config: Config, progress: Callable[[str], None] | None = None) -> None:
+    def __init__(
+        self,
+        config: Config,
+        progress: Callable[[str], None] | None = None,
+        requested: tuple[str, ...] = (),
+    ) -> None:
         self.config = config
+        self.requested = requested
         self.beam: Beam = config.beam
         self._say = progress or (lambda _msg: None)
         self._memo: dict[str, Any] = {}

@@ -11,6 +11,7 @@ from __future__ import annotations
 from ftvib.derivation.symbols import BEAM_NAMES, BEAM_SYMBOLS
 from ftvib.model.beam import ASSUMED_FIELDS, BEAM_FIELDS, paper_beam
 from ftvib.model.units import SI_UNITS, registry
+from ftvib.reports.content import supports
 from ftvib.reports.content.base import ReportData, Section, sci, unit_text
 from ftvib.reports.content.mathfmt import paper_latex
 from ftvib.reports.texttools import Text, concat, plain
@@ -65,8 +66,10 @@ def build(data: ReportData) -> Section:
     )
     sec.para(
         concat(
-            "The beam is simply supported with fork supports (Fig. 1 of the paper): $w$ is the "
-            "vertical deflection, $v$ the lateral deflection of the centroid $S$ and "
+            "The beam is simply supported with fork supports (Fig. 1 of the paper): "
+            if not supports.applies(data.config)
+            else "The beam has the supports of the next sections (not the paper's forks): ",
+            "$w$ is the vertical deflection, $v$ the lateral deflection of the centroid $S$ and "
             "$\\vartheta$ the rotation of the cross-section; the shear centre $M$ lies at the "
             "signed distance $z_M$ from $S$.  Its data are read from ",
             source,
@@ -121,6 +124,8 @@ def build(data: ReportData) -> Section:
         "Derived: the warping constant about the centroid, $C_S = C_M + z_M^2 J_z = $ "
         f"{sci(beam.CS, 6)} m$^6$ (the paper's definition after Eq. (8))."
     )
+    if supports.applies(data.config):
+        return sec  # the paper's load cases are of its fork-supported span
     rows = []
     for P, speeds in PAPER_LOADS:
         for e in PAPER_ECCENTRICITIES:

@@ -27,12 +27,16 @@ from ftvib.reports.content import (
     vehicle,
 )
 from ftvib.reports.content.base import ReportData, Section
+from ftvib.reports.content.supports import conditions, exact, fecheck
 from ftvib.reports.texttools import plain
 
 #: The numbered sections in report order: name -> module with ``TITLE`` and ``build(data)``.
 MODULES: dict[str, ModuleType] = {
     "inputs": inputs,
     "derivation": derivation,
+    "supports": conditions,
+    "exact": exact,
+    "fecheck": fecheck,
     "free": free,
     "parametric": parametric,
     "forced": forced,
