@@ -27,7 +27,7 @@ from ftvib.reports.content import (
     vehicle,
 )
 from ftvib.reports.content.base import ReportData, Section
-from ftvib.reports.content.supports import conditions, exact, fecheck
+from ftvib.reports.content.supports import conditions, exact, fecheck, modes
 from ftvib.reports.texttools import plain
 
 #: The numbered sections in report order: name -> module with ``TITLE`` and ``build(data)``.
@@ -37,6 +37,7 @@ MODULES: dict[str, ModuleType] = {
     "supports": conditions,
     "exact": exact,
     "fecheck": fecheck,
+    "modes": modes,
     "free": free,
     "parametric": parametric,
     "forced": forced,

@@ -56,7 +56,7 @@ def _tables(sec: dict) -> list[dict]:
 
 def test_sections_of_the_supports_report(report: SessionReport) -> None:
     ids = [s["id"] for s in report.context["sections"]]
-    assert ids == ["inputs", "derivation", "supports", "exact", "fecheck"]
+    assert ids == ["inputs", "derivation", "supports", "exact", "fecheck", "modes"]
     assert not report.failures
     assert report.context["title"] == HOSTILE
     text = " ".join(
@@ -125,6 +125,25 @@ def test_fe_check_agrees_and_converges(report: SessionReport) -> None:
             d_coarse, d_fine = coarse - f.omega, fine - f.omega
             if d_fine > 1e-6 * f.omega:  # above the eigensolver's rounding
                 assert math.log2(d_coarse / d_fine) == pytest.approx(4.0, abs=0.3)
+
+
+def test_modes_are_drawn_and_orthogonal(report: SessionReport) -> None:
+    sec = _section(report, "modes")
+    names = [b["name"] for b in sec["blocks"] if b["kind"] == "figure"]
+    assert names == ["supports-modes-vertical", "supports-modes-coupled"]
+    at_table, mass_table = _tables(sec)
+    assert "65 m" in plain_text(at_table["caption"])  # the input's [report] at
+    mass = [row[1:] for row in mass_table["rows"]]
+    for i, row in enumerate(mass):
+        for j, value in enumerate(row):
+            # unit modal mass and orthogonality; Gauss-Legendre quadrature of exact modes
+            # (the modes' own test measures 1e-15..2e-12)
+            assert value == pytest.approx(float(i == j), abs=1e-10)
+    # spans 40-50-40 on forks are symmetric about x = 65 m: the vertical modes alternate
+    # symmetric (1, 3) and antisymmetric (2, 4: zero there, printed as 0)
+    (first,) = [r for r in at_table["rows"] if r[0] == "vertical" and r[1] == 1]
+    assert first[3] != 0.0
+    assert all(r[3] == 0.0 for r in at_table["rows"] if r[0] == "vertical" and r[1] in (2, 4))
 
 
 def test_input_text_is_escaped(report: SessionReport) -> None:

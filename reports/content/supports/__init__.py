@@ -2,7 +2,7 @@
 
 No equation is implemented here.  The paper's report rests on the sine modes of the
 fork-supported single span; on other supports some of its sections have no counterpart and
-are omitted (:data:`OMITTED`, each with the reason the report prints), and three sections
+are omitted (:data:`OMITTED`, each with the reason the report prints), and four sections
 take the place of the free-vibration tables and the check:
 
 * :mod:`~ftvib.reports.content.supports.conditions`: the support conditions of each end and
@@ -10,7 +10,9 @@ take the place of the free-vibration tables and the check:
 * :mod:`~ftvib.reports.content.supports.exact`: the exact dynamic stiffness, its structure,
   the Wittrick-Williams count and the certified frequency table;
 * :mod:`~ftvib.reports.content.supports.fecheck`: the exact frequencies against finite
-  elements, with the mesh convergence.
+  elements, with the mesh convergence;
+* :mod:`~ftvib.reports.content.supports.modes`: the exact mode shapes, their orthogonality
+  and their values at the point of interest (``[report] at``).
 
 :func:`applies` says whether a config gets this report; :func:`plan` selects its sections
 among those of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS`.
@@ -23,7 +25,7 @@ from collections.abc import Sequence
 from ftvib.input.config import Config
 
 #: The sections that exist only on ``[supports]``, in report order.
-SECTIONS: tuple[str, ...] = ("supports", "exact", "fecheck")
+SECTIONS: tuple[str, ...] = ("supports", "exact", "fecheck", "modes")
 
 #: Sections of the paper's report left out on other supports -> the reason printed.
 OMITTED: dict[str, str] = {
