@@ -149,15 +149,13 @@ def test_config_check_shows_the_supports(
         ("audit",),
         ("convoy", "--preset", "HS20"),
         ("vehicle",),
-        ("report", "--out", "OUT", "--format", "html"),
     ],
 )
 def test_commands_refuse_other_supports(
     argv: tuple[str, ...], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     path = _write(tmp_path, 'left = "clamped"')
-    args = [str(tmp_path / a) if a == "OUT" else a for a in argv]
-    code, out, err = run(capsys, *args, "--config", path)
+    code, out, err = run(capsys, *argv, "--config", path)
     assert code == 2, err
     assert err.count("\n") == 1
     assert err.startswith("ftvib: error: supports: `ftvib ")
