@@ -21,6 +21,7 @@ from report_tools import SessionReport, build_report
 from ftvib.input.config import parse_config
 from ftvib.model.errors import InputError
 from ftvib.reports.content import active_sections, requested_sections, supports
+from ftvib.reports.content.supports import modes
 from ftvib.reports.texttools import plain_text, tex_escape
 
 pytestmark = pytest.mark.xdist_group("supports_report")
@@ -144,6 +145,10 @@ def test_modes_are_drawn_and_orthogonal(report: SessionReport) -> None:
     (first,) = [r for r in at_table["rows"] if r[0] == "vertical" and r[1] == 1]
     assert first[3] != 0.0
     assert all(r[3] == 0.0 for r in at_table["rows"] if r[0] == "vertical" and r[1] in (2, 4))
+    # FE modes (64 Hermite cubics a span) against the exact ones: h^4-small (measured 3e-7)
+    exact = report.data._memo[next(k for k in report.data._memo if k.startswith("exact modes"))]
+    shapes = modes.fe_shape_differences(report.data, exact)
+    assert max(max(d) for d in shapes.values()) < 1e-5
 
 
 def test_input_text_is_escaped(report: SessionReport) -> None:

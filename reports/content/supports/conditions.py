@@ -129,7 +129,9 @@ def build(data: ReportData) -> Section:
             "Sections of the paper's report that rest on the sine modes of the "
             "fork-supported span are omitted: "
             + "; ".join(reason for _name, reason in left_out)
-            + "."
+            + ".  In the derivation above, the energies and the equations of motion (5) hold "
+            "on any supports; the boundary conditions (12), the sine modes and the modal "
+            "equations (17)-(19) are those of the fork-supported span."
         )
     sec.add(
         "table",

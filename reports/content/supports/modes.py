@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from ftvib.checks.fe_assembly import COMPONENTS
+from ftvib.checks.fe_frequencies import fem_modes
 from ftvib.free.supports.modes import SupportedMode, energy_matrices, supported_modes
 from ftvib.input.config import Config
 from ftvib.reports.content.base import ReportData, Section, sci
@@ -27,6 +29,10 @@ COUNT = 6
 DRAWN = 4
 #: Points along the beam of the mode-shape figures.
 POINTS = 401
+#: Finite elements per span of the FE check of the mode shapes.
+FE_ELEMENTS = 64
+#: The fields of each block.
+FIELDS: dict[str, tuple[str, ...]] = {"vertical": ("w",), "coupled": ("v", "theta")}
 
 
 def point_of_interest(config: Config) -> float:
@@ -145,6 +151,40 @@ def mode_figure(data: ReportData, block: str, modes: list[SupportedMode], at: fl
     )
 
 
+def fe_shape_differences(
+    data: ReportData, modes: dict[str, list[SupportedMode]]
+) -> dict[str, list[float]]:
+    """Return, per block and mode, the largest nodal difference of the FE mode from the exact one.
+
+    Each field's difference is relative to its exact peak on the nodes; the FE mode's sign is
+    that of its projection on the exact one (``eigh`` leaves it open); with unit modal mass
+    on both sides no other scaling is applied.
+    """
+    sup = data.config.supports
+    assert sup is not None
+    out: dict[str, list[float]] = {}
+    for block, table in modes.items():
+
+        def compute(block: str = block, n: int = len(table)) -> Any:
+            return fem_modes(data.beam, sup, block, n_per_span=FE_ELEMENTS, count=n)
+
+        fe = data.step(f"finite-element modes, {block} ({FE_ELEMENTS} elements per span)", compute)
+        diffs = []
+        for k, mode in enumerate(table):
+            exact = dict(zip(("w", "v", "theta"), mode.shape(fe.x), strict=True))
+            approx = {f: fe.nodal[k, :, COMPONENTS.index(f)] for f in FIELDS[block]}
+            dot = sum(float(np.dot(exact[f], approx[f])) for f in FIELDS[block])
+            sign = 1.0 if dot >= 0 else -1.0
+            diffs.append(
+                max(
+                    float(np.max(np.abs(sign * approx[f] - exact[f])) / np.max(np.abs(exact[f])))
+                    for f in FIELDS[block]
+                )
+            )
+        out[block] = diffs
+    return out
+
+
 def _at(values: np.ndarray, peak: float) -> float:
     """Return the value at the point, 0 where it is rounding (below 1e-9 of the field's peak)."""
     value = float(values)
@@ -231,6 +271,16 @@ def build(data: ReportData) -> Section:
                 digits=3,
                 size="small",
             )
+    shapes = fe_shape_differences(data, modes)
+    worst_fe = max(max(d) for d in shapes.values())
+    sec.para(
+        f"Finite elements ({FE_ELEMENTS} Hermite cubics a span, the check of the previous "
+        "section) give the same mode shapes: the largest difference of their nodal values "
+        f"from the exact modes, relative to each field's peak, is {sci(worst_fe, 2)} over the "
+        f"first {COUNT} modes of both blocks (at most "
+        + ", ".join(f"{sci(max(d), 2)} for the {b} block" for b, d in shapes.items())
+        + ")."
+    )
     sec.para(
         "The modal mass matrices are the identity and the modal stiffness matrices "
         "$\\mathrm{diag}(\\omega_k^2)$ to "
