@@ -27,7 +27,7 @@ from ftvib.reports.content import (
     vehicle,
 )
 from ftvib.reports.content.base import ReportData, Section
-from ftvib.reports.content.supports import conditions, exact, fecheck, modes
+from ftvib.reports.content.supports import conditions, exact, fecheck, modes, moving
 from ftvib.reports.texttools import plain
 
 #: The numbered sections in report order: name -> module with ``TITLE`` and ``build(data)``.
@@ -38,6 +38,7 @@ MODULES: dict[str, ModuleType] = {
     "exact": exact,
     "fecheck": fecheck,
     "modes": modes,
+    "moving": moving,
     "free": free,
     "parametric": parametric,
     "forced": forced,

@@ -5,7 +5,9 @@ hostile title), built once for the module: the support sections appear and the s
 sections are left out with their reasons; each end and pier prints its kinematic and
 derived natural conditions; the frequency tables carry the Wittrick-Williams certificate
 ``J(lo) = k - 1``, ``J(hi) = k`` for every rank; the finite-element check agrees and converges
-at order 4; input text is escaped in HTML and LaTeX.  Without ``[supports]`` the plan is the
+at order 4; the exact modes are drawn, orthogonal and match the FE modes; the moving-load
+section has its influence lines, passages, sweep and an agreeing FE integration; input text
+is escaped in HTML and LaTeX.  Without ``[supports]`` the plan is the
 paper's (its outputs are compared byte for byte by ``tests/behaviour/record.py``).  The
 ``[report] at`` key is checked as input.
 """
@@ -57,7 +59,7 @@ def _tables(sec: dict) -> list[dict]:
 
 def test_sections_of_the_supports_report(report: SessionReport) -> None:
     ids = [s["id"] for s in report.context["sections"]]
-    assert ids == ["inputs", "derivation", "supports", "exact", "fecheck", "modes"]
+    assert ids == ["inputs", "derivation", "supports", "exact", "fecheck", "modes", "moving"]
     assert not report.failures
     assert report.context["title"] == HOSTILE
     text = " ".join(
@@ -149,6 +151,18 @@ def test_modes_are_drawn_and_orthogonal(report: SessionReport) -> None:
     exact = report.data._memo[next(k for k in report.data._memo if k.startswith("exact modes"))]
     shapes = modes.fe_shape_differences(report.data, exact)
     assert max(max(d) for d in shapes.values()) < 1e-5
+
+
+def test_moving_load_at_the_point_of_interest(report: SessionReport) -> None:
+    sec = _section(report, "moving")
+    names = [b["name"] for b in sec["blocks"] if b["kind"] == "figure"]
+    assert names == ["supports-influence", "supports-speed-sweep"]
+    (passages,) = _tables(sec)
+    assert [row[0] for row in passages["rows"]] == [10.0, 20.0, 30.0, 40.0]
+    paragraphs = [plain_text(b["text"]) for b in sec["blocks"] if b["kind"] == "paragraph"]
+    # FE Newmark (130 elements, 8000 steps) against 16 + 32 exact modes: within 0.1 % of
+    # each peak (measured 0.07 %; the modes' own test: 0.1 %)
+    assert "that agree with the modal solution" in paragraphs[-1]
 
 
 def test_input_text_is_escaped(report: SessionReport) -> None:

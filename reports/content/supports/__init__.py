@@ -2,7 +2,7 @@
 
 No equation is implemented here.  The paper's report rests on the sine modes of the
 fork-supported single span; on other supports some of its sections have no counterpart and
-are omitted (:data:`OMITTED`, each with the reason the report prints), and four sections
+are omitted (:data:`OMITTED`, each with the reason the report prints), and five sections
 take the place of the free-vibration tables and the check:
 
 * :mod:`~ftvib.reports.content.supports.conditions`: the support conditions of each end and
@@ -12,7 +12,9 @@ take the place of the free-vibration tables and the check:
 * :mod:`~ftvib.reports.content.supports.fecheck`: the exact frequencies against finite
   elements, with the mesh convergence;
 * :mod:`~ftvib.reports.content.supports.modes`: the exact mode shapes, their orthogonality
-  and their values at the point of interest (``[report] at``).
+  and their values at the point of interest (``[report] at``);
+* :mod:`~ftvib.reports.content.supports.moving`: influence lines, passages and a speed sweep
+  at the point of interest on the exact modes, checked by a finite-element integration.
 
 :func:`applies` says whether a config gets this report; :func:`plan` selects its sections
 among those of :data:`~ftvib.reports.content.sections.SECTION_BUILDERS`.
@@ -25,7 +27,7 @@ from collections.abc import Sequence
 from ftvib.input.config import Config
 
 #: The sections that exist only on ``[supports]``, in report order.
-SECTIONS: tuple[str, ...] = ("supports", "exact", "fecheck", "modes")
+SECTIONS: tuple[str, ...] = ("supports", "exact", "fecheck", "modes", "moving")
 
 #: Sections of the paper's report left out on other supports -> the reason printed.
 OMITTED: dict[str, str] = {
@@ -49,7 +51,8 @@ ABSTRACT = (
     "paper's fork-supported single span: the support conditions, kinematic and natural, "
     "from the boundary terms of the energy; the exact dynamic stiffness of the derived "
     "equations of motion; natural frequencies whose ranks are certified by the "
-    "Wittrick-Williams count; and an independent finite-element check."
+    "Wittrick-Williams count; the exact modes; the response to a moving eccentric load on "
+    "them; and independent finite-element checks of the frequencies, modes and response."
 )
 
 
