@@ -20,6 +20,7 @@ bound of :mod:`ftvib.forced.error_bound` is specific to the sine series and is n
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import lru_cache
@@ -30,6 +31,7 @@ from ftvib.forced.damping import Damping
 from ftvib.forced.extremes import Extrema, refine
 from ftvib.forced.modal_load import LoadedModes, coordinates, pack, shapes_at
 from ftvib.forced.response import (
+    GRID_MODES,
     MAX_TIMES,
     MIN_TIMES,
     QUANTITIES,
@@ -169,12 +171,15 @@ def evaluate(
     ``w`` per unit ``P`` (m/N), ``v`` and ``theta`` per unit ``e P``, as
     :func:`ftvib.forced.series.evaluate`.
     """
-    q = {b: coordinates(series.loaded[b], c, t, rate=rate) for b in series.loaded}
+    top = max(truncations)
+    keep = {"vertical": top, "coupled": COUPLED_PER_MODE * top}
+    q = {b: coordinates(m.head(keep[b]), c, t, rate=rate) for b, m in series.loaded.items()}
     out = np.zeros((len(truncations), 3, *np.shape(t)))
     for i, n in enumerate(truncations):
         w = series.weights(n)
         for j, name in enumerate(QUANTITIES):
-            out[i, j] = np.einsum("m,smt->st", w[name], q[BLOCK_OF[name][0]])
+            block = BLOCK_OF[name][0]
+            out[i, j] = np.einsum("m,smt->st", w[name][: q[block].shape[1]], q[block])
     return out
 
 
@@ -201,10 +206,14 @@ def batch_extremes(
     truncations: list[int],
     grid: np.ndarray | None = None,
 ) -> dict[int, dict[str, Extrema]]:
-    """Refined extremes ``ext[N][q]`` of a batch of loads (:func:`ftvib.forced.response.batch_extremes`)."""
+    """Refined extremes ``ext[N][q]`` of a batch of loads (:func:`ftvib.forced.response.batch_extremes`).
+
+    Without ``grid`` the candidates are located with the lowest :data:`GRID_MODES` vertical
+    (twice as many coupled) modes, as the sine series does; the refinement uses all.
+    """
     P, e, c = (np.asarray(a, dtype=float) for a in (P, e, c))
     if grid is None:
-        grid = evaluate(series, c, t, truncations)
+        grid = evaluate(series, c, t, [min(n, GRID_MODES) for n in truncations])
     scale = {"w": P, "v": e * P, "theta": e * P}
     out: dict[int, dict[str, Extrema]] = {}
     for i, n in enumerate(truncations):
@@ -252,9 +261,9 @@ def supported_response(
     grid = evaluate(series, c, t, truncs)
     ext = batch_extremes(series, np.array([load.P]), np.array([load.e]), c, t, truncs, grid=grid)
     extremes, estimate, _ = passage_extremes(ext, N, load.speed, t_e)
-    return response_from(
-        beam, load, xs, (N, t_after), t[0], grid, (extremes, estimate), series.damping
-    )
+    found = (extremes, estimate)
+    resp = response_from(beam, load, xs, (N, t_after), t[0], grid, found, series.damping)
+    return dataclasses.replace(resp, supports=supports)
 
 
 def _branch(beam: Beam, mode: SupportedMode) -> str:
@@ -310,10 +319,11 @@ def supported_speed_sweep(
         t = time_grid(beam.span, c, n_pass, t_after)
         return batch_extremes(series, np.full(c.size, P), np.full(c.size, e), c, t, [N])[N]
 
-    return sweep_from(
+    sweep = sweep_from(
         c_all,
         extremes_at,
         supported_static_extremes(beam, supports, P, e, xs),
         resonant_speeds(series, float(c_all.max())),
         SweepInputs(float(P), float(e), xs, N, t_after, series.damping),
     )
+    return dataclasses.replace(sweep, supports=supports)
