@@ -42,6 +42,9 @@ OMITTED: dict[str, str] = {
     "vehicle": "the vehicle section integrates the vehicle with the sine modes",
     "audit": "the audit compares the sine-mode results with the paper's printed numbers",
     "conclusions": "the paper's conclusions are about its fork-supported beam",
+    "model": "the terms of [model] enter the sine-mode solution of forks on one span; the "
+    "exact modes of other supports, and so every section of this report, use the paper's "
+    "functional",
 }
 
 #: The report's abstract on ``[supports]`` (the sections add their findings).
