@@ -8,7 +8,9 @@ Coverage:
 * a project module imported inside a function is one of :data:`LAZY_EDGES`, the documented
   lazy edges of ``docs/architecture.md``;
 * the solver stage's rooms (``docs/architecture.md``) are the subpackages of ``ftvib/``, and
-  each says in its docstring what it holds.
+  each says in its docstring what it holds;
+* every package of the checkout (a folder with ``__init__.py``) is listed in
+  ``pyproject.toml``'s ``packages``, so that ``pip install .`` installs it.
 
 The layering itself (which room may import which) is the import-linter contract of
 ``pyproject.toml``, run by ``.ci/lint-imports``.
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import ast
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -178,3 +181,16 @@ def test_rooms_are_all_the_subpackages() -> None:
     """Every subpackage of ``ftvib/`` is a room, except ``cache`` (the lowest layer)."""
     found = {p.parent.name for p in (ROOT / "ftvib").glob("*/__init__.py")} - {"cache"}
     assert found == set(ROOMS)
+
+
+def test_every_package_is_installed() -> None:
+    """Each folder with an ``__init__.py`` under a stage is in ``[tool.setuptools] packages``."""
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
+    listed = set(config["tool"]["setuptools"]["packages"])
+    found = set()
+    for folder, package in STAGES.items():
+        for init in (ROOT / folder).rglob("__init__.py"):
+            parts = init.parent.relative_to(ROOT / folder).parts
+            found.add(".".join((package, *parts)))
+    assert found - listed == set(), "packages missing from pyproject.toml"
+    assert listed - found == set(), "pyproject.toml lists packages that do not exist"
