@@ -41,7 +41,11 @@ from ftvib.input.config import load_config
 from ftvib.model.supports import Supports
 
 #: The input file next to this example: the beam and its supports.
-CONFIG = load_config(Path(__file__).with_name("three_span_bridge.toml"))
+try:
+    HERE = Path(__file__).resolve().parent
+except NameError:  # sphinx-gallery runs the example in its own folder, without __file__
+    HERE = Path.cwd()
+CONFIG = load_config(HERE / "three_span_bridge.toml")
 BEAM, SUPPORTS = CONFIG.beam, CONFIG.supports
 assert SUPPORTS is not None
 SPANS = SUPPORTS.spans
