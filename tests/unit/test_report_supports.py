@@ -22,7 +22,12 @@ from report_tools import SessionReport, build_report
 
 from ftvib.input.config import parse_config
 from ftvib.model.errors import InputError
-from ftvib.reports.content import active_sections, requested_sections, supports
+from ftvib.reports.content import (
+    OPTIONAL_SECTIONS,
+    active_sections,
+    requested_sections,
+    supports,
+)
 from ftvib.reports.content.supports import modes
 from ftvib.reports.texttools import plain_text, tex_escape
 
@@ -67,8 +72,8 @@ def test_sections_of_the_supports_report(report: SessionReport) -> None:
         for b in _section(report, "supports")["blocks"]
         if b["kind"] == "paragraph"
     )
-    for reason in supports.OMITTED.values():
-        if "damping" in reason or "convoy" in reason or "vehicle" in reason:
+    for name, reason in supports.OMITTED.items():
+        if name in OPTIONAL_SECTIONS:
             assert plain_text(reason) not in text  # no such table in the input
         else:
             assert plain_text(reason) in text
@@ -182,6 +187,16 @@ def test_without_supports_the_plan_is_the_papers() -> None:
     assert {"free", "forced", "audit"} <= set(names)
     forks = parse_config(PAPER + '\n[supports]\nleft = "fork"\n', "forks.toml")
     assert active_sections(forks) == names  # the paper's own supports: the paper's report
+
+
+def test_the_model_section_is_left_out_on_other_supports() -> None:
+    """With [model] the paper's supports keep the Model section; other supports omit it."""
+    model = '\n[model]\nmass_centre = "0.2 m"\n'
+    forks = parse_config(PAPER + model, "forks.toml")
+    assert "model" in active_sections(forks)
+    clamped = parse_config(PAPER + model + '\n[supports]\nleft = "clamped"\n', "clamped.toml")
+    assert "model" in requested_sections(clamped)
+    assert "model" not in active_sections(clamped) and "model" in supports.OMITTED
 
 
 @pytest.mark.parametrize(
