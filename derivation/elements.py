@@ -92,7 +92,8 @@ def _element_hessian(density: sp.Expr) -> sp.ImmutableMatrix:
             coefficient = sp.diff(form, Da, Db)
             if coefficient != 0:
                 out += coefficient * (rows[a].T * rows[b]).applyfunc(_integral)
-    return sp.ImmutableMatrix(out.applyfunc(lambda e: sp.factor_terms(sp.expand(e))))
+    # expanded: the form that the cache's JSON tree gives back (a fresh and a cached run agree)
+    return sp.ImmutableMatrix(out.applyfunc(sp.expand))
 
 
 @cache
