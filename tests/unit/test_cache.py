@@ -233,13 +233,15 @@ def test_cache_folder_checks_each_level(private_cache: Path) -> None:
 
 @pytest.mark.parametrize("kind", ["digest-mismatch", "no-digest", "not-naming-its-key"])
 def test_kernel_not_made_by_ftvib_is_regenerated_not_run(
-    kind: str, capfd: pytest.CaptureFixture[str], tmp_path: Path
+    kind: str, capfd: pytest.CaptureFixture[str], tmp_path: Path, private_cache: Path
 ) -> None:
     """A kernel file whose digest does not match (or is missing), or that does not name
-    its own cache key although its digest matches, is regenerated without being executed."""
+    its own cache key although its digest matches, is regenerated without being executed.
+
+    In a private cache: the session cache is shared by the xdist workers, and another
+    worker may read or replace the planted file meanwhile."""
     path = kernel_path("amp_vertical")
-    kernel.cache_clear()
-    kernel("amp_vertical")  # a valid cached kernel (the session cache)
+    kernel("amp_vertical")  # a valid cached kernel, made here
     sentinel = tmp_path / "sentinel"
     stem = path.stem if kind != "not-naming-its-key" else "something_else"
     text = PLANTED.format(stem=stem, sentinel=str(sentinel))
