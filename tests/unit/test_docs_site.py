@@ -17,11 +17,11 @@ Outside CI, without a built site, the browser tests skip (build it with
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
 import pytest
+from docs_tools import built_site
 from PIL import Image
 from report_tools import chromium, dark_fraction, ink_box, screenshot
 
@@ -29,16 +29,6 @@ import ftvib
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = sorted(p.stem for p in (ROOT / "examples").glob("*.py"))
-
-
-def _site() -> Path:
-    folder = os.environ.get("FTVIB_DOCS_HTML")
-    if folder and (Path(folder) / "index.html").is_file():
-        return Path(folder)
-    msg = "no built documentation site (FTVIB_DOCS_HTML)"
-    if os.environ.get("CI"):
-        pytest.fail(f"{msg}: .ci/run builds it before the tests")
-    pytest.skip(msg)
 
 
 def test_every_public_name_has_an_api_entry() -> None:
@@ -53,7 +43,7 @@ def test_every_public_name_has_an_api_entry() -> None:
 
 
 def test_every_example_has_a_gallery_page_with_its_figure() -> None:
-    site = _site()
+    site = built_site()
     index = (site / "auto_examples" / "index.html").read_text(encoding="utf-8")
     assert "<h1>Gallery of examples" in index  # the header, not examples/README.md as rST
     for name in EXAMPLES:
@@ -76,7 +66,7 @@ def test_every_example_has_a_gallery_page_with_its_figure() -> None:
     ],
 )
 def test_site_page_renders_in_chromium(tmp_path: Path, page: str, links: list[str]) -> None:
-    path = _site() / page
+    path = built_site() / page
     img = screenshot(tmp_path, path, Path(page).stem)
     # A blank or unstyled-error page has (almost) no dark pixels; these pages are full of
     # text (and the gallery page of figures): 0.5 % is far below what text covers (~5 %).

@@ -13,24 +13,14 @@ Outside CI, without a built site, the page checks skip.
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
 import pytest
+from docs_tools import built_site
 
 ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted(p for p in (ROOT / "notebooks").glob("*.py"))
-
-
-def _site() -> Path:
-    folder = os.environ.get("FTVIB_DOCS_HTML")
-    if folder and (Path(folder) / "index.html").is_file():
-        return Path(folder)
-    msg = "no built documentation site (FTVIB_DOCS_HTML)"
-    if os.environ.get("CI"):
-        pytest.fail(f"{msg}: .ci/run builds it before the tests")
-    pytest.skip(msg)
 
 
 def test_teaching_page_lists_every_notebook() -> None:
@@ -44,7 +34,7 @@ def test_teaching_page_lists_every_notebook() -> None:
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_notebook_page_is_executed_without_its_hidden_cell(path: Path) -> None:
-    html = (_site() / "teaching" / f"{path.stem}.html").read_text(encoding="utf-8")
+    html = (built_site() / "teaching" / f"{path.stem}.html").read_text(encoding="utf-8")
     source = path.read_text(encoding="utf-8")
     title = re.search(r"^# # (.+)$", source, re.M)
     assert title is not None
